@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(mobmanip VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Kinematics of a rocker-bogie mobile manipulator, and an ODE simulator built on it")
+
+# Embedding detection: options default on only when this is the top-level project.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MOBMANIP_TOP_LEVEL ON)
+else()
+  set(MOBMANIP_TOP_LEVEL OFF)
+endif()
+
+option(MOBMANIP_BUILD_TESTS "Build the GoogleTest suite" ${MOBMANIP_TOP_LEVEL})
+option(MOBMANIP_BUILD_BENCHMARKS "Build mobmanip_bench (Google Benchmark)" OFF)
+option(MOBMANIP_BUILD_SIM "Build mobmanip_sim, mobmanip_render and rover_sim" ${MOBMANIP_TOP_LEVEL})
+option(MOBMANIP_BUILD_EXAMPLES "Build the example programs" ${MOBMANIP_TOP_LEVEL})
+option(MOBMANIP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/MobmanipWarnings.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# ---- the kinematics library: header-centric, Eigen only --------------------------------------------
+add_library(mobmanip INTERFACE)
+add_library(mobmanip::mobmanip ALIAS mobmanip)
+target_include_directories(mobmanip INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mobmanip INTERFACE Eigen3::Eigen)
+target_compile_features(mobmanip INTERFACE cxx_std_17)
+
+if(MOBMANIP_BUILD_SIM)
+  add_subdirectory(src)
+  add_subdirectory(apps/rover_sim)
+endif()
+
+if(MOBMANIP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(MOBMANIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+if(MOBMANIP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+
+# ---- install and package config ---------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/mobmanip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN "sim" EXCLUDE PATTERN "render" EXCLUDE)
+install(TARGETS mobmanip EXPORT mobmanipTargets)
+install(EXPORT mobmanipTargets NAMESPACE mobmanip::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mobmanip)
+configure_package_config_file(cmake/mobmanipConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/mobmanipConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mobmanip)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mobmanipConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/mobmanipConfig.cmake ${PROJECT_BINARY_DIR}/mobmanipConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mobmanip)
+configure_file(cmake/mobmanip.pc.in ${PROJECT_BINARY_DIR}/mobmanip.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/mobmanip.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+install(DIRECTORY worlds urdf meshes DESTINATION ${CMAKE_INSTALL_DATADIR}/mobmanip OPTIONAL)

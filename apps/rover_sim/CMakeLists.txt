@@ -1,0 +1,1 @@
+# rover_sim: the command-line simulator (thin: argument parsing and wiring).

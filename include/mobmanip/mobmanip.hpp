@@ -1,0 +1,9 @@
+#pragma once
+/// \file
+/// \brief Umbrella header of libmobmanip, the kinematics library (Eigen only).
+
+#include "mobmanip/dh.hpp"
+#include "mobmanip/ik.hpp"
+#include "mobmanip/paper_arm.hpp"
+#include "mobmanip/rocker_bogie_geometry.hpp"
+#include "mobmanip/rotation.hpp"

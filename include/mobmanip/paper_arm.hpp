@@ -1,0 +1,158 @@
+#pragma once
+/// \file
+/// \brief The paper's 5-DOF arm (Table 1): base yaw, three parallel pitch joints, wrist roll.
+///
+/// Table 1 (standard DH, theta_i = q_i):
+///
+/// | i | theta | d  | a  | alpha |
+/// |---|-------|----|----|-------|
+/// | 1 | q1    | l1 | 0  | +90   |
+/// | 2 | q2    | 0  | l2 | 0     |
+/// | 3 | q3    | 0  | l3 | 0     |
+/// | 4 | q4    | 0  | l4 | -90   |
+/// | 5 | q5    | l5 | 0  | 0     |
+///
+/// Structure used by the closed forms below (derived in docs/kinematics.md, section "Arm"):
+/// joint 1 turns the vertical arm plane to azimuth q1; joints 2-4 are pitch joints about the plane normal
+/// n = (sin q1, -cos q1, 0); in that plane, with radial coordinate r and height h above the shoulder,
+///   (r, h) = l2 e(q2) + l3 e(q2+q3) + l4 e(q234) + l5 e(q234 + pi/2),  e(t) = (cos t, sin t);
+/// the tool axis z5 = z4 is the plane direction e(q234 + pi/2) and q5 only rolls the tool about it.
+
+#include <array>
+
+#include "mobmanip/dh.hpp"
+
+namespace mobmanip {
+
+/// Link lengths and limits of the paper's arm. Defaults: the project's reference arm (DESIGN.md).
+struct PaperArmParameters {
+  double l1 = 0.15;  ///< m, shoulder height above the base (d1)
+  double l2 = 0.35;  ///< m, upper arm (a2)
+  double l3 = 0.30;  ///< m, forearm (a3)
+  double l4 = 0.08;  ///< m, wrist offset along x4 (a4)
+  double l5 = 0.12;  ///< m, tool length along z5 (d5)
+  std::array<double, 5> lower{{-2.6, -2.6, -2.6, -2.6, -2.6}};  ///< rad
+  std::array<double, 5> upper{{2.6, 2.6, 2.6, 2.6, 2.6}};       ///< rad
+  std::array<double, 5> max_velocity{{1.5, 1.5, 1.5, 2.0, 2.0}};  ///< rad/s
+};
+
+/// \brief The paper's arm with closed-form FK and Jacobian exploiting its structure.
+///
+/// Agrees with the general DhChain<5> built by `chain()` (tested to 1e-12); this form needs four
+/// sincos (q1, q2, q2+q3, q2+q3+q4) plus one for q5 when the orientation is wanted, and shares them.
+class PaperArm {
+ public:
+  static constexpr int kDof = 5;
+  using JointVector = Eigen::Matrix<double, 5, 1>;
+  using Jacobian = Eigen::Matrix<double, 6, 5>;
+
+  explicit PaperArm(const PaperArmParameters& p = PaperArmParameters{}) : p_(p), chain_(make_chain(p)) {}
+
+  const PaperArmParameters& parameters() const { return p_; }
+  /// The same arm as a general DH chain (Table 1).
+  const DhChain<5>& chain() const { return chain_; }
+  JointVector lower_limits() const { return chain_.lower_limits(); }
+  JointVector upper_limits() const { return chain_.upper_limits(); }
+  bool within_limits(const JointVector& q, double tol = 0.0) const { return chain_.within_limits(q, tol); }
+  double reach_bound() const { return chain_.reach_bound(); }
+  /// Origin of the arm base frame (m): the centre of the reach_bound() sphere.
+  Eigen::Vector3d base_origin() const { return Eigen::Vector3d::Zero(); }
+
+  /// Builds Table 1 as a DH chain.
+  static DhChain<5> make_chain(const PaperArmParameters& p) {
+    constexpr double kHalfPi = 1.57079632679489661923;
+    std::array<DhJoint, 5> j{};
+    j[0].d = p.l1;
+    j[0].alpha = kHalfPi;
+    j[1].a = p.l2;
+    j[2].a = p.l3;
+    j[3].a = p.l4;
+    j[3].alpha = -kHalfPi;
+    j[4].d = p.l5;
+    for (std::size_t i = 0; i < 5; ++i) {
+      j[i].lower = p.lower[i];
+      j[i].upper = p.upper[i];
+      j[i].max_velocity = p.max_velocity[i];
+    }
+    return DhChain<5>(j);
+  }
+
+  /// \brief Tool pose T05 in the arm base frame (eq. 6, with eq. 4 corrected), closed form.
+  Frame tool_pose(const JointVector& q) const {
+    Trig t;
+    trig(q, t);
+    Frame f;
+    planar_pose(t, f);
+    return f;
+  }
+
+  /// \brief Tool position only (m, arm base frame), closed form; skips the q5 sincos.
+  Eigen::Vector3d tool_position(const JointVector& q) const {
+    Trig t;
+    trig_position(q, t);
+    const double r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;
+    const double h = p_.l2 * t.s2 + p_.l3 * t.s23 + p_.l4 * t.s234 + p_.l5 * t.c234;
+    return Eigen::Vector3d(r * t.c1, r * t.s1, p_.l1 + h);
+  }
+
+  /// \brief Tool pose and the geometric Jacobian (6x5, arm base frame, rows: linear then angular).
+  void pose_and_jacobian(const JointVector& q, Frame& pose, Jacobian& J) const {
+    Trig t;
+    trig(q, t);
+    planar_pose(t, pose);
+    // planar offsets of the tool from each pitch joint (radial r, height h)
+    const double r4 = p_.l4 * t.c234 - p_.l5 * t.s234, h4 = p_.l4 * t.s234 + p_.l5 * t.c234;
+    const double r3 = r4 + p_.l3 * t.c23, h3 = h4 + p_.l3 * t.s23;
+    const double r2 = r3 + p_.l2 * t.c2, h2 = h3 + p_.l2 * t.s2;
+    // joint 1 about z0: v = z0 x p
+    J(0, 0) = -pose.translation.y();
+    J(1, 0) = pose.translation.x();
+    J(2, 0) = 0.0;
+    J(3, 0) = 0.0;
+    J(4, 0) = 0.0;
+    J(5, 0) = 1.0;
+    // joints 2-4 about n: (dr, dh) = (-h_i, r_i), mapped by radial (c1, s1, 0) and up (0, 0, 1)
+    const double rs[3] = {r2, r3, r4}, hs[3] = {h2, h3, h4};
+    for (int i = 0; i < 3; ++i) {
+      J(0, i + 1) = -hs[i] * t.c1;
+      J(1, i + 1) = -hs[i] * t.s1;
+      J(2, i + 1) = rs[i];
+      J(3, i + 1) = t.s1;
+      J(4, i + 1) = -t.c1;
+      J(5, i + 1) = 0.0;
+    }
+    // joint 5 rolls about the tool axis through the tool point
+    J.block<3, 1>(0, 4).setZero();
+    J.block<3, 1>(3, 4) = pose.rotation.col(2);
+  }
+
+ private:
+  struct Trig {
+    double c1, s1, c2, s2, c23, s23, c234, s234, c5, s5;
+  };
+  static void trig_position(const JointVector& q, Trig& t) {
+    detail::sincos(q[0], t.s1, t.c1);
+    detail::sincos(q[1], t.s2, t.c2);
+    detail::sincos(q[1] + q[2], t.s23, t.c23);
+    detail::sincos(q[1] + q[2] + q[3], t.s234, t.c234);
+  }
+  static void trig(const JointVector& q, Trig& t) {
+    trig_position(q, t);
+    detail::sincos(q[4], t.s5, t.c5);
+  }
+  void planar_pose(const Trig& t, Frame& f) const {
+    const double r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;
+    const double h = p_.l2 * t.s2 + p_.l3 * t.s23 + p_.l4 * t.s234 + p_.l5 * t.c234;
+    f.translation << r * t.c1, r * t.s1, p_.l1 + h;
+    const Eigen::Vector3d x4(t.c234 * t.c1, t.c234 * t.s1, t.s234);
+    const Eigen::Vector3d y4(-t.s1, t.c1, 0.0);
+    f.rotation.col(0) = t.c5 * x4 + t.s5 * y4;
+    f.rotation.col(1) = t.c5 * y4 - t.s5 * x4;
+    f.rotation.col(2) << -t.s234 * t.c1, -t.s234 * t.s1, t.c234;
+  }
+
+  PaperArmParameters p_;
+  DhChain<5> chain_;
+};
+
+}  // namespace mobmanip

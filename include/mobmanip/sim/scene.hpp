@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// \brief The narrow scene description the simulator publishes and the renderer reads (never ODE types).
+///
+/// Static data (meshes, the heightfield, colours) is described once by SceneDescription; each rendered
+/// frame then only needs the world pose of every body (ScenePoses). World frame: x forward at spawn,
+/// y left, z up; m.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mobmanip/dh.hpp"
+
+namespace mobmanip::sim {
+
+/// A triangle mesh in its own frame (vertex normals, counter-clockwise triangles).
+struct SceneMesh {
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<std::uint32_t> indices;
+};
+
+/// One drawn object: a mesh placed in a body's frame.
+struct SceneObject {
+  int mesh = -1;                 ///< index into SceneDescription::meshes
+  int body = -1;                 ///< index into ScenePoses::bodies; -1 = static, placed by `local` in the world
+  Frame local;                   ///< the mesh frame in the body frame (or in the world when static)
+  Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
+  bool cast_shadow = true;
+};
+
+/// A heightfield on a regular grid, triangulated exactly as ODE's dGeomHeightfield splits each cell.
+struct SceneHeightfield {
+  int samples_x = 0, samples_y = 0;   ///< grid samples along world x and y
+  double size_x = 0.0, size_y = 0.0;  ///< m, extents
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m, world position of the grid centre (z offset)
+  std::vector<float> heights;         ///< m, row-major: heights[iy * samples_x + ix]
+  Eigen::Vector4f rgba{0.55f, 0.45f, 0.35f, 1.0f};
+};
+
+/// Everything static about the scene.
+struct SceneDescription {
+  std::vector<SceneMesh> meshes;
+  std::vector<SceneObject> objects;
+  std::vector<SceneHeightfield> heightfields;
+  bool ground_plane = true;                            ///< an infinite plane z = 0 with a grid
+  Eigen::Vector3d sun_direction{-0.4, -0.3, -1.0};     ///< direction the light travels (world)
+  std::vector<std::string> body_names;                 ///< for ScenePoses::bodies
+};
+
+/// The moving part of one frame: world pose of every body, plus optional overlay polylines.
+struct ScenePoses {
+  double time = 0.0;                                   ///< s
+  std::vector<Frame> bodies;                           ///< same order as SceneDescription::body_names
+  std::vector<std::vector<Eigen::Vector3d>> overlay_lines;  ///< e.g. the planned ICR arc, the arm's target line
+  Eigen::Vector3d focus = Eigen::Vector3d::Zero();     ///< what chase / side / top cameras look at (rover body)
+  double focus_yaw = 0.0;                              ///< rad, heading of the focus (for the chase camera)
+};
+
+}  // namespace mobmanip::sim

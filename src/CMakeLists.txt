@@ -1,0 +1,3 @@
+# Compiled parts: the simulator library and the renderer (each in its own folder).
+add_subdirectory(sim)
+add_subdirectory(render)

@@ -1,0 +1,1 @@
+# mobmanip_render: off-screen OpenGL rendering (OSMesa) of a scene description; never includes ODE.

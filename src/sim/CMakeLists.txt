@@ -1,0 +1,1 @@
+# mobmanip_sim: model loading (urdfdom, assimp), worlds (tinyxml2), ODE simulation, controllers, telemetry.

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# mobmanip_add_test(<name> [LIBS ...]): test/<name>.cpp as one GoogleTest executable, discovered by ctest.
+function(mobmanip_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE mobmanip::mobmanip GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE MOBMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  mobmanip_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+endfunction()
+
+# the kinematics library, one file per header
+# mobmanip_add_test(sincos_test)
+# mobmanip_add_test(rotation_test)
+# mobmanip_add_test(dh_test)
+# mobmanip_add_test(paper_arm_test)
+# mobmanip_add_test(ik_test)
+# mobmanip_add_test(analytic_ik_test)
+# mobmanip_add_test(cartesian_line_test)
+# mobmanip_add_test(no_allocation_test)
+
+# the packaging test: install to a staging prefix, then configure, build and run examples/consumer
+add_test(NAME packaging_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DSTAGE_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${PROJECT_SOURCE_DIR}/cmake/PackagingTest.cmake)
+set_tests_properties(packaging_consumer PROPERTIES LABELS packaging TIMEOUT 600)
+
+if(MOBMANIP_BUILD_SIM)
+  add_subdirectory(sim)
+  add_subdirectory(render)
+endif()
