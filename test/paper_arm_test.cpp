@@ -1,0 +1,77 @@
+// Tests of paper_arm.hpp: the closed forms against the general DH chain and finite differences.
+#include "mobmanip/paper_arm.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_util.hpp"
+
+namespace {
+
+using mobmanip::Frame;
+using mobmanip::PaperArm;
+using Eigen::Vector3d;
+
+TEST(PaperArm, ClosedFormFkEqualsDhChain) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(21);
+  for (int k = 0; k < 20000; ++k) {
+    const PaperArm::JointVector q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    const Frame a = arm.tool_pose(q), b = arm.chain().tool_pose(q);
+    EXPECT_LT((a.translation - b.translation).norm(), 1e-14);
+    EXPECT_LT((a.rotation - b.rotation).norm(), 1e-14);
+    EXPECT_LT((arm.tool_position(q) - b.translation).norm(), 1e-14);
+  }
+}
+
+TEST(PaperArm, ClosedFormJacobianEqualsDhJacobian) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(22);
+  mobmanip::DhData<5> data;
+  for (int k = 0; k < 5000; ++k) {
+    const PaperArm::JointVector q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    PaperArm::Jacobian J, Jdh;
+    Frame pose;
+    arm.pose_and_jacobian(q, pose, J);
+    mobmanip::jacobian(arm.chain(), data, q, Jdh);
+    EXPECT_LT((J - Jdh).norm(), 1e-14);
+    EXPECT_LT((pose.translation - data.tool.translation).norm(), 1e-14);
+  }
+}
+
+TEST(PaperArm, JacobianMatchesFiniteDifferences) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(23);
+  const double h = 1e-6;
+  for (int k = 0; k < 500; ++k) {
+    const PaperArm::JointVector q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    PaperArm::Jacobian J;
+    Frame pose;
+    arm.pose_and_jacobian(q, pose, J);
+    for (int i = 0; i < 5; ++i) {
+      PaperArm::JointVector qp = q, qm = q;
+      qp[i] += h;
+      qm[i] -= h;
+      const Frame fp = arm.tool_pose(qp), fm = arm.tool_pose(qm);
+      const Vector3d v = (fp.translation - fm.translation) / (2 * h);
+      const Eigen::Matrix3d W = (fp.rotation - fm.rotation) / (2 * h) * pose.rotation.transpose();
+      const Vector3d w(W(2, 1), W(0, 2), W(1, 0));
+      EXPECT_LT((J.block<3, 1>(0, i) - v).norm(), 1e-8);
+      EXPECT_LT((J.block<3, 1>(3, i) - w).norm(), 1e-8);
+    }
+  }
+}
+
+TEST(PaperArm, StructureRollDoesNotMoveThePositionOrTheAxis) {
+  // joint 5 only rolls the tool about z5 (why a position + axis target has 4 effective joints)
+  const PaperArm arm;
+  PaperArm::JointVector q;
+  q << 0.4, 0.2, -0.9, 0.5, 0.0;
+  const Frame a = arm.tool_pose(q);
+  q[4] = 1.7;
+  const Frame b = arm.tool_pose(q);
+  EXPECT_LT((a.translation - b.translation).norm(), 1e-15);
+  EXPECT_LT((a.rotation.col(2) - b.rotation.col(2)).norm(), 1e-15);
+  EXPECT_NEAR(a.rotation.col(0).dot(b.rotation.col(0)), std::cos(1.7), 1e-15);
+}
+
+}  // namespace
