@@ -87,8 +87,8 @@ struct IkResult {
   Eigen::Matrix<double, N, 1> q = Eigen::Matrix<double, N, 1>::Zero();  ///< best joint values found
   int iterations = 0;             ///< total over all attempts
   int attempts = 0;               ///< 1 + restarts used
-  double position_error = 0.0;    ///< m, |p_target - p(q)|
-  double orientation_error = 0.0; ///< rad, angle of the rotation (or direction) error; 0 for Position
+  double position_error = 0.0;    ///< m, |p_target - p(q)| over the weighted (active) rows
+  double orientation_error = 0.0; ///< rad, rotation (or direction) error over the active rows; 0 for Position
   bool ok() const { return status == IkStatus::Converged; }
 };
 
@@ -164,9 +164,12 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
   if (options.task == IkTask::Position) w.template tail<3>().setZero();
   const bool use_position = (w.template head<3>().array() > 0.0).any();
   const bool use_orientation = (w.template tail<3>().array() > 0.0).any();
+  // rows with weight 0 are free: they count neither in the cost nor in convergence
+  const Eigen::Matrix<double, 6, 1> active = (w.array() > 0.0).template cast<double>();
 
   // the workspace bound: the tool cannot be farther than reach_bound from the base origin
-  if (use_position && (target.translation - model.base_origin()).norm() > model.reach_bound() * (1.0 + 1e-9)) {
+  const bool full_position = (w.template head<3>().array() > 0.0).all();
+  if (full_position && (target.translation - model.base_origin()).norm() > model.reach_bound() * (1.0 + 1e-9)) {
     result.status = IkStatus::Unreachable;
     clamp(result.q);
     Frame pose;
@@ -191,14 +194,16 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
   };
   const Eigen::Matrix<double, 6, 1>& e = cur.e;
   auto converged = [&]() {
-    const bool pos_ok = !use_position || e.template head<3>().norm() <= options.tolerance;
-    const bool rot_ok = !use_orientation || e.template tail<3>().norm() <= options.tolerance;
+    const bool pos_ok = !use_position || e.template head<3>().cwiseProduct(active.template head<3>()).norm() <=
+                                             options.tolerance;
+    const bool rot_ok = !use_orientation || e.template tail<3>().cwiseProduct(active.template tail<3>()).norm() <=
+                                                options.tolerance;
     return pos_ok && rot_ok;
   };
   auto record = [&](const Vec& q) {
     result.q = q;
-    result.position_error = e.template head<3>().norm();
-    result.orientation_error = options.task == IkTask::Position ? 0.0 : e.template tail<3>().norm();
+    result.position_error = e.template head<3>().cwiseProduct(active.template head<3>()).norm();
+    result.orientation_error = e.template tail<3>().cwiseProduct(active.template tail<3>()).norm();
   };
   auto limit_step = [&](Vec& dq) {
     const double m = dq.cwiseAbs().maxCoeff();

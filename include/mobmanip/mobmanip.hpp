@@ -2,6 +2,7 @@
 /// \file
 /// \brief Umbrella header of libmobmanip, the kinematics library (Eigen only).
 
+#include "mobmanip/analytic_ik.hpp"
 #include "mobmanip/dh.hpp"
 #include "mobmanip/ik.hpp"
 #include "mobmanip/paper_arm.hpp"

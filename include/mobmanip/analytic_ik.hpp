@@ -1,0 +1,178 @@
+#pragma once
+/// \file
+/// \brief Closed-form IK of the paper's arm family: base yaw, three parallel pitch joints, wrist roll.
+///
+/// Derivation (docs/kinematics.md, section "Closed-form IK"): with the arm plane at azimuth q1 and plane
+/// coordinates (r radial, h height above the shoulder), the tool axis makes the plane angle
+/// psi = q2 + q3 + q4 + pi/2 and
+///   (r, h) = W + l4 e(psi - pi/2) + l5 e(psi),   W = l2 e(q2) + l3 e(q2 + q3)   (the wrist point).
+/// Given the target position and psi, W follows; the two-link (l2, l3) triangle gives the elbow
+/// q3 = +-acos(D), D = (|W|^2 - l2^2 - l3^2) / (2 l2 l3), then q2 and q4 = psi - pi/2 - q2 - q3.
+/// The arm plane can face the target (q1 = atan2(y, x)) or turn its back to it (q1 + pi, r < 0):
+/// up to four solutions (shoulder front/back x elbow up/down), each checked against the joint limits.
+
+#include <array>
+#include <cmath>
+
+#include "mobmanip/paper_arm.hpp"
+
+namespace mobmanip {
+
+/// How a closed-form IK call ended.
+enum class AnalyticIkStatus {
+  Ok,            ///< at least one solution within the joint limits
+  OutOfLimits,   ///< the target is reachable by the geometry, but no solution is within the limits
+  Unreachable,   ///< no branch reaches the target (too far, too close, or an inconsistent pose)
+  InvalidInput,  ///< NaN or inf in the target
+};
+
+/// Human-readable name of a status.
+inline const char* to_string(AnalyticIkStatus s) {
+  switch (s) {
+    case AnalyticIkStatus::Ok: return "ok";
+    case AnalyticIkStatus::OutOfLimits: return "out_of_limits";
+    case AnalyticIkStatus::Unreachable: return "unreachable";
+    case AnalyticIkStatus::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+/// Which of the four solution branches a solution is on.
+struct AnalyticIkBranch {
+  bool shoulder_back = false;  ///< q1 = azimuth of the target + pi (the arm reaches over its back)
+  bool elbow_up = false;       ///< q3 < 0 (for the front shoulder, the elbow above the shoulder-wrist line)
+};
+
+/// All closed-form solutions within the joint limits (at most 4), and a status.
+struct AnalyticIkSolutions {
+  AnalyticIkStatus status = AnalyticIkStatus::InvalidInput;
+  int count = 0;                                    ///< solutions within limits, stored first in `q`
+  std::array<PaperArm::JointVector, 4> q{};         ///< rad
+  std::array<AnalyticIkBranch, 4> branch{};
+  int geometric_count = 0;                          ///< solutions ignoring the limits
+  bool ok() const { return status == AnalyticIkStatus::Ok; }
+};
+
+namespace detail {
+
+/// Wraps an angle into [-pi, pi).
+inline double wrap_angle(double x) {
+  x = std::fmod(x + kPi, 2.0 * kPi);
+  if (x < 0.0) x += 2.0 * kPi;
+  return x - kPi;
+}
+
+/// Brings x into [lo, hi] by a multiple of 2 pi when that is possible; returns false otherwise.
+inline bool fit_in_limits(double& x, double lo, double hi) {
+  x = wrap_angle(x);
+  for (double cand : {x, x + 2.0 * kPi, x - 2.0 * kPi}) {
+    if (cand >= lo && cand <= hi) {
+      x = cand;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Solves the planar part for one q1 and adds the (up to two) solutions to `out`.
+inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double q5, bool back,
+                            AnalyticIkSolutions& out) {
+  const PaperArmParameters& p = arm.parameters();
+  const double phi = psi - 0.5 * kPi;  // q2 + q3 + q4
+  double sp, cp;
+  detail::sincos(phi, sp, cp);
+  // wrist point: subtract the fixed l4 / l5 offsets of the last link
+  const double wr = r - p.l4 * cp + p.l5 * sp;
+  const double wh = h - p.l4 * sp - p.l5 * cp;
+  const double D = (wr * wr + wh * wh - p.l2 * p.l2 - p.l3 * p.l3) / (2.0 * p.l2 * p.l3);
+  if (!(std::fabs(D) <= 1.0 + 1e-12)) return;
+  const double q3_abs = std::acos(std::max(-1.0, std::min(1.0, D)));
+  const int n_elbow = q3_abs == 0.0 || q3_abs == kPi ? 1 : 2;  // a stretched or folded arm has one elbow
+  for (int e = 0; e < n_elbow; ++e) {
+    const double q3 = e == 0 ? q3_abs : -q3_abs;
+    double s3, c3;
+    detail::sincos(q3, s3, c3);
+    const double q2 = std::atan2(wh, wr) - std::atan2(p.l3 * s3, p.l2 + p.l3 * c3);
+    PaperArm::JointVector q(q1, q2, q3, phi - q2 - q3, q5);
+    ++out.geometric_count;
+    bool in = true;
+    for (int i = 0; i < 5; ++i) in = fit_in_limits(q[i], p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]) && in;
+    if (in && out.count < 4) {
+      out.q[static_cast<std::size_t>(out.count)] = q;
+      out.branch[static_cast<std::size_t>(out.count)] = AnalyticIkBranch{back, q3 < 0.0};
+      ++out.count;
+    }
+  }
+}
+
+inline void finish_status(AnalyticIkSolutions& out) {
+  out.status = out.count > 0            ? AnalyticIkStatus::Ok
+               : out.geometric_count > 0 ? AnalyticIkStatus::OutOfLimits
+                                         : AnalyticIkStatus::Unreachable;
+}
+
+}  // namespace detail
+
+/// \brief Closed-form IK for a tool position and the pitch of the tool axis (+ the roll joint).
+///
+/// \param[in] arm The arm (its l1..l5 and limits).
+/// \param[in] position Tool position in the arm base frame (m).
+/// \param[in] pitch Elevation of the tool axis z5 above the horizontal (rad), measured in the vertical
+///            plane through the base axis and the target, positive upward, 0 = pointing away from the
+///            base axis; pi/2 = tool axis up, -pi/2 = down (grasping from above).
+/// \param[in] roll The wrist roll joint q5 (rad): it only turns the tool about its axis.
+/// \param[in] azimuth_hint q1 (rad) used when the target lies on the base axis, where q1 is free.
+/// \return Every solution within the limits (at most 4) with its branch; status explains an empty set.
+inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen::Vector3d& position, double pitch,
+                                                double roll = 0.0, double azimuth_hint = 0.0) {
+  AnalyticIkSolutions out;
+  if (!position.allFinite() || !std::isfinite(pitch) || !std::isfinite(roll) || !std::isfinite(azimuth_hint)) {
+    return out;
+  }
+  const double rho = std::hypot(position.x(), position.y());
+  const double azimuth = rho > 1e-12 ? std::atan2(position.y(), position.x()) : azimuth_hint;
+  const double h = position.z() - arm.parameters().l1;
+  // facing the target: r = +rho, plane angle psi = pitch; back to it: r = -rho, psi = pi - pitch
+  detail::solve_arm_plane(arm, azimuth, rho, h, pitch, roll, false, out);
+  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, roll, true, out);
+  detail::finish_status(out);
+  return out;
+}
+
+/// \brief Closed-form IK for a full tool pose (6D) of the 5-DOF arm.
+///
+/// A 5-DOF arm reaches only poses whose tool axis lies in a vertical plane through the base axis and
+/// the tool point; other poses are reported Unreachable (their best approximation is a task for
+/// solve_ik with weights). \param[in] tolerance m and rad allowed for that consistency.
+inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, double tolerance = 1e-9,
+                                      double azimuth_hint = 0.0) {
+  AnalyticIkSolutions out;
+  if (!target.translation.allFinite() || !target.rotation.allFinite() || !std::isfinite(azimuth_hint)) return out;
+  const Eigen::Vector3d& p = target.translation;
+  const Eigen::Vector3d a = target.rotation.col(2), x5 = target.rotation.col(0);
+  // the arm plane: through the base axis and the tool point, or the tool axis when the point is on it
+  double azimuth = azimuth_hint;
+  if (std::hypot(p.x(), p.y()) > 1e-9) {
+    azimuth = std::atan2(p.y(), p.x());
+  } else if (std::hypot(a.x(), a.y()) > 1e-9) {
+    azimuth = std::atan2(a.y(), a.x());
+  }
+  for (int back = 0; back < 2; ++back) {
+    const double q1 = azimuth + (back ? kPi : 0.0);
+    double s1, c1;
+    detail::sincos(q1, s1, c1);
+    const Eigen::Vector3d u(c1, s1, 0.0), n(s1, -c1, 0.0);
+    if (std::fabs(p.dot(n)) > tolerance || std::fabs(a.dot(n)) > tolerance) continue;  // not in this plane
+    const double psi = std::atan2(a.z(), a.dot(u));
+    const double phi = psi - 0.5 * kPi;
+    double sp, cp;
+    detail::sincos(phi, sp, cp);
+    const Eigen::Vector3d x4(cp * c1, cp * s1, sp), y4(-s1, c1, 0.0);
+    const double q5 = std::atan2(x5.dot(y4), x5.dot(x4));
+    detail::solve_arm_plane(arm, q1, p.dot(u), p.z() - arm.parameters().l1, psi, q5, back != 0, out);
+  }
+  detail::finish_status(out);
+  return out;
+}
+
+}  // namespace mobmanip

@@ -1,0 +1,177 @@
+// Tests of ik.hpp: FK -> IK -> FK round trips for each task and method, statuses, weights, determinism.
+#include "mobmanip/ik.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mobmanip/paper_arm.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+using mobmanip::Frame;
+using mobmanip::IkMethod;
+using mobmanip::IkOptions;
+using mobmanip::IkStatus;
+using mobmanip::IkTask;
+using mobmanip::PaperArm;
+using Eigen::Vector3d;
+using Q = PaperArm::JointVector;
+
+struct Case {
+  IkTask task;
+  IkMethod method;
+  double min_success;  // fraction of reachable targets that must converge
+};
+
+class IkRoundTrip : public ::testing::TestWithParam<Case> {};
+
+template <class Model>
+void round_trip(const Model& model, const Case& c, int n, std::uint64_t seed) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(seed);
+  IkOptions o;
+  o.task = c.task;
+  o.method = c.method;
+  int ok = 0;
+  for (int k = 0; k < n; ++k) {
+    const Q q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    const Frame target = arm.tool_pose(q);
+    const auto r = mobmanip::solve_ik(model, target, Q::Zero(), o);
+    if (!r.ok()) continue;
+    ++ok;
+    // the reported solution really is one: FK of it, checked independently of the solver's own errors
+    const Frame f = arm.tool_pose(r.q);
+    EXPECT_LT((f.translation - target.translation).norm(), 1e-6);
+    if (c.task == IkTask::Pose) {
+      EXPECT_LT(mobmanip::rotation_log(target.rotation * f.rotation.transpose()).norm(), 1e-6);
+    }
+    if (c.task == IkTask::PositionAxis) {
+      EXPECT_LT(std::acos(std::min(1.0, f.rotation.col(2).dot(target.rotation.col(2)))), 2e-6);
+    }
+    EXPECT_TRUE(arm.within_limits(r.q, 1e-12));
+    EXPECT_LE(r.position_error, 1e-6);
+  }
+  EXPECT_GE(static_cast<double>(ok) / n, c.min_success);
+}
+
+TEST_P(IkRoundTrip, PaperArmClosedFormModel) { round_trip(PaperArm(), GetParam(), 3000, 41); }
+TEST_P(IkRoundTrip, GeneralDhChainModel) { round_trip(PaperArm().chain(), GetParam(), 1000, 42); }
+
+INSTANTIATE_TEST_SUITE_P(Tasks, IkRoundTrip,
+                         ::testing::Values(Case{IkTask::Position, IkMethod::LevenbergMarquardt, 1.0},
+                                           Case{IkTask::PositionAxis, IkMethod::LevenbergMarquardt, 1.0},
+                                           Case{IkTask::Pose, IkMethod::LevenbergMarquardt, 0.999},
+                                           // plain Newton-Raphson with the pseudo-inverse, as in eq. 13
+                                           // corrected: no damping, but restarts; less robust
+                                           Case{IkTask::Position, IkMethod::NewtonRaphson, 0.95},
+                                           Case{IkTask::Pose, IkMethod::NewtonRaphson, 0.9}));
+
+TEST(IkStatusTest, BeyondTheReachSphereIsUnreachable) {
+  const PaperArm arm;
+  IkOptions o;
+  o.task = IkTask::Position;
+  const auto r = mobmanip::solve_ik(arm, mobmanip::position_target(Vector3d(1.5, 0.0, 0.2)), Q::Zero(), o);
+  EXPECT_EQ(r.status, IkStatus::Unreachable);
+  EXPECT_STREQ(mobmanip::to_string(r.status), "unreachable");
+  EXPECT_GT(r.position_error, 0.4);
+}
+
+// Inside the reach sphere, but with the tool axis tilted out of the arm plane: no 5-DOF arm reaches it.
+Frame inconsistent_pose(const PaperArm& arm) {
+  Q q;
+  q << 0.2, 0.5, -0.8, 0.4, 0.1;
+  Frame t = arm.tool_pose(q);
+  t.rotation = Eigen::AngleAxisd(0.5, t.rotation.col(0)).toRotationMatrix() * t.rotation;
+  return t;
+}
+
+TEST(IkStatusTest, InconsistentPoseIsNotConverged) {
+  const PaperArm arm;
+  const Frame t = inconsistent_pose(arm);
+  IkOptions o;
+  o.max_attempts = 10;
+  const auto r = mobmanip::solve_ik(arm, t, Q::Zero(), o);
+  EXPECT_TRUE(r.status == IkStatus::Stalled || r.status == IkStatus::MaxIterations) << to_string(r.status);
+  EXPECT_FALSE(r.ok());
+  EXPECT_GT(r.orientation_error, 0.1);
+  EXPECT_TRUE(r.q.allFinite());
+  EXPECT_EQ(r.attempts, 10);
+}
+
+TEST(IkStatusTest, NonFiniteInputIsInvalid) {
+  const PaperArm arm;
+  const Frame good = arm.tool_pose(Q::Constant(0.3));
+  Frame nan_target = good;
+  nan_target.translation.x() = NAN;
+  EXPECT_EQ(mobmanip::solve_ik(arm, nan_target, Q::Zero()).status, IkStatus::InvalidInput);
+  Frame inf_rot = good;
+  inf_rot.rotation(1, 1) = INFINITY;
+  EXPECT_EQ(mobmanip::solve_ik(arm, inf_rot, Q::Zero()).status, IkStatus::InvalidInput);
+  Q seed = Q::Zero();
+  seed[2] = NAN;
+  EXPECT_EQ(mobmanip::solve_ik(arm, good, seed).status, IkStatus::InvalidInput);
+  IkOptions o;
+  o.tolerance = -1;
+  EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput);
+  o = IkOptions{};
+  o.weights[2] = NAN;
+  EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput);
+  // an infinite rotation is irrelevant to the position task
+  o = IkOptions{};
+  o.task = IkTask::Position;
+  EXPECT_EQ(mobmanip::solve_ik(arm, inf_rot, Q::Zero(), o).status, IkStatus::Converged);
+}
+
+TEST(IkStatusTest, TimeBudgetEndsTheSearch) {
+  const PaperArm arm;
+  const Frame t = inconsistent_pose(arm);
+  IkOptions o;
+  o.max_attempts = 1000000;
+  o.time_budget_s = 0.02;
+  const auto r = mobmanip::solve_ik(arm, t, Q::Zero(), o);
+  EXPECT_EQ(r.status, IkStatus::Timeout);
+  EXPECT_LT(r.attempts, 1000000);
+}
+
+TEST(IkOptionsTest, ZeroWeightRowsAreIgnored) {
+  // weight 0 on z: any z is accepted, x and y are matched
+  const PaperArm arm;
+  IkOptions o;
+  o.task = IkTask::Position;
+  o.weights << 1, 1, 0, 0, 0, 0;
+  const Vector3d target(0.4, 0.2, 5.0);  // z far out of reach, x-y reachable
+  const Frame t = mobmanip::position_target(target);
+  // the reach check uses the full point only when every position row is weighted
+  const auto r = mobmanip::solve_ik(arm, t, Q::Zero(), o);
+  ASSERT_EQ(r.status, IkStatus::Converged) << to_string(r.status);
+  const Vector3d p = arm.tool_position(r.q);
+  EXPECT_NEAR(p.x(), 0.4, 1e-6);
+  EXPECT_NEAR(p.y(), 0.2, 1e-6);
+}
+
+TEST(IkOptionsTest, SameSeedSameAnswer) {
+  const PaperArm arm;
+  Q q;
+  q << -2.0, 2.2, -2.4, 1.9, 0.0;
+  const Frame t = arm.tool_pose(q);
+  IkOptions o;
+  const auto a = mobmanip::solve_ik(arm, t, Q::Zero(), o), b = mobmanip::solve_ik(arm, t, Q::Zero(), o);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ((a.q - b.q).norm(), 0.0);
+}
+
+TEST(IkOptionsTest, StepLimitBoundsEveryIteration) {
+  // with one attempt of one iteration, no joint moves more than max_step
+  const PaperArm arm;
+  Q q;
+  q << 1.5, 1.0, -1.5, 1.0, 0.5;
+  IkOptions o;
+  o.max_step = 0.05;
+  o.max_iterations = 1;
+  o.max_attempts = 1;
+  const auto r = mobmanip::solve_ik(arm, arm.tool_pose(q), Q::Zero(), o);
+  EXPECT_LE(r.q.cwiseAbs().maxCoeff(), 0.05 + 1e-15);
+}
+
+}  // namespace
