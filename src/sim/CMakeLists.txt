@@ -1,1 +1,31 @@
 # mobmanip_sim: model loading (urdfdom, assimp), worlds (tinyxml2), ODE simulation, controllers, telemetry.
+# Its public headers (include/mobmanip/sim/) include none of these libraries; they stay private here,
+# except ODE's precision switch: dDOUBLE is public so that every user of ODE agrees on double precision.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MOBMANIP_ODE REQUIRED IMPORTED_TARGET ode)
+find_package(urdfdom CONFIG QUIET)
+if(TARGET urdfdom::urdfdom_model)
+  set(MOBMANIP_URDFDOM urdfdom::urdfdom_model)
+else()
+  pkg_check_modules(MOBMANIP_URDFDOM_PC REQUIRED IMPORTED_TARGET urdfdom)
+  set(MOBMANIP_URDFDOM PkgConfig::MOBMANIP_URDFDOM_PC)
+endif()
+find_package(assimp REQUIRED)
+find_package(tinyxml2 REQUIRED)
+
+add_library(mobmanip_sim STATIC)
+add_library(mobmanip::sim ALIAS mobmanip_sim)
+
+# sources, one per line
+target_sources(mobmanip_sim PRIVATE
+  model_loader.cpp
+)
+
+target_include_directories(mobmanip_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_features(mobmanip_sim PUBLIC cxx_std_17)
+target_compile_definitions(mobmanip_sim PUBLIC dDOUBLE)
+target_link_libraries(mobmanip_sim
+  PUBLIC mobmanip::mobmanip PkgConfig::MOBMANIP_ODE
+  PRIVATE ${MOBMANIP_URDFDOM} assimp::assimp tinyxml2::tinyxml2)
+set_target_properties(mobmanip_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+mobmanip_set_warnings(mobmanip_sim)
