@@ -20,6 +20,9 @@ mobmanip_add_test(ik_test)
 mobmanip_add_test(analytic_ik_test)
 # mobmanip_add_test(cartesian_line_test)
 # mobmanip_add_test(no_allocation_test)
+mobmanip_add_test(rocker_bogie_test)
+mobmanip_add_test(icr_test)
+mobmanip_add_test(stability_test)
 
 # the packaging test: install to a staging prefix, then configure, build and run examples/consumer
 add_test(NAME packaging_consumer

@@ -1,0 +1,149 @@
+// Tests of stability.hpp: the force-angle measure on flat and tilted ground against hand-computed values,
+// a COM outside the polygon, inertial force and moment at the tip-over boundary, hull ordering, statuses.
+#include "mobmanip/stability.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mobmanip/rocker_bogie_geometry.hpp"
+
+namespace {
+
+using mobmanip::MassPoint;
+using mobmanip::StabilityResult;
+using mobmanip::StabilityStatus;
+using Eigen::Vector3d;
+
+constexpr double kG = 9.81;
+
+// The six wheel contacts of the default geometry (a = c = 0.4, b = 0.7) on flat ground z = 0.
+std::array<Vector3d, 6> flat_contacts() {
+  const mobmanip::RockerBogieGeometry g;
+  std::array<Vector3d, 6> p;
+  for (int i = 0; i < 6; ++i) p[i] = Vector3d(g.wheel_position(i).x(), g.wheel_position(i).y(), 0.0);
+  return p;
+}
+
+bool right_side(const mobmanip::StabilityEdge& e) { return e.from >= 3 && e.to >= 3; }  // wheels 4, 5, 6
+
+TEST(Stability, FlatGroundSymmetricComKnownValue) {
+  const double h = 0.5, m = 50.0;
+  const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), MassPoint{m, Vector3d(0, 0, h)});
+  ASSERT_EQ(r.status, StabilityStatus::Ok);
+  EXPECT_EQ(r.edge_count, 4);  // middle wheels lie on the side edges
+  for (int i = 0; i < r.edge_count; ++i) {
+    const auto& e = r.edges[i];
+    const bool side = std::fabs(e.axis.x()) > 0.5;
+    const double w = side ? 0.35 : 0.4;
+    EXPECT_NEAR(e.force_angle, std::atan(w / h), 1e-14) << i;
+    EXPECT_NEAR(e.distance, w, 1e-14);
+    EXPECT_NEAR(e.measure, std::atan(w / h) * w * m * kG, 1e-11);
+  }
+  EXPECT_NEAR(r.min_force_angle, std::atan(0.35 / h), 1e-14);
+  EXPECT_NEAR(r.min_measure, std::atan(0.35 / h) * 0.35 * m * kG, 1e-11);
+  EXPECT_GT(std::fabs(r.edges[r.weakest_edge].axis.x()), 0.5);  // a side edge
+  EXPECT_FALSE(r.tipping());
+}
+
+TEST(Stability, TiltedGroundLowersTheDownhillEdgeByTheTilt) {
+  const double h = 0.5, m = 50.0, roll = 0.2;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(roll, Vector3d::UnitX()).toRotationMatrix();  // left side up
+  std::array<Vector3d, 6> p = flat_contacts();
+  for (auto& q : p) q = R * q;
+  const StabilityResult r = mobmanip::force_angle_stability(p, MassPoint{m, R * Vector3d(0, 0, h)});
+  ASSERT_EQ(r.status, StabilityStatus::Ok);
+  const double base = std::atan(0.35 / h), len = std::hypot(0.35, h);
+  EXPECT_NEAR(r.min_force_angle, base - roll, 1e-14);
+  const auto& weak = r.edges[r.weakest_edge];
+  EXPECT_TRUE(right_side(weak));
+  EXPECT_NEAR(weak.distance, len * std::sin(base - roll), 1e-14);
+  EXPECT_NEAR(r.min_measure, (base - roll) * len * std::sin(base - roll) * m * kG, 1e-11);
+  for (int i = 0; i < r.edge_count; ++i)
+    if (r.edges[i].from < 3 && r.edges[i].to < 3) {
+      EXPECT_NEAR(r.edges[i].force_angle, base + roll, 1e-14);
+    }
+  // past the tip angle atan(w / h) the measure turns negative
+  const Eigen::Matrix3d steep = Eigen::AngleAxisd(base + 0.05, Vector3d::UnitX()).toRotationMatrix();
+  std::array<Vector3d, 6> q = flat_contacts();
+  for (auto& x : q) x = steep * x;
+  const StabilityResult t = mobmanip::force_angle_stability(q, MassPoint{m, steep * Vector3d(0, 0, h)});
+  EXPECT_NEAR(t.min_force_angle, -0.05, 1e-14);
+  EXPECT_TRUE(t.tipping());
+}
+
+TEST(Stability, ComOutsideThePolygonIsNegative) {
+  const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), MassPoint{30.0, Vector3d(0, 0.5, 0.3)});
+  ASSERT_EQ(r.status, StabilityStatus::Ok);
+  EXPECT_NEAR(r.min_force_angle, -std::atan(0.15 / 0.3), 1e-14);
+  EXPECT_LT(r.min_measure, 0.0);
+  EXPECT_TRUE(r.tipping());
+  EXPECT_FALSE(right_side(r.edges[r.weakest_edge]));  // the left edge
+}
+
+TEST(Stability, CombinedCentreOfMassOfBodyAndArm) {
+  const std::array<MassPoint, 2> parts{{{40.0, Vector3d(0, 0, 0.4)}, {10.0, Vector3d(0.3, 0, 0.8)}}};
+  const MassPoint c = mobmanip::combined_center_of_mass(parts.data(), 2);
+  EXPECT_DOUBLE_EQ(c.mass, 50.0);
+  EXPECT_NEAR((c.position - Vector3d(0.06, 0, 0.48)).norm(), 0.0, 1e-15);
+  const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), c);
+  // the front edge is 0.4 - 0.06 ahead of the COM
+  for (int i = 0; i < r.edge_count; ++i)
+    if (r.edges[i].axis.y() > 0.5) {
+      EXPECT_NEAR(r.edges[i].force_angle, std::atan(0.34 / 0.48), 1e-14);
+    }
+}
+
+TEST(Stability, AccelerationTiltsTheNetForce) {
+  const double m = 50.0, h = 0.5, acc = 2.0;
+  // accelerating forward: the inertial force -m acc x at the COM loads the rear edge
+  const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), MassPoint{m, Vector3d(0, 0, h)},
+                                                             Vector3d(0, 0, -kG), Vector3d(-m * acc, 0, 0));
+  ASSERT_EQ(r.status, StabilityStatus::Ok);
+  for (int i = 0; i < r.edge_count; ++i)
+    if (r.edges[i].axis.y() < -0.5) {
+      EXPECT_NEAR(r.edges[i].force_angle, std::atan(0.4 / h) - std::atan(acc / kG), 1e-14);
+    }
+}
+
+TEST(Stability, MomentThatBalancesGravityAboutAnAxisIsTheBoundary) {
+  const double m = 50.0, h = 0.5;
+  // gravity's moment about the right edge is m g 0.35 (restoring); an equal moment about +x cancels it
+  const Vector3d tau(m * kG * 0.35, 0, 0);
+  const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), MassPoint{m, Vector3d(0, 0, h)},
+                                                             Vector3d(0, 0, -kG), Vector3d::Zero(), tau);
+  ASSERT_EQ(r.status, StabilityStatus::Ok);
+  EXPECT_TRUE(right_side(r.edges[r.weakest_edge]));
+  EXPECT_NEAR(r.edges[r.weakest_edge].force_angle, 0.0, 1e-14);
+  const StabilityResult more = mobmanip::force_angle_stability(
+      flat_contacts(), MassPoint{m, Vector3d(0, 0, h)}, Vector3d(0, 0, -kG), Vector3d::Zero(), 1.1 * tau);
+  EXPECT_TRUE(more.tipping());
+}
+
+TEST(Stability, HullIsCounterClockwiseWhateverTheInputOrder) {
+  std::array<Vector3d, 7> p{{{0.0, 0.0, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 1, 0}, {-1, -1, 0}, {0.2, 0.3, 0}, {1, 0, 0}}};
+  const StabilityResult r = mobmanip::force_angle_stability(p, MassPoint{1.0, Vector3d(0, 0, 1)});
+  ASSERT_EQ(r.status, StabilityStatus::Ok);
+  ASSERT_EQ(r.edge_count, 4);  // interior and collinear points dropped
+  for (int i = 0; i < 4; ++i) {
+    const Vector3d& a = r.edges[i].axis;
+    const Vector3d& b = r.edges[(i + 1) % 4].axis;
+    EXPECT_GT(a.x() * b.y() - a.y() * b.x(), 0.0);  // left turns only
+    EXPECT_NEAR(r.edges[i].force_angle, std::atan(1.0), 1e-14);
+  }
+}
+
+TEST(Stability, DegenerateAndInvalidInputs) {
+  std::array<Vector3d, 3> line{{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}};
+  EXPECT_EQ(mobmanip::force_angle_stability(line, MassPoint{1.0, Vector3d(0, 0, 1)}).status,
+            StabilityStatus::DegenerateSupport);
+  EXPECT_EQ(mobmanip::force_angle_stability(flat_contacts(), MassPoint{0.0, Vector3d(0, 0, 1)}).status,
+            StabilityStatus::InvalidInput);
+  EXPECT_EQ(mobmanip::force_angle_stability(flat_contacts(), MassPoint{1.0, Vector3d(0, std::nan(""), 1)}).status,
+            StabilityStatus::InvalidInput);
+  EXPECT_EQ(mobmanip::force_angle_stability(flat_contacts(), MassPoint{1.0, Vector3d(0, 0, 1)}, Vector3d::Zero()).status,
+            StabilityStatus::ZeroForce);
+  EXPECT_STREQ(mobmanip::to_string(StabilityStatus::DegenerateSupport), "degenerate_support");
+}
+
+}  // namespace
