@@ -108,8 +108,13 @@ const char* required_attribute(const Source& src, const tinyxml2::XMLElement* e,
 
 XmlIndex scan_xml(const Source& src, const std::string& text) {
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-    src.fail(doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorName() + " (" + doc.ErrorStr() + ")");
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    // ErrorStr() is "Error=NAME ErrorID=N (0xN) Line number=L: detail"; keep the name and the detail
+    const std::string detail = doc.ErrorStr();
+    const std::size_t colon = detail.find(": ");
+    src.fail(doc.ErrorLineNum(), std::string("malformed XML (") + doc.ErrorName() + ")" +
+                                     (colon == std::string::npos ? "" : ": " + detail.substr(colon + 2)));
+  }
   const tinyxml2::XMLElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Name()) != "robot")
     src.fail(robot ? robot->GetLineNum() : 0, "the root element must be <robot>");
@@ -300,7 +305,11 @@ Mesh load_mesh(const fs::path& path, const Eigen::Vector3d& scale, const Source&
 // ---- checks ---------------------------------------------------------------------------------------------
 
 void check_inertial(const Inertial& in, const Source& src, int mass_line, int line, const std::string& owner) {
-  if (!(in.mass > 0.0)) src.fail(mass_line, owner + ": mass must be positive, is " + std::to_string(in.mass) + " kg");
+  if (!(in.mass > 0.0)) {
+    std::ostringstream value;
+    value << in.mass;
+    src.fail(mass_line, owner + ": mass must be positive, is " + value.str() + " kg");
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(in.inertia, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
   if (!(moments[0] > 0.0))
@@ -360,7 +369,10 @@ class Loader {
       } catch (const std::exception& e) {
         src_.fail(0, std::string("urdfdom: ") + e.what());
       }
-      if (!urdf) src_.fail(0, "urdfdom rejected the file: " + (log.first_error().empty() ? "no reason given" : log.first_error()));
+      if (!urdf) {
+        const std::string& reason = log.first_error();
+        src_.fail(line_of_bracketed_name(reason), "urdfdom rejected the file: " + (reason.empty() ? "no reason given" : reason));
+      }
     }
     model_.urdf_path = src_.file;
     urdf_dir_ = fs::absolute(fs::path(src_.file)).parent_path();
@@ -394,6 +406,18 @@ class Loader {
   int joint_line(int j) const { return joint_line(model_.joints[static_cast<std::size_t>(j)].name); }
   Joint& joint(int j) { return model_.joints[static_cast<std::size_t>(j)]; }
   const Link& link(int l) const { return model_.links[static_cast<std::size_t>(l)]; }
+
+  /// urdfdom names elements as "[name]": the line of the first bracketed joint or link name, or 0.
+  int line_of_bracketed_name(const std::string& message) const {
+    for (std::size_t open = message.find('['); open != std::string::npos; open = message.find('[', open + 1)) {
+      const std::size_t close = message.find(']', open);
+      if (close == std::string::npos) break;
+      const std::string name = message.substr(open + 1, close - open - 1);
+      if (const int line = joint_line(name)) return line;
+      if (const int line = link_line(name)) return line;
+    }
+    return 0;
+  }
 
   int mesh_line(const std::string& link_name, const std::string& filename) const {
     const auto it = index_.mesh_lines.find(link_name);

@@ -179,6 +179,12 @@ TEST(ModelLoader, JointConventions) {
       const Eigen::Vector3d axis_point = pose_through_tree(m, s.child_link, {}).translation();
       const Eigen::Vector3d centre = pose_through_tree(m, w.child_link, {}).translation();
       EXPECT_NEAR((axis_point - centre).head<2>().norm(), 0.0, 1e-12) << s.name;
+      // steered by gamma > 0 (to the left), the wheel rolls along +(cos gamma, sin gamma)
+      const double gamma = 0.7;
+      const Eigen::Isometry3d steered = pose_through_tree(m, w.child_link, {{m.steer_joints[i], gamma}});
+      const Eigen::Vector3d rolling = -(steered.linear() * w.axis).cross(Eigen::Vector3d(0, 0, -1.0));
+      EXPECT_TRUE(rolling.isApprox(Eigen::Vector3d(std::cos(gamma), std::sin(gamma), 0), 1e-12)) << rolling.transpose();
+      EXPECT_TRUE(steered.translation().isApprox(centre, 1e-12)) << s.name << ": steering moved the wheel centre";
     }
   }
   for (const Joint& j : m.joints) {
@@ -288,6 +294,22 @@ TEST(ModelLoader, CheckUrdfAcceptsTheFile) {
   if (std::system("command -v check_urdf > /dev/null 2>&1") != 0) GTEST_SKIP() << "check_urdf is not installed";
   const std::string command = "check_urdf '" + kUrdf + "' > /dev/null 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+TEST(ModelLoader, CommittedMeshesAreWhatTheScriptWrites) {
+  if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
+  const fs::path out = fs::temp_directory_path() / ("mobmanip_meshes_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string command = "python3 '" + kSourceDir + "/scripts/make_meshes.py' '" + out.string() + "' > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    ++files;
+    const std::string committed = kSourceDir + "/meshes/" + e.path().filename().string();
+    EXPECT_TRUE(read_file(e.path().string()) == read_file(committed)) << committed << " differs from the script's output";
+  }
+  EXPECT_EQ(files, 14);
+  fs::remove_all(out);
 }
 
 // ---- mesh path forms -------------------------------------------------------------------------------------
@@ -428,6 +450,13 @@ TEST_F(ModelLoaderFiles, ArmNotInDhForm) {
 TEST_F(ModelLoaderFiles, RightRockerWithoutTheDifferential) {
   const std::string broken = replace_once(absolute_, "<mimic joint=\"rocker_left_joint\" multiplier=\"-1\" offset=\"0\"/>", "");
   expect_error(load_error(broken), line_of(broken, "<joint name=\"rocker_right_joint\""), {"rocker_right_joint", "mimic"});
+}
+
+TEST_F(ModelLoaderFiles, RevoluteJointWithoutLimits) {
+  // urdfdom itself rejects this one; the error still points at the joint
+  const std::string from = "<limit lower=\"-1.2\" upper=\"1.2\" effort=\"20\" velocity=\"2\"/>";
+  const std::string broken = replace_once(absolute_, from, "");
+  expect_error(load_error(broken), line_of(broken, "<joint name=\"steer_1_joint\""), {"steer_1_joint", "limits"});
 }
 
 TEST_F(ModelLoaderFiles, MalformedXml) {
