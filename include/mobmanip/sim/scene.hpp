@@ -31,6 +31,20 @@ struct SceneObject {
   bool cast_shadow = true;
 };
 
+/// Which diagonal cuts each grid cell (ix..ix+1, iy..iy+1) of a SceneHeightfield into two triangles.
+///
+/// ODE's dGeomHeightfield cuts every cell along the edge from sample (x+1, z) to (x, z+1) in its own
+/// sample indices (heights data[x + z * width_samples]); a point with fractional cell coordinates
+/// (u, v) lies on the triangle {(x, z), (x+1, z), (x, z+1)} when u + v < 1, else on the other one.
+/// That is `kOde` here when the simulator maps ODE's x / z sample indices to ix / iy unchanged (or swaps
+/// the two axes); `kMirrored` (the edge (ix, iy)-(ix+1, iy+1)) when it reverses one index, e.g. when
+/// it turns ODE's y-up local frame to z-up with a +90 deg rotation about x and reorders the rows so that
+/// iy grows with world y.
+enum class HeightfieldDiagonal {
+  kOde,       ///< cut along (ix+1, iy)-(ix, iy+1)
+  kMirrored,  ///< cut along (ix, iy)-(ix+1, iy+1)
+};
+
 /// A heightfield on a regular grid, triangulated exactly as ODE's dGeomHeightfield splits each cell.
 struct SceneHeightfield {
   int samples_x = 0, samples_y = 0;   ///< grid samples along world x and y
@@ -38,6 +52,7 @@ struct SceneHeightfield {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m, world position of the grid centre (z offset)
   std::vector<float> heights;         ///< m, row-major: heights[iy * samples_x + ix]
   Eigen::Vector4f rgba{0.55f, 0.45f, 0.35f, 1.0f};
+  HeightfieldDiagonal diagonal = HeightfieldDiagonal::kOde;  ///< how cells are cut (see the enum)
 };
 
 /// Everything static about the scene.

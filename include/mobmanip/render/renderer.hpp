@@ -1,0 +1,88 @@
+#pragma once
+/// \file
+/// \brief Draws a SceneDescription from per-frame ScenePoses into an off-screen RGB image.
+///
+/// Pipeline per frame: a depth-only shadow pass from the sun (orthographic, centred on the focus, snapped
+/// to whole shadow texels so shadows do not shimmer as the camera moves), then the colour pass into a
+/// multisampled framebuffer: sky gradient, ground plane with a 1 m / 10 m grid, the heightfields (tiled,
+/// frustum-culled, level of detail by projected cell size), the meshes (frustum-culled by bounding
+/// sphere), overlay polylines; the multisampled image is resolved and read back. Shading: Lambert from one
+/// directional light plus a sky/ground hemisphere ambient, shadow lookups with 3x3 hardware-filtered PCF,
+/// distance haze.
+///
+/// The renderer never allocates on the per-frame path once the first frame has sized its scratch buffers
+/// (overlay vertices grow to the largest frame seen).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "mobmanip/render/camera.hpp"
+#include "mobmanip/render/gl_context.hpp"
+#include "mobmanip/render/status.hpp"
+#include "mobmanip/sim/scene.hpp"
+
+namespace mobmanip::render {
+
+/// Image and quality options.
+struct RenderOptions {
+  int width = 640;               ///< px
+  int height = 480;              ///< px
+  int msaa_samples = 4;          ///< multisample anti-aliasing samples (1 = off)
+  bool shadows = true;
+  int shadow_map_size = 2048;    ///< texels per side
+  double shadow_radius = 14.0;   ///< m, half-width of the square around the focus that receives shadows
+  bool terrain_lod = true;       ///< coarser terrain tiles far from the eye
+  double terrain_lod_pixels = 3.0;  ///< px, the largest projected cell size a coarse level may have
+  int terrain_tile_cells = 32;   ///< cells per terrain tile side
+  bool ground_grid = true;       ///< 1 m grid lines on the ground plane and the heightfields
+  Eigen::Vector3f sky_zenith{0.22f, 0.42f, 0.78f};
+  Eigen::Vector3f sky_horizon{0.78f, 0.85f, 0.93f};
+  Eigen::Vector3f ground_rgb{0.62f, 0.60f, 0.56f};
+  Eigen::Vector3f overlay_rgb{1.0f, 0.35f, 0.1f};
+  double overlay_width_px = 3.0; ///< px, width of overlay polylines
+  double haze_distance = 120.0;  ///< m, distance at which the haze reaches 63 %
+};
+
+/// What the last frame drew (for tests, benchmarks and tuning).
+struct RenderStats {
+  int objects_drawn = 0, objects_culled = 0;
+  int terrain_tiles_drawn = 0, terrain_tiles_culled = 0;
+  long long triangles = 0;         ///< colour pass
+  long long shadow_triangles = 0;  ///< shadow pass
+};
+
+/// \brief Off-screen renderer bound to one GlContext (which must outlive it).
+///
+/// Usage: `create`, `upload` the scene once, then per frame `render` and `read_rgb`.
+class Renderer {
+ public:
+  /// \brief Makes the context current, loads GL, compiles shaders and creates the framebuffers.
+  /// \param[out] error Why it failed (when null is returned).
+  static std::unique_ptr<Renderer> create(GlContext& context, const RenderOptions& options, std::string* error);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// \brief Uploads the static scene (meshes, heightfields) to GPU buffers; replaces a previous upload.
+  /// \return kBadInput (with message()) for an object whose mesh index is out of range or a malformed heightfield.
+  RenderStatus upload(const sim::SceneDescription& scene);
+  /// Draws one frame. Objects attached to a body index missing from poses.bodies are skipped.
+  void render(const sim::ScenePoses& poses, const CameraView& view);
+  /// \brief Reads the last frame back.
+  /// \param[out] rgb width * height * 3 bytes, top row first.
+  void read_rgb(std::uint8_t* rgb);
+
+  const RenderOptions& options() const;
+  const RenderStats& stats() const;
+  /// The message of the last failed call.
+  const std::string& message() const;
+
+ private:
+  struct Impl;
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mobmanip::render

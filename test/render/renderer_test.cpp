@@ -1,0 +1,212 @@
+// Pixel checks of a known scene: a raised box (a rover body) on the ground plane under a low sun.
+#include "mobmanip/render/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mobmanip/render/primitives.hpp"
+
+namespace mr = mobmanip::render;
+namespace ms = mobmanip::sim;
+
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+const Eigen::Vector3d kBoxHalf(0.5, 0.3, 0.2);
+const Eigen::Vector3d kBoxCentre(0.0, 0.0, 0.5);  // 0.3 m of clearance under the box
+
+struct Rgb {
+  int r, g, b;
+  int sum() const { return r + g + b; }
+};
+
+class RendererTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    mr::GlContextOptions co;
+    co.width = kWidth;
+    co.height = kHeight;
+    context_ = mr::create_osmesa_context(co, &error);
+    ASSERT_TRUE(context_) << error;
+    scene_.meshes.push_back(mr::make_box(kBoxHalf.cast<float>()));
+    ms::SceneObject box;
+    box.mesh = 0;
+    box.body = 0;
+    box.rgba = Eigen::Vector4f(0.85f, 0.15f, 0.1f, 1.0f);
+    scene_.objects.push_back(box);
+    scene_.sun_direction = Eigen::Vector3d(-1.0, -0.5, -1.0);  // light from +x, +y, above
+    scene_.body_names = {"chassis"};
+    poses_.bodies.resize(1);
+    poses_.bodies[0].translation = kBoxCentre;
+    poses_.focus = kBoxCentre;
+    view_.eye = Eigen::Vector3d(4.0, -4.0, 3.0);
+    view_.target = Eigen::Vector3d(0.0, 0.0, 0.3);
+  }
+
+  std::vector<std::uint8_t> render(const mr::RenderOptions& options) {
+    std::string error;
+    auto renderer = mr::Renderer::create(*context_, options, &error);
+    EXPECT_TRUE(renderer) << error;
+    if (!renderer) return {};
+    EXPECT_EQ(renderer->upload(scene_), mr::RenderStatus::kOk) << renderer->message();
+    renderer->render(poses_, view_);
+    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(kWidth * kHeight * 3));
+    renderer->read_rgb(rgb.data());
+    stats_ = renderer->stats();
+    return rgb;
+  }
+
+  static mr::RenderOptions small_options() {
+    mr::RenderOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.shadow_map_size = 1024;
+    o.shadow_radius = 6.0;
+    return o;
+  }
+
+  static Rgb pixel(const std::vector<std::uint8_t>& rgb, int x, int y) {
+    const std::size_t i = static_cast<std::size_t>((y * kWidth + x) * 3);
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+
+  // mean over a 3x3 patch around the projection of a world point
+  Rgb at(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& world) const {
+    Eigen::Vector2d p;
+    EXPECT_TRUE(mr::project_to_pixel(view_, kWidth, kHeight, world, &p));
+    const int cx = static_cast<int>(p.x()), cy = static_cast<int>(p.y());
+    Rgb s{0, 0, 0};
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Rgb q = pixel(rgb, std::clamp(cx + dx, 0, kWidth - 1), std::clamp(cy + dy, 0, kHeight - 1));
+        s = {s.r + q.r, s.g + q.g, s.b + q.b};
+      }
+    }
+    return {s.r / 9, s.g / 9, s.b / 9};
+  }
+
+  // Does the ray through pixel (px, py) hit the box? Built from the camera basis, independent of the GL path.
+  bool ray_hits_box(double px, double py) const {
+    const Eigen::Vector3d forward = (view_.target - view_.eye).normalized();
+    const Eigen::Vector3d right = forward.cross(view_.up).normalized();
+    const Eigen::Vector3d up = right.cross(forward);
+    const double t = std::tan(0.5 * view_.fov_y);
+    const double sx = (2.0 * px / kWidth - 1.0) * t * kWidth / kHeight;
+    const double sy = (1.0 - 2.0 * py / kHeight) * t;
+    const Eigen::Vector3d d = (forward + sx * right + sy * up).normalized();
+    double t0 = 0.0, t1 = 1e9;
+    for (int a = 0; a < 3; ++a) {
+      const double lo = kBoxCentre[a] - kBoxHalf[a], hi = kBoxCentre[a] + kBoxHalf[a];
+      double ta = (lo - view_.eye[a]) / d[a], tb = (hi - view_.eye[a]) / d[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    return t0 <= t1;
+  }
+
+  static bool is_box_red(const Rgb& c) { return c.r > c.g + 30 && c.r > c.b + 30; }
+
+  std::unique_ptr<mr::GlContext> context_;
+  ms::SceneDescription scene_;
+  ms::ScenePoses poses_;
+  mr::CameraView view_;
+  mr::RenderStats stats_;
+};
+
+TEST_F(RendererTest, SilhouetteIsWhereTheProjectionPutsIt) {
+  const auto rgb = render(small_options());
+  ASSERT_FALSE(rgb.empty());
+  int inside = 0, outside = 0, checked = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const double cx = x + 0.5, cy = y + 0.5;
+      const bool hit = ray_hits_box(cx, cy);
+      // skip pixels within 1.5 px of the silhouette edge (anti-aliased)
+      bool edge = false;
+      for (double o : {-1.5, 1.5}) {
+        edge = edge || ray_hits_box(cx + o, cy) != hit || ray_hits_box(cx, cy + o) != hit;
+      }
+      if (edge) continue;
+      ++checked;
+      const bool red = is_box_red(pixel(rgb, x, y));
+      EXPECT_EQ(red, hit) << "pixel " << x << ", " << y;
+      (hit ? inside : outside)++;
+    }
+  }
+  EXPECT_GT(inside, 150);
+  EXPECT_GT(outside, 10000);
+  EXPECT_EQ(stats_.objects_drawn, 1);
+}
+
+TEST_F(RendererTest, SkyAboveGroundBelow) {
+  const auto rgb = render(small_options());
+  ASSERT_FALSE(rgb.empty());
+  const Rgb sky = pixel(rgb, kWidth / 2, 2);
+  EXPECT_GT(sky.b, sky.r + 20) << "the top of the image is blue sky";
+  // ground far from the box and its shadow: grey, not sky blue
+  const Rgb ground = at(rgb, Eigen::Vector3d(1.5, -2.5, 0.0));
+  EXPECT_LT(std::abs(ground.r - ground.b), 40);
+  EXPECT_GT(ground.sum(), 200);
+}
+
+TEST_F(RendererTest, LitFaceIsBrighterThanTheFaceAwayFromTheSun) {
+  const auto rgb = render(small_options());
+  ASSERT_FALSE(rgb.empty());
+  const Rgb lit = at(rgb, kBoxCentre + Eigen::Vector3d(kBoxHalf.x(), 0.0, 0.0));    // +x faces the sun
+  const Rgb dark = at(rgb, kBoxCentre + Eigen::Vector3d(0.0, -kBoxHalf.y(), 0.0));  // -y faces away
+  EXPECT_TRUE(is_box_red(lit));
+  EXPECT_TRUE(is_box_red(dark));
+  EXPECT_GT(lit.sum(), dark.sum() + 60) << "lit " << lit.sum() << " dark " << dark.sum();
+}
+
+TEST_F(RendererTest, BoxCastsAShadowOnTheGround) {
+  // the ground point whose ray towards the sun passes through the box centre, and a lit one beside it
+  const Eigen::Vector3d to_light = -scene_.sun_direction.normalized();
+  const Eigen::Vector3d shadowed = kBoxCentre - to_light * (kBoxCentre.z() / to_light.z());
+  const Eigen::Vector3d lit = shadowed + Eigen::Vector3d(0.0, -1.5, 0.0);
+  const auto with = render(small_options());
+  ASSERT_FALSE(with.empty());
+  const Rgb s = at(with, shadowed), l = at(with, lit);
+  EXPECT_LT(s.sum(), 0.75 * l.sum()) << "shadow " << s.sum() << " lit " << l.sum();
+
+  auto no_shadow_options = small_options();
+  no_shadow_options.shadows = false;
+  const auto without = render(no_shadow_options);
+  const Rgb s2 = at(without, shadowed), l2 = at(without, lit);
+  EXPECT_GT(s2.sum(), 0.9 * l2.sum()) << "without shadows both points are lit";
+}
+
+TEST_F(RendererTest, ObjectsOutsideTheViewAreCulled) {
+  poses_.bodies[0].translation = view_.eye + 3.0 * (view_.eye - view_.target).normalized();  // behind the eye
+  const auto rgb = render(small_options());
+  ASSERT_FALSE(rgb.empty());
+  EXPECT_EQ(stats_.objects_drawn, 0);
+  EXPECT_EQ(stats_.objects_culled, 1);
+}
+
+TEST_F(RendererTest, OverlayLineIsDrawn) {
+  poses_.overlay_lines.push_back({Eigen::Vector3d(1.0, -1.5, 0.0), Eigen::Vector3d(2.5, -1.5, 0.0)});
+  auto options = small_options();
+  options.overlay_width_px = 4.0;
+  const auto rgb = render(options);
+  ASSERT_FALSE(rgb.empty());
+  Eigen::Vector2d p;
+  ASSERT_TRUE(mr::project_to_pixel(view_, kWidth, kHeight, Eigen::Vector3d(1.75, -1.5, 0.0), &p));
+  const Rgb c = pixel(rgb, static_cast<int>(p.x()), static_cast<int>(p.y()));
+  EXPECT_GT(c.r, 200);
+  EXPECT_LT(c.b, 80);
+}
+
+TEST_F(RendererTest, BadMeshIndexIsRejected) {
+  std::string error;
+  auto renderer = mr::Renderer::create(*context_, small_options(), &error);
+  ASSERT_TRUE(renderer) << error;
+  scene_.objects[0].mesh = 3;
+  EXPECT_EQ(renderer->upload(scene_), mr::RenderStatus::kBadInput);
+  EXPECT_NE(renderer->message().find("mesh 3"), std::string::npos);
+}
+
+}  // namespace
