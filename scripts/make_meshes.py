@@ -231,7 +231,7 @@ def bogie_left():
 def steer_knuckle():
     """A yoke straddling the wheel: top plate under the steering housing, two plates down to the axle."""
     m = Mesh()
-    m.extend(box((0.06, 0.14, 0.02), (0.0, 0.0, 0.01)))
+    m.extend(box((0.06, 0.12, 0.02), (0.0, 0.0, 0.01)))
     for side in (1.0, -1.0):
         m.extend(box((0.04, 0.01, 0.15), (0.0, side * 0.055, -0.065)))
     m.extend(cylinder(0.018, 0.12, (0.0, 0.0, -KNUCKLE_DROP), rotation=Z_TO_Y, segments=16))

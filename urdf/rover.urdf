@@ -129,9 +129,9 @@
 
   <link name="steer_1">
     <inertial>
-      <origin xyz="0 0 -0.02125" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.02409090909" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.001753819444" ixy="0" ixz="0" iyy="0.000959375" iyz="0" izz="0.0009788888889"/>
+      <inertia ixx="0.001719366391" ixy="0" ixz="0" iyy="0.0009957300275" iyz="0" izz="0.000903030303"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -140,7 +140,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0.01" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.14 0.02"/></geometry>
+      <geometry><box size="0.06 0.12 0.02"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0.055 -0.065" rpy="0 0 0"/>
@@ -154,9 +154,9 @@
 
   <link name="steer_3">
     <inertial>
-      <origin xyz="0 0 -0.02125" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.02409090909" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.001753819444" ixy="0" ixz="0" iyy="0.000959375" iyz="0" izz="0.0009788888889"/>
+      <inertia ixx="0.001719366391" ixy="0" ixz="0" iyy="0.0009957300275" iyz="0" izz="0.000903030303"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -165,7 +165,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0.01" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.14 0.02"/></geometry>
+      <geometry><box size="0.06 0.12 0.02"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0.055 -0.065" rpy="0 0 0"/>
@@ -179,9 +179,9 @@
 
   <link name="steer_4">
     <inertial>
-      <origin xyz="0 0 -0.02125" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.02409090909" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.001753819444" ixy="0" ixz="0" iyy="0.000959375" iyz="0" izz="0.0009788888889"/>
+      <inertia ixx="0.001719366391" ixy="0" ixz="0" iyy="0.0009957300275" iyz="0" izz="0.000903030303"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -190,7 +190,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0.01" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.14 0.02"/></geometry>
+      <geometry><box size="0.06 0.12 0.02"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0.055 -0.065" rpy="0 0 0"/>
@@ -204,9 +204,9 @@
 
   <link name="steer_6">
     <inertial>
-      <origin xyz="0 0 -0.02125" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.02409090909" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.001753819444" ixy="0" ixz="0" iyy="0.000959375" iyz="0" izz="0.0009788888889"/>
+      <inertia ixx="0.001719366391" ixy="0" ixz="0" iyy="0.0009957300275" iyz="0" izz="0.000903030303"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -215,7 +215,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0.01" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.14 0.02"/></geometry>
+      <geometry><box size="0.06 0.12 0.02"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0.055 -0.065" rpy="0 0 0"/>

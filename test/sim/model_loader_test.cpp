@@ -139,6 +139,36 @@ TEST(ModelLoader, PivotsGiveTheDocumentedClimbingLayout) {
   EXPECT_TRUE(bogie.isApprox(Eigen::Vector3d(0.20, 0.27, -0.13), 1e-12)) << bogie.transpose();
 }
 
+TEST(ModelLoader, ContractNamesArePresent) {
+  const RoverModel& m = rover();
+  for (const char* name : {"base_link", "rocker_left", "rocker_right", "bogie_left", "bogie_right", "steer_1", "steer_3",
+                           "steer_4", "steer_6", "wheel_1", "wheel_2", "wheel_3", "wheel_4", "wheel_5", "wheel_6",
+                           "arm_base", "arm_link_1", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_5", "tool"})
+    EXPECT_GE(m.link_index(name), 0) << name;
+  const std::map<std::string, JointType> joints = {
+      {"rocker_left_joint", JointType::Revolute}, {"rocker_right_joint", JointType::Revolute},
+      {"bogie_left_joint", JointType::Revolute},  {"bogie_right_joint", JointType::Revolute},
+      {"steer_1_joint", JointType::Revolute},     {"steer_3_joint", JointType::Revolute},
+      {"steer_4_joint", JointType::Revolute},     {"steer_6_joint", JointType::Revolute},
+      {"wheel_1_joint", JointType::Continuous},   {"wheel_2_joint", JointType::Continuous},
+      {"wheel_3_joint", JointType::Continuous},   {"wheel_4_joint", JointType::Continuous},
+      {"wheel_5_joint", JointType::Continuous},   {"wheel_6_joint", JointType::Continuous},
+      {"arm_mount_joint", JointType::Fixed},      {"arm_joint_1", JointType::Revolute},
+      {"arm_joint_2", JointType::Revolute},       {"arm_joint_3", JointType::Revolute},
+      {"arm_joint_4", JointType::Revolute},       {"arm_joint_5", JointType::Revolute},
+      {"tool_joint", JointType::Fixed}};
+  for (const auto& [name, type] : joints) {
+    const int j = m.joint_index(name);
+    ASSERT_GE(j, 0) << name;
+    EXPECT_EQ(m.joints[static_cast<std::size_t>(j)].type, type) << name;
+  }
+  EXPECT_EQ(m.tool_link, m.link_index("tool"));
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(m.arm_joints[i], m.joint_index("arm_joint_" + std::to_string(i + 1)));
+  EXPECT_EQ(m.bogie_joints[kLeft], m.joint_index("bogie_left_joint"));
+  EXPECT_EQ(m.bogie_joints[kRight], m.joint_index("bogie_right_joint"));
+  EXPECT_EQ(m.urdf_path, kUrdf);
+}
+
 TEST(ModelLoader, JointConventions) {
   const RoverModel& m = rover();
   ASSERT_FALSE(m.links.empty());
@@ -276,7 +306,7 @@ TEST(ModelLoader, TotalMassAndComAsDocumented) {
   // docs/robot.md: COM at the zero configuration (arm stretched forward), body frame, to 1e-6 m
   EXPECT_NEAR(m.com_zero.x(), 0.078451, 1e-6);
   EXPECT_NEAR(m.com_zero.y(), 0.0, 1e-12);
-  EXPECT_NEAR(m.com_zero.z(), -0.009621, 1e-6);
+  EXPECT_NEAR(m.com_zero.z(), -0.009778, 1e-6);
 }
 
 TEST(ModelLoader, WheelInertiaIsTheSolidCylinderOfItsCollisionShape) {

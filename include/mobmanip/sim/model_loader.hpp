@@ -29,6 +29,8 @@ namespace mobmanip::sim {
 ///   collision cylinders, the steering range as the intersection of the four steer joints' limits.
 /// - `total_mass`, `com_zero`: over all links, at the all-zero configuration, in the body frame.
 ///
+/// \note Not safe to call from two threads at once: urdfdom reports through console_bridge's global log
+///       handler, which the loader swaps while it parses.
 /// \param[in] urdf_path Path of the URDF file.
 /// \return The model; `urdf_path` holds the path as given.
 /// \throws InputError one line, "FILE:LINE: message" (or "FILE: message" when the problem has no single
