@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "mobmanip/detail/cholesky.hpp"
 #include "mobmanip/detail/random.hpp"
 #include "mobmanip/dh.hpp"
 #include "mobmanip/rotation.hpp"
@@ -70,8 +71,10 @@ struct IkOptions {
   IkTask task = IkTask::Pose;
   IkMethod method = IkMethod::LevenbergMarquardt;
   double tolerance = 1e-6;       ///< m for position, rad for orientation; each active part must be below
-  int max_iterations = 60;       ///< per attempt (the first from the seed, then random restarts)
+  int max_iterations = 30;       ///< per attempt; an attempt also ends early when progress stalls (the first from the seed, then random restarts)
   int max_attempts = 200;        ///< 1 = no restarts
+  int restart_candidates = 8;    ///< random configurations screened (by cost) for each restart
+  double initial_damping = 0.1;  ///< Levenberg-Marquardt lambda at the start of an attempt (relative to diag)
   double time_budget_s = 0.0;    ///< wall-clock budget of the call; 0 = none
   double max_step = 0.6;         ///< rad (or m): the largest change of one joint per iteration
   bool enforce_limits = true;    ///< clamp every iterate to the joint limits
@@ -147,7 +150,8 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
   const bool opts_ok = std::isfinite(options.tolerance) && options.tolerance > 0.0 && options.max_iterations > 0 &&
                        options.max_attempts > 0 && std::isfinite(options.max_step) && options.max_step > 0.0 &&
                        options.weights.allFinite() && (options.weights.array() >= 0.0).all() &&
-                       std::isfinite(options.time_budget_s) && options.time_budget_s >= 0.0;
+                       std::isfinite(options.time_budget_s) && options.time_budget_s >= 0.0 &&
+                       std::isfinite(options.initial_damping) && options.initial_damping > 0.0;
   if (!opts_ok || !q0.allFinite() || !target.translation.allFinite() ||
       (options.task != IkTask::Position && !target.rotation.allFinite())) {
     result.status = IkStatus::InvalidInput;
@@ -186,14 +190,16 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
     Eigen::Matrix<double, 6, 1> e;
     double cost;
   };
-  Eval cur, cand;
+  Eval buffers[2];
+  Eval* cur = &buffers[0];
+  Eval* cand = &buffers[1];
   auto evaluate = [&](const Vec& qq, Eval& ev) {
     model.pose_and_jacobian(qq, ev.pose, ev.J);
     detail::task_error<N>(options.task, target, ev.pose, ev.J, ev.e, ev.Jt);
     ev.cost = ev.e.dot(w.asDiagonal() * ev.e);
   };
-  const Eigen::Matrix<double, 6, 1>& e = cur.e;
   auto converged = [&]() {
+    const Eigen::Matrix<double, 6, 1>& e = cur->e;
     const bool pos_ok = !use_position || e.template head<3>().cwiseProduct(active.template head<3>()).norm() <=
                                              options.tolerance;
     const bool rot_ok = !use_orientation || e.template tail<3>().cwiseProduct(active.template tail<3>()).norm() <=
@@ -201,6 +207,7 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
     return pos_ok && rot_ok;
   };
   auto record = [&](const Vec& q) {
+    const Eigen::Matrix<double, 6, 1>& e = cur->e;
     result.q = q;
     result.position_error = e.template head<3>().cwiseProduct(active.template head<3>()).norm();
     result.orientation_error = e.template tail<3>().cwiseProduct(active.template tail<3>()).norm();
@@ -224,18 +231,33 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
         result.status = IkStatus::Timeout;
         return result;
       }
-      for (int i = 0; i < N; ++i) {
-        const double l = std::isfinite(lo[i]) ? lo[i] : -kPi, h = std::isfinite(hi[i]) ? hi[i] : kPi;
-        q[i] = rng.uniform(l, h);
+      // restart from the best of a few random configurations (one FK each: cheap next to an attempt)
+      double best_sample = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < std::max(1, options.restart_candidates); ++c) {
+        Vec qs;
+        for (int i = 0; i < N; ++i) {
+          const double l = std::isfinite(lo[i]) ? lo[i] : -kPi, h = std::isfinite(hi[i]) ? hi[i] : kPi;
+          qs[i] = rng.uniform(l, h);
+        }
+        evaluate(qs, *cand);
+        if (cand->cost < best_sample) {
+          best_sample = cand->cost;
+          q = qs;
+        }
       }
     }
     result.attempts = attempt + 1;
-    evaluate(q, cur);
-    double lambda = 1e-3;
+    evaluate(q, *cur);
+    double lambda = options.initial_damping;
     bool stalled = false;
+    double cost_history[4] = {0, 0, 0, 0};  // cost at it - 4 .. it - 1 (ring)
     for (int it = 0;; ++it) {
-      if (cur.cost < best_cost) {
-        best_cost = cur.cost;
+      // an attempt that no longer converges fast is abandoned for a restart: less than a 25%
+      // cost decrease over the last three iterations
+      if (it >= 6 && cur->cost > 0.75 * cost_history[(it - 3) & 3]) break;
+      cost_history[it & 3] = cur->cost;
+      if (cur->cost < best_cost) {
+        best_cost = cur->cost;
         record(q);
       }
       if (converged()) {
@@ -245,15 +267,15 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
       }
       if (it == options.max_iterations) break;
       ++result.iterations;
-      const Mat6N WJ = w.asDiagonal() * cur.Jt;
+      const Mat6N WJ = w.asDiagonal() * cur->Jt;
       Vec dq;
       if (options.method == IkMethod::NewtonRaphson) {
         // q += J^+ e on the weighted rows: the minimum-norm least-squares step
         const Eigen::Matrix<double, 6, 1> sw = w.cwiseSqrt();
-        const Mat6N A = sw.asDiagonal() * cur.Jt;
+        const Mat6N A = sw.asDiagonal() * cur->Jt;
         Eigen::JacobiSVD<Mat6N> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
         svd.setThreshold(1e-10);
-        dq = svd.solve(Eigen::Matrix<double, 6, 1>(sw.asDiagonal() * cur.e));
+        dq = svd.solve(Eigen::Matrix<double, 6, 1>(sw.asDiagonal() * cur->e));
         limit_step(dq);
         Vec qn = q + dq;
         clamp(qn);
@@ -262,16 +284,19 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
           break;
         }
         q = qn;
-        evaluate(q, cur);
+        evaluate(q, *cur);
         continue;
       }
       // Levenberg-Marquardt: (J^T W J + lambda (diag + eps)) dq = J^T W e; a step counts only if the cost drops
-      const MatNN A = cur.Jt.transpose() * WJ;
-      const Vec g = WJ.transpose() * cur.e;
+      const MatNN A = cur->Jt.transpose() * WJ;
+      const Vec g = WJ.transpose() * cur->e;
       for (;;) {
         MatNN H = A;
         H.diagonal().array() += lambda * (A.diagonal().array() + 1e-6);
-        dq = H.ldlt().solve(g);
+        if (!detail::cholesky_solve<N>(H, g, dq)) {
+          lambda *= 10.0;
+          continue;
+        }
         limit_step(dq);
         Vec qn = q + dq;
         clamp(qn);
@@ -279,8 +304,8 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
           stalled = true;
           break;
         }
-        evaluate(qn, cand);
-        if (cand.cost < cur.cost) {
+        evaluate(qn, *cand);
+        if (cand->cost < cur->cost) {
           q = qn;
           std::swap(cur, cand);
           lambda = std::max(lambda * 0.2, 1e-9);
@@ -293,7 +318,7 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
     all_stalled = all_stalled && stalled;
   }
   // give back the best iterate: re-evaluate its errors
-  evaluate(result.q, cur);
+  evaluate(result.q, *cur);
   record(result.q);
   result.status = all_stalled ? IkStatus::Stalled : IkStatus::MaxIterations;
   return result;

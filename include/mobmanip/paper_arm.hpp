@@ -131,14 +131,19 @@ class PaperArm {
     double c1, s1, c2, s2, c23, s23, c234, s234, c5, s5;
   };
   static void trig_position(const JointVector& q, Trig& t) {
-    detail::sincos(q[0], t.s1, t.c1);
-    detail::sincos(q[1], t.s2, t.c2);
-    detail::sincos(q[1] + q[2], t.s23, t.c23);
-    detail::sincos(q[1] + q[2] + q[3], t.s234, t.c234);
+    const double x[4] = {q[0], q[1], q[1] + q[2], q[1] + q[2] + q[3]};
+    double sn[4], cs[4];
+    detail::sincos_n<4>(x, sn, cs);
+    t.s1 = sn[0], t.c1 = cs[0], t.s2 = sn[1], t.c2 = cs[1];
+    t.s23 = sn[2], t.c23 = cs[2], t.s234 = sn[3], t.c234 = cs[3];
   }
   static void trig(const JointVector& q, Trig& t) {
-    trig_position(q, t);
-    detail::sincos(q[4], t.s5, t.c5);
+    const double x[6] = {q[0], q[1], q[1] + q[2], q[1] + q[2] + q[3], q[4], 0.0};
+    double sn[6], cs[6];
+    detail::sincos_n<6>(x, sn, cs);
+    t.s1 = sn[0], t.c1 = cs[0], t.s2 = sn[1], t.c2 = cs[1];
+    t.s23 = sn[2], t.c23 = cs[2], t.s234 = sn[3], t.c234 = cs[3];
+    t.s5 = sn[4], t.c5 = cs[4];
   }
   void planar_pose(const Trig& t, Frame& f) const {
     const double r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;

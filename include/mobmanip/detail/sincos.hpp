@@ -8,14 +8,22 @@
 /// std::sin / std::cos (NaN stays NaN).
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace mobmanip::detail {
 
-/// Sine and cosine of x (rad), computed together.
-inline void sincos(double x, double& s, double& c) noexcept {
-  if (!(std::fabs(x) <= 1e5)) {  // also catches NaN and inf
-    s = std::sin(x);
-    c = std::cos(x);
+/// Sine and cosine of M angles (rad) at once. Written as element-wise loops over straight-line code so
+/// that the compiler vectorises them (SSE2: two angles per instruction); same accuracy as sincos().
+template <int M>
+inline void sincos_n(const double (&x)[M], double (&s)[M], double (&c)[M]) noexcept {
+  bool small = true;
+  for (int i = 0; i < M; ++i) small = small && (std::fabs(x[i]) <= 1e5);  // false for NaN / inf
+  if (!small) {
+    for (int i = 0; i < M; ++i) {
+      s[i] = std::sin(x[i]);
+      c[i] = std::cos(x[i]);
+    }
     return;
   }
   constexpr double kTwoOverPi = 0.63661977236758134308;
@@ -24,33 +32,57 @@ inline void sincos(double x, double& s, double& c) noexcept {
   constexpr double kPio2Hi = 0x1.921fb544p+0;
   constexpr double kPio2Mid = 0x1.0b4611a6p-34;
   constexpr double kPio2Lo = 0x1.3198a2e037073p-69;
-  const double k = std::nearbyint(x * kTwoOverPi);
-  const double r = ((x - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
-  const double r2 = r * r;
-  // sin r = r (1 - r^2/3! + r^4/5! - ... - r^14/15!)
-  double ps = -1.0 / 1307674368000.0;
-  ps = ps * r2 + 1.0 / 6227020800.0;
-  ps = ps * r2 - 1.0 / 39916800.0;
-  ps = ps * r2 + 1.0 / 362880.0;
-  ps = ps * r2 - 1.0 / 5040.0;
-  ps = ps * r2 + 1.0 / 120.0;
-  ps = ps * r2 - 1.0 / 6.0;
-  const double sr = r + r * r2 * ps;
-  // cos r = 1 - r^2/2! + r^4/4! - ... + r^16/16!
-  double pc = 1.0 / 20922789888000.0;
-  pc = pc * r2 - 1.0 / 87178291200.0;
-  pc = pc * r2 + 1.0 / 479001600.0;
-  pc = pc * r2 - 1.0 / 3628800.0;
-  pc = pc * r2 + 1.0 / 40320.0;
-  pc = pc * r2 - 1.0 / 720.0;
-  pc = pc * r2 + 1.0 / 24.0;
-  const double cr = 1.0 - 0.5 * r2 + r2 * r2 * pc;
-  switch (static_cast<long>(k) & 3) {
-    case 0: s = sr; c = cr; break;
-    case 1: s = cr; c = -sr; break;
-    case 2: s = -sr; c = -cr; break;
-    default: s = -cr; c = sr; break;
+  // adding 1.5 * 2^52 rounds to the nearest integer and leaves it in the low mantissa bits
+  constexpr double kRound = 6755399441055744.0;
+  double sr[M], cr[M];
+  std::uint64_t quadrant[M];
+  for (int i = 0; i < M; ++i) {
+    const double shifted = x[i] * kTwoOverPi + kRound;
+    std::memcpy(&quadrant[i], &shifted, sizeof(double));
+    const double k = shifted - kRound;
+    const double r = ((x[i] - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
+    const double r2 = r * r;
+    // sin r = r (1 - r^2/3! + r^4/5! - ... - r^14/15!): truncation below 5e-17 on [-pi/4, pi/4]
+    double ps = -1.0 / 1307674368000.0;
+    ps = ps * r2 + 1.0 / 6227020800.0;
+    ps = ps * r2 - 1.0 / 39916800.0;
+    ps = ps * r2 + 1.0 / 362880.0;
+    ps = ps * r2 - 1.0 / 5040.0;
+    ps = ps * r2 + 1.0 / 120.0;
+    ps = ps * r2 - 1.0 / 6.0;
+    sr[i] = r + r * r2 * ps;
+    // cos r = 1 - r^2/2! + r^4/4! - ... + r^16/16!
+    double pc = 1.0 / 20922789888000.0;
+    pc = pc * r2 - 1.0 / 87178291200.0;
+    pc = pc * r2 + 1.0 / 479001600.0;
+    pc = pc * r2 - 1.0 / 3628800.0;
+    pc = pc * r2 + 1.0 / 40320.0;
+    pc = pc * r2 - 1.0 / 720.0;
+    pc = pc * r2 + 1.0 / 24.0;
+    cr[i] = 1.0 - 0.5 * r2 + r2 * r2 * pc;
   }
+  // quadrant k mod 4: swap sin/cos on odd k and flip signs, without branches (random joint angles
+  // would mispredict a switch)
+  for (int i = 0; i < M; ++i) {
+    const std::uint64_t q = quadrant[i];
+    const std::uint64_t swap = 0 - (q & 1);
+    std::uint64_t bs, bc;
+    std::memcpy(&bs, &sr[i], sizeof bs);
+    std::memcpy(&bc, &cr[i], sizeof bc);
+    const std::uint64_t out_s = ((bs & ~swap) | (bc & swap)) ^ ((q & 2) << 62);
+    const std::uint64_t out_c = ((bc & ~swap) | (bs & swap)) ^ (((q + 1) & 2) << 62);
+    std::memcpy(&s[i], &out_s, sizeof(double));
+    std::memcpy(&c[i], &out_c, sizeof(double));
+  }
+}
+
+/// Sine and cosine of x (rad), computed together.
+inline void sincos(double x, double& s, double& c) noexcept {
+  const double xs[1] = {x};
+  double ss[1], cs[1];
+  sincos_n<1>(xs, ss, cs);
+  s = ss[0];
+  c = cs[0];
 }
 
 }  // namespace mobmanip::detail

@@ -1,0 +1,20 @@
+# mobmanip_bench: Google Benchmark suite (names and protocol in DESIGN.md). Off in a plain build:
+# configure with -DMOBMANIP_BUILD_BENCHMARKS=ON.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl QUIET)
+
+add_executable(mobmanip_bench bench_arm.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_mobile.cpp)
+  target_sources(mobmanip_bench PRIVATE bench_mobile.cpp)
+endif()
+target_link_libraries(mobmanip_bench PRIVATE mobmanip::mobmanip benchmark::benchmark_main)
+mobmanip_set_warnings(mobmanip_bench)
+
+if(orocos_kdl_FOUND)
+  target_sources(mobmanip_bench PRIVATE bench_kdl.cpp)
+  target_include_directories(mobmanip_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(mobmanip_bench PRIVATE ${orocos_kdl_LIBRARIES})
+  message(STATUS "mobmanip_bench: Orocos KDL found, KDL baselines included")
+else()
+  message(STATUS "mobmanip_bench: Orocos KDL not found, KDL baselines skipped")
+endif()

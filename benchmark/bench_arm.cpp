@@ -1,0 +1,113 @@
+// Arm benchmarks: FK, Jacobian, iterative IK (position, pose) and closed-form IK on the reference chain.
+#include <benchmark/benchmark.h>
+
+#include "bench_targets.hpp"
+#include "mobmanip/analytic_ik.hpp"
+#include "mobmanip/ik.hpp"
+
+namespace {
+
+using mobmanip::bench::kTargetCount;
+using mobmanip::bench::targets;
+
+void BM_ForwardKinematics(benchmark::State& state) {
+  const auto& t = targets();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    mobmanip::Frame f = t.arm.tool_pose(t.q[i]);
+    benchmark::DoNotOptimize(f);
+    if (++i == t.q.size()) i = 0;
+  }
+}
+BENCHMARK(BM_ForwardKinematics);
+
+// The general DH chain on the same arm (no structure exploited), for comparison.
+void BM_ForwardKinematicsGeneralDh(benchmark::State& state) {
+  const auto& t = targets();
+  const auto& chain = t.arm.chain();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    mobmanip::Frame f = chain.tool_pose(t.q[i]);
+    benchmark::DoNotOptimize(f);
+    if (++i == t.q.size()) i = 0;
+  }
+}
+BENCHMARK(BM_ForwardKinematicsGeneralDh);
+
+void BM_Jacobian(benchmark::State& state) {
+  const auto& t = targets();
+  std::size_t i = 0;
+  mobmanip::PaperArm::Jacobian J;
+  mobmanip::Frame f;
+  for (auto _ : state) {
+    t.arm.pose_and_jacobian(t.q[i], f, J);
+    benchmark::DoNotOptimize(J);
+    benchmark::DoNotOptimize(f);
+    if (++i == t.q.size()) i = 0;
+  }
+}
+BENCHMARK(BM_Jacobian);
+
+void BM_JacobianGeneralDh(benchmark::State& state) {
+  const auto& t = targets();
+  const auto& chain = t.arm.chain();
+  std::size_t i = 0;
+  mobmanip::DhChain<5>::Jacobian J;
+  mobmanip::Frame f;
+  for (auto _ : state) {
+    chain.pose_and_jacobian(t.q[i], f, J);
+    benchmark::DoNotOptimize(J);
+    if (++i == t.q.size()) i = 0;
+  }
+}
+BENCHMARK(BM_JacobianGeneralDh);
+
+// One solve per iteration over the whole target set; success_rate by the independent FK check.
+void run_ik(benchmark::State& state, mobmanip::IkTask task) {
+  const auto& t = targets();
+  mobmanip::IkOptions o;
+  o.task = task;
+  o.tolerance = mobmanip::bench::kTolerance;
+  std::size_t i = 0;
+  long ok = 0, n = 0, iterations = 0;
+  for (auto _ : state) {
+    const auto r = mobmanip::solve_ik(t.arm, t.pose[i], mobmanip::PaperArm::JointVector::Zero(), o);
+    benchmark::DoNotOptimize(r);
+    ok += r.ok() && mobmanip::bench::reaches(t.arm, r.q, t.pose[i], task == mobmanip::IkTask::Pose);
+    iterations += r.iterations;
+    ++n;
+    if (++i == t.q.size()) i = 0;
+  }
+  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(n);
+}
+
+void BM_IkPosition(benchmark::State& state) { run_ik(state, mobmanip::IkTask::Position); }
+BENCHMARK(BM_IkPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPositionAxis(benchmark::State& state) { run_ik(state, mobmanip::IkTask::PositionAxis); }
+BENCHMARK(BM_IkPositionAxis)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPose(benchmark::State& state) { run_ik(state, mobmanip::IkTask::Pose); }
+BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkAnalytic(benchmark::State& state) {
+  const auto& t = targets();
+  std::size_t i = 0;
+  long ok = 0, n = 0;
+  for (auto _ : state) {
+    const auto s = mobmanip::solve_pose(t.arm, t.pose[i], 1e-9);
+    benchmark::DoNotOptimize(s);
+    bool hit = false;
+    for (int k = 0; k < s.count && !hit; ++k) {
+      hit = mobmanip::bench::reaches(t.arm, s.q[static_cast<std::size_t>(k)], t.pose[i], true);
+    }
+    ok += hit;
+    ++n;
+    if (++i == t.q.size()) i = 0;
+  }
+  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+}
+BENCHMARK(BM_IkAnalytic)->Iterations(kTargetCount);
+
+}  // namespace

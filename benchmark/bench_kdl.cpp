@@ -1,0 +1,111 @@
+// Orocos KDL on the same chain and targets as bench_arm.cpp (built only when KDL is found).
+#include <benchmark/benchmark.h>
+
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <memory>
+
+#include "bench_targets.hpp"
+
+namespace {
+
+using mobmanip::bench::kTargetCount;
+using mobmanip::bench::targets;
+
+KDL::Chain kdl_chain() {
+  KDL::Chain chain;
+  for (const auto& j : targets().arm.chain().joints()) {
+    // KDL segment: joint rotation about z, then the DH frame: Rz(q) Tz(d) Tx(a) Rx(alpha)
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(j.a, j.alpha, j.d, j.theta)));
+  }
+  return chain;
+}
+
+KDL::Frame to_kdl(const mobmanip::Frame& f) {
+  const auto& R = f.rotation;
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+                    KDL::Vector(f.translation.x(), f.translation.y(), f.translation.z()));
+}
+
+mobmanip::PaperArm::JointVector from_kdl(const KDL::JntArray& q) {
+  mobmanip::PaperArm::JointVector v;
+  for (int i = 0; i < 5; ++i) v[i] = q(static_cast<unsigned>(i));
+  return v;
+}
+
+KDL::JntArray to_kdl(const mobmanip::PaperArm::JointVector& q) {
+  KDL::JntArray a(5);
+  for (int i = 0; i < 5; ++i) a(static_cast<unsigned>(i)) = q[i];
+  return a;
+}
+
+void BM_KDL_ForwardKinematics(benchmark::State& state) {
+  const auto& t = targets();
+  const KDL::Chain chain = kdl_chain();
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  std::vector<KDL::JntArray> qs;
+  for (const auto& q : t.q) qs.push_back(to_kdl(q));
+  KDL::Frame f;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    fk.JntToCart(qs[i], f);
+    benchmark::DoNotOptimize(f);
+    if (++i == qs.size()) i = 0;
+  }
+}
+BENCHMARK(BM_KDL_ForwardKinematics);
+
+template <class Solver>
+void run_kdl_ik(benchmark::State& state, Solver& solver, bool orientation) {
+  const auto& t = targets();
+  std::vector<KDL::Frame> goals;
+  for (const auto& p : t.pose) goals.push_back(to_kdl(p));
+  KDL::JntArray q0(5), q(5);
+  std::size_t i = 0;
+  long ok = 0, n = 0;
+  for (auto _ : state) {
+    const int rc = solver.CartToJnt(q0, goals[i], q);
+    benchmark::DoNotOptimize(q);
+    ok += rc >= 0 && mobmanip::bench::reaches(t.arm, from_kdl(q), t.pose[i], orientation);
+    ++n;
+    if (++i == goals.size()) i = 0;
+  }
+  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+}
+
+void BM_KDL_IkNRJL(benchmark::State& state) {
+  const KDL::Chain chain = kdl_chain();
+  KDL::JntArray lo(5), hi(5);
+  for (unsigned i = 0; i < 5; ++i) {
+    lo(i) = -2.6;
+    hi(i) = 2.6;
+  }
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainIkSolverVel_pinv vel(chain);
+  KDL::ChainIkSolverPos_NR_JL solver(chain, lo, hi, fk, vel, 100, mobmanip::bench::kTolerance);
+  run_kdl_ik(state, solver, true);
+}
+BENCHMARK(BM_KDL_IkNRJL)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_KDL_IkLMA(benchmark::State& state) {
+  const KDL::Chain chain = kdl_chain();
+  Eigen::Matrix<double, 6, 1> L;
+  L << 1, 1, 1, 1, 1, 1;
+  KDL::ChainIkSolverPos_LMA solver(chain, L, mobmanip::bench::kTolerance);
+  run_kdl_ik(state, solver, true);
+}
+BENCHMARK(BM_KDL_IkLMA)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_KDL_IkLMAPosition(benchmark::State& state) {
+  const KDL::Chain chain = kdl_chain();
+  Eigen::Matrix<double, 6, 1> L;
+  L << 1, 1, 1, 0, 0, 0;
+  KDL::ChainIkSolverPos_LMA solver(chain, L, mobmanip::bench::kTolerance);
+  run_kdl_ik(state, solver, false);
+}
+BENCHMARK(BM_KDL_IkLMAPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
