@@ -34,7 +34,9 @@ namespace fs = std::filesystem;
 struct Source {
   std::string file;
 
-  [[noreturn]] void fail(int line, const std::string& message) const {
+  [[noreturn]] void fail(int line, std::string message) const {
+    std::replace(message.begin(), message.end(), '\n', ' ');  // one line, whatever a library said
+    std::replace(message.begin(), message.end(), '\r', ' ');
     throw InputError(line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message);
   }
 };
@@ -111,11 +113,16 @@ const char* required_attribute(const Source& src, const tinyxml2::XMLElement* e,
 XmlIndex scan_xml(const Source& src, const std::string& text) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    // ErrorStr() is "Error=NAME ErrorID=N (0xN) Line number=L: detail"; keep the name and the detail
-    const std::string detail = doc.ErrorStr();
-    const std::size_t colon = detail.find(": ");
-    src.fail(doc.ErrorLineNum(), std::string("malformed XML (") + doc.ErrorName() + ")" +
-                                     (colon == std::string::npos ? "" : ": " + detail.substr(colon + 2)));
+    // ErrorStr() is "Error=NAME ErrorID=N (0xN) Line number=L: detail"; keep the name and the detail,
+    // and say "XMLElement name=link" as "element <link>"
+    const std::string all = doc.ErrorStr();
+    const std::size_t colon = all.find(": ");
+    std::string detail = colon == std::string::npos ? "" : all.substr(colon + 2);
+    const std::string element_prefix = "XMLElement name=";
+    if (detail.compare(0, element_prefix.size(), element_prefix) == 0)
+      detail = "element <" + detail.substr(element_prefix.size()) + ">";
+    src.fail(doc.ErrorLineNum(),
+             std::string("malformed XML (") + doc.ErrorName() + ")" + (detail.empty() ? "" : ": " + detail));
   }
   const tinyxml2::XMLElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Name()) != "robot")

@@ -226,6 +226,57 @@ TEST(ModelLoader, JointConventions) {
   }
 }
 
+/// An oriented box in base_link: centre, axes (columns), half extents.
+struct Obb {
+  Eigen::Vector3d centre;
+  Eigen::Matrix3d axes;
+  Eigen::Vector3d half;
+};
+
+/// True when the boxes overlap by more than `margin` (separating-axis test over the 15 candidate axes).
+bool overlap(const Obb& a, const Obb& b, double margin) {
+  std::vector<Eigen::Vector3d> candidates;
+  for (int i = 0; i < 3; ++i) {
+    candidates.push_back(a.axes.col(i));
+    candidates.push_back(b.axes.col(i));
+    for (int j = 0; j < 3; ++j) candidates.push_back(a.axes.col(i).cross(b.axes.col(j)));
+  }
+  for (const Eigen::Vector3d& axis : candidates) {
+    if (axis.norm() < 1e-9) continue;
+    const Eigen::Vector3d l = axis.normalized();
+    const double ra = (a.axes.transpose() * l).cwiseAbs().dot(a.half);
+    const double rb = (b.axes.transpose() * l).cwiseAbs().dot(b.half);
+    if (std::fabs((b.centre - a.centre).dot(l)) > ra + rb - margin) return false;
+  }
+  return true;
+}
+
+TEST(ModelLoader, CollisionShapesOfUnjointedLinksDoNotOverlapAtZero) {
+  // the simulator starts from the zero configuration: only parent-child pairs (which share a pivot)
+  // may touch; a cylinder is taken as its bounding box, which can only make the test stricter
+  const RoverModel& m = rover();
+  std::vector<std::vector<Obb>> boxes(m.links.size());
+  for (std::size_t l = 0; l < m.links.size(); ++l) {
+    const Eigen::Isometry3d pose = pose_through_tree(m, static_cast<int>(l), {});
+    for (const Geometry& g : m.links[l].collisions) {
+      const Eigen::Isometry3d t = pose * g.origin.isometry();
+      const Eigen::Vector3d half = g.type == GeometryType::Box ? Eigen::Vector3d(0.5 * g.box_size)
+                                                               : Eigen::Vector3d(g.radius, g.radius, 0.5 * g.length);
+      boxes[l].push_back(Obb{t.translation(), t.linear(), half});
+    }
+  }
+  for (std::size_t a = 0; a < m.links.size(); ++a) {
+    for (std::size_t b = a + 1; b < m.links.size(); ++b) {
+      const int ja = m.links[a].parent_joint, jb = m.links[b].parent_joint;
+      const bool jointed = (jb >= 0 && m.joints[static_cast<std::size_t>(jb)].parent_link == static_cast<int>(a)) ||
+                           (ja >= 0 && m.joints[static_cast<std::size_t>(ja)].parent_link == static_cast<int>(b));
+      if (jointed) continue;
+      for (const Obb& x : boxes[a])
+        for (const Obb& y : boxes[b]) EXPECT_FALSE(overlap(x, y, 1e-6)) << m.links[a].name << " and " << m.links[b].name;
+    }
+  }
+}
+
 // ---- meshes ---------------------------------------------------------------------------------------------
 
 TEST(ModelLoader, EveryMeshLoadsWithTrianglesAndUnitNormals) {
@@ -495,7 +546,8 @@ TEST_F(ModelLoaderFiles, MalformedXml) {
   const std::string broken = replace_once(absolute_, "  </link>\n\n  <link name=\"wheel_4\">", "\n  <link name=\"wheel_4\">");
   const std::string message = load_error(broken);
   EXPECT_NE(message.find("malformed XML"), std::string::npos) << message;
-  EXPECT_NE(message.find("link"), std::string::npos) << message;
+  EXPECT_NE(message.find("element <link>"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   EXPECT_EQ(message.rfind(path_ + ":", 0), 0u) << message;
   EXPECT_GE(std::atoi(message.c_str() + path_.size() + 1), line_of(broken, from)) << message;
 }
