@@ -19,6 +19,11 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 # sources, one per line
 target_sources(mobmanip_sim PRIVATE
   model_loader.cpp
+  mission_controller.cpp
+  runner.cpp
+  simulation.cpp
+  terrain.cpp
+  world_loader.cpp
 )
 
 target_include_directories(mobmanip_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
@@ -29,3 +34,7 @@ target_link_libraries(mobmanip_sim
   PRIVATE ${MOBMANIP_URDFDOM} assimp::assimp tinyxml2::tinyxml2)
 set_target_properties(mobmanip_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 mobmanip_set_warnings(mobmanip_sim)
+
+# world heightmaps (PNG) for the simulator
+find_package(PNG REQUIRED)
+target_link_libraries(mobmanip_sim PRIVATE PNG::PNG)

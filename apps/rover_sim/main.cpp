@@ -1,0 +1,249 @@
+// rover_sim: the command line of DESIGN.md. Parses arguments, wires the simulator (and the renderer when
+// it is built), writes the outputs. All the logic is in mobmanip_sim.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/run.hpp"
+#include "mobmanip/sim/world.hpp"
+
+#if MOBMANIP_HAVE_RENDER
+#include "mobmanip/render/frame_writer.hpp"
+#endif
+
+#ifndef MOBMANIP_VERSION
+#define MOBMANIP_VERSION "unknown"
+#endif
+#ifndef MOBMANIP_INSTALL_WORLDS_DIR
+#define MOBMANIP_INSTALL_WORLDS_DIR ""
+#endif
+
+namespace {
+
+using mobmanip::sim::InputError;
+
+std::atomic<bool> g_interrupt{false};
+
+extern "C" void on_sigint(int) {
+  g_interrupt.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills
+}
+
+const char* kUsage =
+    "usage: rover_sim --world PATH|NAME [options]\n"
+    "\n"
+    "Simulates the rocker-bogie mobile manipulator in an ODE world and writes telemetry and a summary.\n"
+    "\n"
+    "  --world PATH|NAME     world file; a bare name is looked up as given, then in ./worlds/, then in\n"
+    "                        the installed share/mobmanip/worlds/\n"
+    "  --duration S          simulated seconds (default: the world's duration)\n"
+    "  --seed N              seed of the random parts of the world (rocks, noise terrain)\n"
+    "  --dt S                physics step (default: the world's, usually 0.001)\n"
+    "  --summary FILE.json   write the run summary (default: print it on stdout)\n"
+    "  --telemetry FILE.csv  write telemetry rows at the world's telemetry rate\n"
+    "  --frames DIR          write PNG frames            (needs the renderer)\n"
+    "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
+    "  --fps N               frames per simulated second (default 30)\n"
+    "  --width W --height H  frame size in pixels (default 1280x720)\n"
+    "  --camera chase|side|top\n"
+    "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
+    "  --quiet               no progress line and no closing message\n"
+    "  --help, --version\n"
+    "\n"
+    "exit status: 0 the run finished (whatever its outcome), 1 the simulation failed (diverged, internal\n"
+    "error), 2 bad input (the message names the option or FILE:LINE).\n";
+
+struct Args {
+  mobmanip::sim::RunOptions run;
+  mobmanip::sim::RenderOptions render;
+  std::string world;
+  bool quiet = false;
+};
+
+double parse_number(const std::string& option, const std::string& v, double lo, double hi) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+    throw InputError("option " + option + ": bad number '" + v + "'");
+  if (x < lo || x > hi)
+    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+long parse_integer(const std::string& option, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE) throw InputError("option " + option + ": bad integer '" + v + "'");
+  if (x < lo || x > hi)
+    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+// returns false when the program should exit 0 right away (--help, --version, --set help)
+bool parse_args(int argc, char** argv, Args& a) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string opt = args[i], value;
+    bool has_inline = false;
+    if (opt.rfind("--", 0) == 0) {
+      const auto eq = opt.find('=');
+      if (eq != std::string::npos && opt.rfind("--set", 0) != 0) {
+        value = opt.substr(eq + 1);
+        opt = opt.substr(0, eq);
+        has_inline = true;
+      } else if (eq != std::string::npos) {  // --set=KEY=VALUE
+        value = opt.substr(eq + 1);
+        opt = "--set";
+        has_inline = true;
+      }
+    }
+    auto take = [&]() -> std::string {
+      if (has_inline) return value;
+      if (i + 1 >= args.size()) throw InputError("option " + opt + ": needs a value");
+      return args[++i];
+    };
+    if (opt == "--help" || opt == "-h") {
+      std::fputs(kUsage, stdout);
+      return false;
+    } else if (opt == "--version") {
+      std::printf("rover_sim (mobmanip) %s\n", MOBMANIP_VERSION);
+      return false;
+    } else if (opt == "--quiet" || opt == "-q") {
+      a.quiet = true;
+    } else if (opt == "--world") {
+      a.world = take();
+      if (a.world.empty()) throw InputError("option --world: needs a file name");
+    } else if (opt == "--duration") {
+      a.run.duration = parse_number(opt, take(), 0.0, 1e7);
+    } else if (opt == "--seed") {
+      a.run.seed = parse_integer(opt, take(), 0, std::numeric_limits<int>::max());
+    } else if (opt == "--dt") {
+      a.run.dt = parse_number(opt, take(), 1e-5, 0.05);
+    } else if (opt == "--summary") {
+      a.run.summary_path = take();
+    } else if (opt == "--telemetry") {
+      a.run.telemetry_path = take();
+    } else if (opt == "--frames") {
+      a.render.frames_dir = take();
+    } else if (opt == "--video") {
+      a.render.video_path = take();
+    } else if (opt == "--fps") {
+      a.render.fps = static_cast<int>(parse_integer(opt, take(), 1, 1000));
+    } else if (opt == "--width") {
+      a.render.width = static_cast<int>(parse_integer(opt, take(), 16, 8192));
+    } else if (opt == "--height") {
+      a.render.height = static_cast<int>(parse_integer(opt, take(), 16, 8192));
+    } else if (opt == "--camera") {
+      a.render.camera = take();
+      if (a.render.camera != "chase" && a.render.camera != "side" && a.render.camera != "top")
+        throw InputError("option --camera: '" + a.render.camera + "' is not one of chase, side, top");
+    } else if (opt == "--set") {
+      const std::string kv = take();
+      if (kv == "help") {
+        for (const auto& k : mobmanip::sim::world_override_keys()) std::printf("  %-24s %s\n", k.first.c_str(), k.second.c_str());
+        return false;
+      }
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw InputError("option --set: expected KEY=VALUE, got '" + kv + "'");
+      a.run.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else {
+      throw InputError("unknown option '" + args[i] + "' (see --help)");
+    }
+  }
+  if (a.world.empty()) throw InputError("option --world: required (see --help)");
+  return true;
+}
+
+std::string installed_worlds_dir(const char* argv0) {
+  // relocatable: <prefix>/bin/rover_sim -> <prefix>/share/mobmanip/worlds; else the configured prefix
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path base = ec ? std::filesystem::path(argv0) : exe;
+  const std::filesystem::path rel = base.parent_path().parent_path() / "share" / "mobmanip" / "worlds";
+  if (std::filesystem::is_directory(rel, ec)) return rel.string();
+  return MOBMANIP_INSTALL_WORLDS_DIR;
+}
+
+#if MOBMANIP_HAVE_RENDER
+// the renderer's FrameWriter behind the simulator's FrameSink hook
+class RenderSink : public mobmanip::sim::FrameSink {
+ public:
+  explicit RenderSink(const mobmanip::sim::RenderOptions& o) : writer_(options(o)) {}
+  void begin(const mobmanip::sim::SceneDescription& scene) override {
+    const auto s = writer_.begin(scene);
+    if (s != mobmanip::render::RenderStatus::kOk)
+      std::fprintf(stderr, "rover_sim: renderer: %s\n", mobmanip::render::to_string(s));
+  }
+  void frame(const mobmanip::sim::ScenePoses& poses) override { writer_.frame(poses); }
+  int end() override { return writer_.finish(); }
+
+ private:
+  static mobmanip::render::FrameWriterOptions options(const mobmanip::sim::RenderOptions& o) {
+    mobmanip::render::FrameWriterOptions w;
+    w.frames_dir = o.frames_dir;
+    w.video_path = o.video_path;
+    w.fps = o.fps;
+    w.render.width = o.width;
+    w.render.height = o.height;
+    mobmanip::render::parse_camera_mode(o.camera, &w.camera.mode);
+    return w;
+  }
+  mobmanip::render::FrameWriter writer_;
+};
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  try {
+    if (!parse_args(argc, argv, a)) return 0;
+    const std::string found = mobmanip::sim::find_world_file(a.world, installed_worlds_dir(argv[0]));
+    if (found.empty())
+      throw InputError("option --world: no world file '" + a.world + "' (looked as given, in ./worlds/ and in " +
+                       installed_worlds_dir(argv[0]) + ")");
+    a.run.world_path = found;
+    a.run.progress = !a.quiet;
+    a.run.interrupt = &g_interrupt;
+    a.run.fps = a.render.fps;
+    std::unique_ptr<mobmanip::sim::FrameSink> sink;
+    if (a.render.enabled()) {
+#if MOBMANIP_HAVE_RENDER
+      sink = std::make_unique<RenderSink>(a.render);
+      a.run.frame_sink = sink.get();
+#else
+      throw InputError(std::string("option ") + (a.render.frames_dir.empty() ? "--video" : "--frames") +
+                       ": this rover_sim was built without the renderer (mobmanip_render)");
+#endif
+    }
+    std::signal(SIGINT, on_sigint);
+    const mobmanip::sim::RunSummary s = mobmanip::sim::run_simulation(a.run);
+    if (a.run.summary_path.empty()) std::fputs(mobmanip::sim::summary_json(s).c_str(), stdout);
+    if (!a.quiet)
+      std::fprintf(stderr, "rover_sim: %s: %s after %.2f s simulated (%ld steps, real-time factor %.1f), %.2f m driven%s%s\n",
+                   s.world.c_str(), s.outcome.c_str(), s.sim_time_s, s.steps, s.real_time_factor, s.distance_m,
+                   a.run.summary_path.empty() ? "" : ", summary ", a.run.summary_path.c_str());
+    return s.outcome == "diverged" ? 1 : 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "rover_sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rover_sim: internal error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// \brief One simulator run, as `rover_sim` does it: load the world and the rover, step the physics,
+/// run the controller, write telemetry and frames at fixed rates, detect the outcome, summarise.
+///
+/// Outcomes (checked after every step, in this order): `diverged` (a NaN, or a body faster than the
+/// world's <outcome> limits), `tipped_over` (|roll| or |pitch| beyond tip_angle), `stuck` (the controller
+/// drives but the body moved less than stuck_distance in stuck_time), `completed` (the controller
+/// finished), `timeout` (the duration ran out). An interrupt (SIGINT) ends the run as `timeout` with
+/// `interrupted` set. Telemetry and summary are written and flushed in every case.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mobmanip/sim/controller.hpp"
+#include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/world.hpp"
+
+namespace mobmanip::sim {
+
+/// \brief Receives what a renderer needs: the static scene once, then the body poses at the frame rate.
+/// The renderer library implements it; the simulator never depends on the renderer.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  /// Called once before the first frame.
+  virtual void begin(const SceneDescription& scene) = 0;
+  /// Called at the frame rate (sim time), starting at t = 0.
+  virtual void frame(const ScenePoses& poses) = 0;
+  /// Called once at the end of the run (also after failures); returns the number of frames written.
+  virtual int end() = 0;
+};
+
+/// Rendering options of the command line, passed through to whoever builds the FrameSink.
+struct RenderOptions {
+  std::string frames_dir;  ///< --frames DIR: PNG frames
+  std::string video_path;  ///< --video FILE.mp4
+  int fps = 30;
+  int width = 1280, height = 720;
+  std::string camera = "chase";  ///< chase | side | top
+  bool enabled() const { return !frames_dir.empty() || !video_path.empty(); }
+};
+
+/// Everything a run takes. Negative numbers mean "as the world file says".
+struct RunOptions {
+  std::string world_path;                                         ///< the world file (already looked up)
+  double duration = -1.0;                                         ///< s
+  std::int64_t seed = -1;
+  double dt = -1.0;                                               ///< s
+  std::vector<std::pair<std::string, std::string>> overrides;     ///< --set KEY=VALUE, in order
+  std::string telemetry_path;                                     ///< CSV; empty = none
+  std::string summary_path;                                       ///< JSON; empty = none
+  bool progress = false;                                          ///< a progress line on stderr
+  const std::atomic<bool>* interrupt = nullptr;                   ///< set asynchronously to stop the run
+  Controller* controller = nullptr;                               ///< null = MissionController
+  FrameSink* frame_sink = nullptr;                                ///< null = no frames
+  double fps = 30.0;                                              ///< frame rate for frame_sink (sim time)
+};
+
+/// The summary of a run (the summary JSON of DESIGN.md).
+struct RunSummary {
+  std::string world, outcome = "timeout";
+  std::uint64_t seed = 0;
+  double dt = 0.0;
+  long steps = 0;
+  double sim_time_s = 0.0, wall_time_s = 0.0, real_time_factor = 0.0;
+  double distance_m = 0.0, max_roll_deg = 0.0, max_pitch_deg = 0.0;
+  double min_stability_margin = 0.0;  ///< rad, the smallest force angle (Papadopoulos-Rey) seen
+  double final_x = 0, final_y = 0, final_z = 0, final_roll = 0, final_pitch = 0, final_yaw = 0;  ///< m, deg
+  std::vector<GoalReport> goals;
+  int frames_written = 0;
+  bool interrupted = false;
+  long telemetry_rows = 0;
+  double mean_step_us = 0.0;          ///< wall time per physics step, microseconds
+  double max_differential_error_deg = 0.0;  ///< max |pitch - mean rocker world pitch| (deg), a physics check
+};
+
+/// \brief Runs one simulation. \throws InputError for bad input (world file, URDF, --set values);
+/// other exceptions are internal errors. Outputs written before a failure are flushed.
+RunSummary run_simulation(const RunOptions& options);
+
+/// The summary as JSON text (DESIGN.md keys, plus `interrupted`, `telemetry_rows`, `mean_step_us`).
+std::string summary_json(const RunSummary& summary);
+
+/// The telemetry CSV header line (no newline).
+std::string telemetry_header();
+
+}  // namespace mobmanip::sim

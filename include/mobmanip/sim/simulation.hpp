@@ -1,0 +1,104 @@
+#pragma once
+/// \file
+/// \brief The rover in an ODE world: build it from a RoverModel and a WorldDescription, command its
+/// actuators, step it, read its state. No ODE type appears here (pimpl).
+///
+/// Physics (docs/simulator.md): every moving URDF joint is an ODE hinge (slider for prismatic) with its
+/// limits; links joined by fixed joints are merged into one rigid body. Wheels are velocity motors and
+/// steering / arm joints position servos, both ODE joint motors bounded by the URDF effort. The rocker
+/// differential is a real linkage: a bar hinged to the body about the body x axis, tied to a lever on
+/// each rocker by a massless rod (dJointDBall), so the two rockers turn by opposite angles relative to
+/// the body, i.e. body pitch = mean of the rockers' world pitch angles.
+/// World frame: x forward at spawn, y left, z up. Units: m, s, rad, kg, N, N m.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mobmanip/dh.hpp"
+#include "mobmanip/rocker_bogie_geometry.hpp"
+#include "mobmanip/sim/rover_model.hpp"
+#include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/world.hpp"
+
+namespace mobmanip::sim {
+
+/// What the controller asks of the actuators; held until the next command.
+struct RoverCommand {
+  std::array<double, kWheelCount> wheel_rate{};   ///< rad/s, wheel spin about its axle (positive drives forward)
+  std::array<double, kWheelCount> steer{};        ///< rad, steering angle targets (ignored for fixed wheels)
+  Eigen::Matrix<double, 5, 1> arm_q = Eigen::Matrix<double, 5, 1>::Zero();   ///< rad, arm joint targets
+  Eigen::Matrix<double, 5, 1> arm_qd = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad/s, feed-forward rates
+};
+
+/// What the rover's sensors report (all exact: the simulator's own state).
+struct RoverState {
+  double time = 0.0;                                          ///< s since the start
+  Frame body;                                                 ///< base_link in the world
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;                  ///< rad, Z-Y-X Euler angles of `body`
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();  ///< m/s, base_link origin, world frame
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); ///< rad/s, world frame
+  std::array<double, kWheelCount> wheel_rate{};               ///< rad/s, measured
+  std::array<double, kWheelCount> wheel_angle{};              ///< rad, accumulated spin
+  std::array<double, kWheelCount> steer{};                    ///< rad, measured (0 for fixed wheels)
+  std::array<double, 2> rocker{};                             ///< rad, rocker joint angles (left, right)
+  std::array<double, 2> bogie{};                              ///< rad, bogie joint angles (left, right)
+  Eigen::Matrix<double, 5, 1> arm_q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad
+  Eigen::Vector3d tool = Eigen::Vector3d::Zero();             ///< m, tool point in the world
+  std::array<Eigen::Vector3d, kWheelCount> wheel_centre{};    ///< m, world
+  std::array<bool, kWheelCount> wheel_contact{};              ///< the wheel touched something this step
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();              ///< m, whole-rover centre of mass, world
+  int contacts = 0;                                           ///< contact points this step
+};
+
+/// \brief The simulated world. Construction builds everything; step() advances by dt; never allocates
+/// on the step path once the contact buffers have grown to their working size.
+class Simulation {
+ public:
+  /// \throws InputError when the model and the world cannot be combined (e.g. a missing wheel joint).
+  Simulation(const WorldDescription& world, const RoverModel& model);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Sets the actuator targets used from the next step on.
+  void set_command(const RoverCommand& command);
+  /// Advances the world by one step of `dt()`.
+  void step();
+
+  const RoverState& state() const;
+  const RoverModel& model() const;
+  const WorldDescription& world() const;
+  double dt() const;
+  long steps() const;
+  /// True while every body's pose and velocity is finite.
+  bool finite() const;
+  /// Largest |linear velocity| (m/s) and |angular velocity| (rad/s) over the rover's bodies.
+  void max_speeds(double& linear, double& angular) const;
+
+  /// Angle (rad or m) and rate of any moving model joint (index into model().joints).
+  double joint_position(int joint) const;
+  double joint_rate(int joint) const;
+  /// World pose of any model link.
+  Frame link_pose(int link) const;
+  /// Height of the terrain (ground plane, heightfields; not obstacles) below (x, y), m.
+  double terrain_height(double x, double y) const;
+
+  /// The static scene for a renderer (links are the bodies, in model link order).
+  const SceneDescription& scene() const;
+  /// The current pose of every scene body.
+  void scene_poses(ScenePoses& poses) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Z-Y-X Euler angles (roll, pitch, yaw) of a rotation, rad.
+Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& r);
+/// The rotation of Z-Y-X Euler angles (roll, pitch, yaw), rad.
+Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy);
+
+}  // namespace mobmanip::sim

@@ -1,0 +1,421 @@
+// The mission controller: drive, turn, arm line, arm joints, reach and wait, on libmobmanip only.
+
+#include <algorithm>
+#include <cmath>
+
+#include "mobmanip/icr.hpp"
+#include "mobmanip/ik.hpp"
+#include "mobmanip/rocker_bogie.hpp"
+#include "mobmanip/sim/controller.hpp"
+
+namespace mobmanip::sim {
+namespace {
+
+constexpr double kPiD = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double wrap(double a) {
+  a = std::fmod(a + kPiD, 2.0 * kPiD);
+  if (a < 0.0) a += 2.0 * kPiD;
+  return a - kPiD;
+}
+
+// minimum-jerk time law s(tau) in [0, 1] and its derivative ds/dtau
+double min_jerk(double tau) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+}
+double min_jerk_rate(double tau) {
+  if (tau <= 0.0 || tau >= 1.0) return 0.0;
+  return 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
+}
+
+using Vec5 = Eigen::Matrix<double, 5, 1>;
+
+}  // namespace
+
+struct MissionController::Impl {
+  RoverModel model;
+  WorldDescription world;
+  RockerBogieModel wheels{RockerBogieGeometry{}};
+  double control_dt = 0.01;
+
+  // the running task
+  std::size_t task = 0;
+  enum class Phase { Start, Align, Move, Settle, Done };
+  Phase phase = Phase::Start;
+  double phase_time = 0.0, task_time = 0.0;
+  double speed = 0.0;              // current drive speed (ramped)
+  bool turning_first = false;      // drive_to: turning in place towards the goal first
+  int repositions = 0;
+  // a sub-task queued by reach: drive / turn before trying again
+  bool sub_drive = false, sub_turn = false;
+  Eigen::Vector2d sub_goal = Eigen::Vector2d::Zero();
+  double sub_heading = 0.0;
+  // arm motion
+  Vec5 q_start = Vec5::Zero(), q_goal = Vec5::Zero(), q_cmd = Vec5::Zero();
+  bool arm_initialised = false;
+  double move_time = 1.0;
+  Eigen::Vector3d line_from = Eigen::Vector3d::Zero(), line_to = Eigen::Vector3d::Zero();  // arm frame or world
+  bool line_in_world = false;
+  double line_max_dev = 0.0;
+  Eigen::Vector3d tool_target = Eigen::Vector3d::Constant(kNaN);
+  std::vector<GoalReport> reports;
+
+  // ---- helpers ----
+  Frame arm_base_world(const RoverState& s) const { return s.body * model.arm_base; }
+  Eigen::Vector3d to_arm(const RoverState& s, const Eigen::Vector3d& world_point) const {
+    const Frame b = arm_base_world(s);
+    return b.rotation.transpose() * (world_point - b.translation);
+  }
+  Eigen::Vector3d to_world(const RoverState& s, const Eigen::Vector3d& arm_point) const {
+    const Frame b = arm_base_world(s);
+    return b.rotation * arm_point + b.translation;
+  }
+  // position IK in the arm frame; seeded, optionally with restarts
+  bool arm_ik(const Eigen::Vector3d& target_arm, const Vec5& seed, Vec5& q, bool restarts) const {
+    IkOptions o;
+    o.task = IkTask::Position;
+    o.tolerance = 1e-5;
+    o.max_iterations = 50;
+    o.max_attempts = restarts ? 40 : 1;
+    o.max_step = 0.3;
+    const auto r = solve_ik(model.arm, position_target(target_arm), seed, o);
+    q = r.q;
+    return r.ok();
+  }
+
+  void stop_wheels(RoverCommand& c) const { c.wheel_rate.fill(0.0); }
+  void apply_wheels(const WheelCommand& w, RoverCommand& c) const {
+    for (int i = 0; i < kWheelCount; ++i) {
+      c.wheel_rate[static_cast<std::size_t>(i)] = w.rate[static_cast<std::size_t>(i)];
+      c.steer[static_cast<std::size_t>(i)] = w.steering[static_cast<std::size_t>(i)];
+    }
+  }
+  static double steer_error(const RoverState& s, const RoverCommand& c) {
+    double e = 0.0;
+    for (int i = 0; i < kWheelCount; ++i)
+      e = std::max(e, std::fabs(s.steer[static_cast<std::size_t>(i)] - c.steer[static_cast<std::size_t>(i)]));
+    return e;
+  }
+  void hold_arm(RoverCommand& c) const {
+    c.arm_q = q_cmd;
+    c.arm_qd.setZero();
+  }
+
+  void next_task(bool reached, double error) {
+    const MissionTask& t = world.mission[task];
+    reports.push_back(GoalReport{t.name, reached, error});
+    ++task;
+    phase = Phase::Start;
+    phase_time = task_time = 0.0;
+    repositions = 0;
+    sub_drive = sub_turn = false;
+    tool_target = Eigen::Vector3d::Constant(kNaN);
+  }
+
+  double timeout_of(const MissionTask& t, const RoverState& s) const {
+    if (t.timeout > 0.0) return t.timeout;
+    switch (t.type) {
+      case MissionTask::Type::DriveTo: {
+        const double v = t.speed > 0.0 ? t.speed : std::max(0.05, world.rover.speed);
+        return 3.0 * (t.point.head<2>() - s.body.translation.head<2>()).norm() / v + 20.0;
+      }
+      case MissionTask::Type::TurnInPlace: return 2.0 * kPiD / t.rate + 10.0;
+      case MissionTask::Type::Reach: return 120.0;
+      default: return 60.0;
+    }
+  }
+
+  // ---- drive towards a point; returns true when within tolerance ----
+  bool drive_step(const RoverState& s, const Eigen::Vector2d& goal, double cruise, double tol, RoverCommand& c) {
+    const Eigen::Vector3d pose(s.body.translation.x(), s.body.translation.y(), s.yaw);
+    const double dist = (goal - pose.head<2>()).norm();
+    if (dist <= tol) {
+      speed = 0.0;
+      stop_wheels(c);
+      return true;
+    }
+    const IcrSolution icr = solve_icr(pose, goal);
+    const double bearing = wrap(std::atan2(goal.y() - pose.y(), goal.x() - pose.x()) - pose.z());
+    if (phase == Phase::Start) {
+      turning_first = std::fabs(bearing) > 0.5 * kPiD;
+      phase = Phase::Align;
+      phase_time = 0.0;
+    }
+    if (turning_first) {
+      if (std::fabs(bearing) < 0.2) {
+        turning_first = false;
+        phase = Phase::Align;
+        phase_time = 0.0;
+      } else {
+        const double omega = std::clamp(1.5 * bearing, -0.5, 0.5);
+        apply_wheels(point_turn(wheels, omega), c);
+        if (steer_error(s, c) > 0.05) stop_wheels(c);
+        return false;
+      }
+    }
+    // speed: ramp up, slow down to arrive, never below a crawl
+    const double a = 0.5;
+    const double v_stop = std::sqrt(2.0 * a * std::max(0.0, dist - 0.5 * tol));
+    const double v_target = std::min({cruise, v_stop + 0.02, std::max(0.04, dist)});
+    if (phase == Phase::Align) {
+      const WheelCommand w = icr_steering(wheels, icr, std::max(v_target, 1e-3));
+      apply_wheels(w, c);
+      stop_wheels(c);
+      speed = 0.0;
+      if (steer_error(s, c) < 0.03 || phase_time > 2.0) phase = Phase::Move;
+      return false;
+    }
+    speed = std::min(v_target, speed + a * control_dt);
+    const WheelCommand w = icr.ok() ? icr_steering(wheels, icr, speed) : icr_steering(wheels, 0.0, speed);
+    apply_wheels(w, c);
+    return false;
+  }
+
+  bool turn_step(const RoverState& s, double heading, double tol, double rate, RoverCommand& c) {
+    const double err = wrap(heading - s.yaw);
+    if (std::fabs(err) <= tol && std::fabs(s.angular_velocity.z()) < 0.05) {
+      stop_wheels(c);
+      return true;
+    }
+    const double omega = std::clamp(2.0 * err, -rate, rate);
+    const double omega_min = 0.05;
+    apply_wheels(point_turn(wheels, std::fabs(omega) < omega_min ? std::copysign(omega_min, err) : omega), c);
+    if (std::fabs(err) <= tol) stop_wheels(c);
+    if (steer_error(s, c) > 0.05) stop_wheels(c);
+    return false;
+  }
+
+  // joint-space minimum-jerk move from q_start to q_goal over move_time; true when finished
+  bool joint_move_step(RoverCommand& c) {
+    const double tau = phase_time / move_time;
+    q_cmd = q_start + min_jerk(tau) * (q_goal - q_start);
+    c.arm_q = q_cmd;
+    c.arm_qd = (min_jerk_rate(tau) / move_time) * (q_goal - q_start);
+    return tau >= 1.0;
+  }
+  void begin_joint_move(const Vec5& from, const Vec5& to) {
+    q_start = from;
+    q_goal = to;
+    double t = 0.5;
+    for (int i = 0; i < 5; ++i) {
+      const double vmax = model.arm.joint(i).max_velocity;
+      const double v = std::isfinite(vmax) && vmax > 0.0 ? 0.5 * vmax : 0.75;
+      t = std::max(t, 1.875 * std::fabs(to[i] - from[i]) / v);  // min-jerk peak rate = 1.875 dq / T
+    }
+    move_time = t;
+  }
+
+  void update(const RoverState& s, RoverCommand& c) {
+    if (!arm_initialised) {
+      q_cmd = s.arm_q;
+      arm_initialised = true;
+    }
+    hold_arm(c);
+    if (task >= world.mission.size()) {
+      stop_wheels(c);
+      return;
+    }
+    const MissionTask& t = world.mission[task];
+    if (task_time > timeout_of(t, s)) {
+      double err = kNaN;
+      if (t.type == MissionTask::Type::DriveTo) err = (t.point.head<2>() - s.body.translation.head<2>()).norm();
+      if (t.type == MissionTask::Type::Reach) err = (t.point - s.tool).norm();
+      stop_wheels(c);
+      next_task(false, err);
+      return;
+    }
+    switch (t.type) {
+      case MissionTask::Type::Wait:
+        stop_wheels(c);
+        if (task_time >= t.duration) next_task(true, kNaN);
+        break;
+      case MissionTask::Type::DriveTo: {
+        const double cruise = t.speed > 0.0 ? t.speed : world.rover.speed;
+        if (phase == Phase::Settle) {
+          stop_wheels(c);
+          if (phase_time > 0.5) next_task(true, (t.point.head<2>() - s.body.translation.head<2>()).norm());
+          break;
+        }
+        if (drive_step(s, t.point.head<2>(), cruise, t.tolerance, c)) {
+          phase = Phase::Settle;
+          phase_time = 0.0;
+        }
+        break;
+      }
+      case MissionTask::Type::TurnInPlace:
+        if (turn_step(s, t.heading, t.tolerance, t.rate, c)) next_task(true, kNaN);
+        break;
+      case MissionTask::Type::ArmJoints:
+        stop_wheels(c);
+        if (phase == Phase::Start) {
+          begin_joint_move(q_cmd, t.q);
+          phase = Phase::Move;
+          phase_time = 0.0;
+        }
+        if (joint_move_step(c) && phase_time > move_time + 0.3) next_task(true, kNaN);
+        break;
+      case MissionTask::Type::ArmLine: arm_line_step(s, t, c); break;
+      case MissionTask::Type::Reach: reach_step(s, t, c); break;
+    }
+  }
+
+  Eigen::Vector3d task_point_in_arm(const RoverState& s, const MissionTask& t, const Eigen::Vector3d& p) const {
+    if (t.frame == "world") return to_arm(s, p);
+    if (t.frame == "body") return model.arm_base.rotation.transpose() * (p - model.arm_base.translation);
+    return p;
+  }
+
+  void arm_line_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
+    stop_wheels(c);
+    if (phase == Phase::Start) {
+      line_to = task_point_in_arm(s, t, t.point);
+      line_from = t.has_from ? task_point_in_arm(s, t, t.from) : to_arm(s, s.tool);
+      line_max_dev = 0.0;
+      Vec5 q;
+      if (t.has_from && arm_ik(line_from, q_cmd, q, true)) {
+        begin_joint_move(q_cmd, q);
+        phase = Phase::Align;  // first move to the start of the line
+      } else {
+        if (t.has_from) {  // the start is out of reach
+          next_task(false, kNaN);
+          return;
+        }
+        phase = Phase::Move;
+        move_time = std::max(0.5, 1.875 * (line_to - line_from).norm() / t.speed);
+      }
+      phase_time = 0.0;
+    }
+    if (phase == Phase::Align) {
+      if (joint_move_step(c) && phase_time > move_time + 0.5) {
+        phase = Phase::Move;
+        phase_time = 0.0;
+        move_time = std::max(0.5, 1.875 * (line_to - line_from).norm() / t.speed);
+      }
+      tool_target = to_world(s, line_from);
+      return;
+    }
+    const Eigen::Vector3d d = line_to - line_from;
+    if (phase == Phase::Move) {
+      const double tau = phase_time / move_time;
+      const double tau_next = (phase_time + control_dt) / move_time;
+      const Eigen::Vector3d p = line_from + min_jerk(tau) * d;
+      const Eigen::Vector3d p_next = line_from + min_jerk(tau_next) * d;
+      Vec5 q, q_next;
+      arm_ik(p, q_cmd, q, false);
+      arm_ik(p_next, q, q_next, false);
+      q_cmd = q;
+      c.arm_q = q;
+      c.arm_qd = (q_next - q) / control_dt;
+      tool_target = to_world(s, p);
+      if (tau >= 1.0) {
+        phase = Phase::Settle;
+        phase_time = 0.0;
+      }
+    } else {
+      hold_arm(c);
+      tool_target = to_world(s, line_to);
+    }
+    // deviation of the actual tool from the line (arm frame), during the move and settling
+    const Eigen::Vector3d a = to_arm(s, s.tool) - line_from;
+    const double len = d.norm();
+    const double along = len > 0.0 ? std::clamp(a.dot(d) / (len * len), 0.0, 1.0) : 0.0;
+    line_max_dev = std::max(line_max_dev, (a - along * d).norm());
+    if (phase == Phase::Settle && phase_time > 0.5) {
+      const double end_err = (to_arm(s, s.tool) - line_to).norm();
+      next_task(end_err <= t.tolerance && line_max_dev <= t.tolerance, line_max_dev);
+    }
+  }
+
+  void reach_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
+    if (sub_drive) {
+      hold_arm(c);
+      if (drive_step(s, sub_goal, world.rover.speed, 0.03, c)) {
+        sub_drive = false;
+        sub_turn = true;
+        phase = Phase::Start;
+      }
+      return;
+    }
+    if (sub_turn) {
+      hold_arm(c);
+      if (turn_step(s, sub_heading, 0.02, 0.4, c)) {
+        sub_turn = false;
+        phase = Phase::Start;
+        phase_time = 0.0;
+      }
+      return;
+    }
+    stop_wheels(c);
+    tool_target = t.point;
+    if (phase == Phase::Start) {
+      if (std::fabs(s.linear_velocity.norm()) > 0.02 && phase_time < 2.0) return;  // let the base settle
+      Vec5 q;
+      if (arm_ik(to_arm(s, t.point), q_cmd, q, true)) {
+        begin_joint_move(q_cmd, q);
+        phase = Phase::Move;
+        phase_time = 0.0;
+      } else if (repositions < 2) {
+        // stand-off: the arm base at a comfortable horizontal reach from the target, facing it
+        ++repositions;
+        const Eigen::Vector2d here = s.body.translation.head<2>(), target = t.point.head<2>();
+        Eigen::Vector2d dir = target - here;
+        if (dir.norm() < 1e-6) dir = Eigen::Vector2d(std::cos(s.yaw), std::sin(s.yaw));
+        dir.normalize();
+        const double arm_offset = model.arm_base.translation.x();
+        const double comfortable = 0.5 * (model.arm.joint(1).a + model.arm.joint(2).a) + 0.1;
+        sub_goal = target - dir * (arm_offset + comfortable);
+        sub_heading = std::atan2(dir.y(), dir.x());
+        sub_drive = true;
+        phase = Phase::Start;
+      } else {
+        next_task(false, (t.point - s.tool).norm());
+      }
+      return;
+    }
+    if (phase == Phase::Move) {
+      if (joint_move_step(c)) {
+        phase = Phase::Settle;
+        phase_time = 0.0;
+      }
+      return;
+    }
+    // settle: re-solve with the measured body pose until the tool is there
+    Vec5 q;
+    if (arm_ik(to_arm(s, t.point), q_cmd, q, false)) q_cmd = q;
+    hold_arm(c);
+    const double err = (t.point - s.tool).norm();
+    if ((err <= 0.5 * t.tolerance && phase_time > 0.5) || phase_time > 3.0) next_task(err <= t.tolerance, err);
+  }
+};
+
+MissionController::MissionController() : impl_(std::make_unique<Impl>()) {}
+MissionController::~MissionController() = default;
+
+void MissionController::start(const RoverModel& model, const WorldDescription& world) {
+  impl_->model = model;
+  impl_->world = world;
+  impl_->wheels = RockerBogieModel(model.geometry);
+  impl_->control_dt = 1.0 / world.rover.control_rate;
+  impl_->reports.reserve(world.mission.size());
+}
+
+void MissionController::update(const RoverState& state, RoverCommand& command) {
+  impl_->update(state, command);
+  impl_->phase_time += impl_->control_dt;
+  impl_->task_time += impl_->control_dt;
+}
+
+bool MissionController::finished() const { return impl_->task >= impl_->world.mission.size(); }
+
+bool MissionController::driving() const {
+  if (finished()) return false;
+  const auto type = impl_->world.mission[impl_->task].type;
+  return (type == MissionTask::Type::DriveTo && impl_->phase == Impl::Phase::Move) || impl_->sub_drive;
+}
+
+Eigen::Vector3d MissionController::tool_target() const { return impl_->tool_target; }
+std::vector<GoalReport> MissionController::goals() const { return impl_->reports; }
+
+}  // namespace mobmanip::sim

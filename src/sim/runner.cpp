@@ -1,0 +1,325 @@
+// One run: world + rover + controller, the step loop, outcome detection, telemetry CSV and summary JSON.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/model_loader.hpp"
+#include "mobmanip/sim/run.hpp"
+#include "mobmanip/sim/simulation.hpp"
+#include "mobmanip/stability.hpp"
+
+namespace mobmanip::sim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+// a FILE* that is always closed; rows go into a large stdio buffer, flushed at the end
+class OutputFile {
+ public:
+  OutputFile(const std::string& path, const char* what) {
+    if (path.empty()) return;
+    f_ = std::fopen(path.c_str(), "wb");
+    if (!f_) throw InputError("option --" + std::string(what) + ": cannot write '" + path + "'");
+    std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);
+  }
+  ~OutputFile() { close(); }
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  std::FILE* get() const { return f_; }
+  void close() {
+    if (f_) std::fclose(f_);
+    f_ = nullptr;
+  }
+
+ private:
+  std::FILE* f_ = nullptr;
+};
+
+// force-angle margin (rad) of the support polygon of the wheels in contact (all six when fewer than 3)
+double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity, const RoverModel& model) {
+  std::array<Eigen::Vector3d, kWheelCount> pts;
+  int n = 0;
+  for (int pass = 0; pass < 2 && n < 3; ++pass) {
+    n = 0;
+    for (int i = 0; i < kWheelCount; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      if (pass == 0 && !s.wheel_contact[si]) continue;
+      pts[static_cast<std::size_t>(n++)] = s.wheel_centre[si] - model.geometry.wheel_radius[si] * Eigen::Vector3d::UnitZ();
+    }
+  }
+  MassPoint com;
+  com.mass = mass;
+  com.position = s.com;
+  const StabilityResult r = force_angle_stability(pts.data(), n, com, gravity);
+  return r.status == StabilityStatus::Ok ? r.min_force_angle : std::numeric_limits<double>::quiet_NaN();
+}
+
+void write_row(std::FILE* f, const RoverState& s, const Eigen::Vector3d& tool_cmd, double margin) {
+  char buf[1024];
+  int n = std::snprintf(buf, sizeof buf, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", s.time,
+                        s.body.translation.x(), s.body.translation.y(), s.body.translation.z(), s.roll, s.pitch, s.yaw,
+                        s.rocker[0], s.rocker[1], s.bogie[0], s.bogie[1]);
+  for (int i : {0, 2, 3, 5}) n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.steer[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < kWheelCount; ++i)
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.5f", s.wheel_rate[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 5; ++i) n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.arm_q[i]);
+  n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f,%.6f,%.6f", s.tool.x(), s.tool.y(), s.tool.z());
+  for (int i = 0; i < 3; ++i) {
+    if (std::isfinite(tool_cmd[i]))
+      n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", tool_cmd[i]);
+    else
+      n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",");
+  }
+  if (std::isfinite(margin))
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.5f", margin);
+  else
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",");
+  n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%d\n", s.contacts);
+  std::fwrite(buf, 1, static_cast<std::size_t>(n), f);
+}
+
+std::string json_number(double x, const char* fmt = "%.9g") {
+  if (!std::isfinite(x)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, x);
+  return buf;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string telemetry_header() {
+  std::string h =
+      "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,rocker_left_rad,rocker_right_rad,bogie_left_rad,bogie_right_rad,"
+      "steer_1_rad,steer_3_rad,steer_4_rad,steer_6_rad";
+  for (int i = 1; i <= kWheelCount; ++i) h += ",wheel_rate_" + std::to_string(i) + "_rad_s";
+  for (int i = 1; i <= 5; ++i) h += ",arm_q" + std::to_string(i) + "_rad";
+  h += ",tool_x_m,tool_y_m,tool_z_m,tool_cmd_x_m,tool_cmd_y_m,tool_cmd_z_m,stability_margin_rad,contacts";
+  return h;
+}
+
+std::string summary_json(const RunSummary& s) {
+  std::ostringstream o;
+  o << "{\n";
+  o << "  \"world\": " << json_string(s.world) << ",\n";
+  o << "  \"seed\": " << s.seed << ",\n";
+  o << "  \"dt\": " << json_number(s.dt) << ",\n";
+  o << "  \"steps\": " << s.steps << ",\n";
+  o << "  \"sim_time_s\": " << json_number(s.sim_time_s) << ",\n";
+  o << "  \"wall_time_s\": " << json_number(s.wall_time_s) << ",\n";
+  o << "  \"real_time_factor\": " << json_number(s.real_time_factor) << ",\n";
+  o << "  \"outcome\": " << json_string(s.outcome) << ",\n";
+  o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
+  o << "  \"distance_m\": " << json_number(s.distance_m) << ",\n";
+  o << "  \"max_roll_deg\": " << json_number(s.max_roll_deg) << ",\n";
+  o << "  \"max_pitch_deg\": " << json_number(s.max_pitch_deg) << ",\n";
+  o << "  \"min_stability_margin\": " << json_number(s.min_stability_margin) << ",\n";
+  o << "  \"max_differential_error_deg\": " << json_number(s.max_differential_error_deg) << ",\n";
+  o << "  \"final_pose\": {\"x\": " << json_number(s.final_x) << ", \"y\": " << json_number(s.final_y)
+    << ", \"z\": " << json_number(s.final_z) << ", \"roll\": " << json_number(s.final_roll)
+    << ", \"pitch\": " << json_number(s.final_pitch) << ", \"yaw\": " << json_number(s.final_yaw) << "},\n";
+  o << "  \"goals\": [";
+  for (std::size_t i = 0; i < s.goals.size(); ++i) {
+    const GoalReport& g = s.goals[i];
+    o << (i ? ",\n" : "\n") << "    {\"name\": " << json_string(g.name) << ", \"reached\": " << (g.reached ? "true" : "false")
+      << ", \"error_m\": " << json_number(g.error_m) << "}";
+  }
+  o << (s.goals.empty() ? "],\n" : "\n  ],\n");
+  o << "  \"frames_written\": " << s.frames_written << ",\n";
+  o << "  \"telemetry_rows\": " << s.telemetry_rows << ",\n";
+  o << "  \"mean_step_us\": " << json_number(s.mean_step_us, "%.3f") << "\n";
+  o << "}\n";
+  return o.str();
+}
+
+RunSummary run_simulation(const RunOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  WorldDescription world = load_world(opt.world_path);
+  for (const auto& kv : opt.overrides) apply_world_override(world, kv.first, kv.second);
+  if (opt.duration >= 0.0) world.duration = opt.duration;
+  if (opt.seed >= 0) world.seed = static_cast<std::uint64_t>(opt.seed);
+  if (opt.dt > 0.0) world.physics.dt = opt.dt;
+
+  RoverModel model = load_rover_model(world.rover.urdf);
+  Simulation sim(world, model);
+  MissionController mission;
+  Controller& controller = opt.controller ? *opt.controller : static_cast<Controller&>(mission);
+  controller.start(sim.model(), sim.world());
+
+  OutputFile telemetry(opt.telemetry_path, "telemetry");
+  OutputFile summary_file(opt.summary_path, "summary");  // opened now: a bad path fails before the run
+  if (telemetry.get()) std::fprintf(telemetry.get(), "%s\n", telemetry_header().c_str());
+
+  RunSummary sum;
+  sum.world = world.name;
+  sum.seed = world.seed;
+  sum.dt = world.physics.dt;
+  const double dt = world.physics.dt;
+  const long total_steps = static_cast<long>(std::llround(world.duration / dt));
+  const long control_every = std::max(1L, static_cast<long>(std::llround(1.0 / (world.rover.control_rate * dt))));
+  const long telemetry_every = std::max(1L, static_cast<long>(std::llround(1.0 / (world.telemetry_rate * dt))));
+  const long frame_every = opt.fps > 0.0 ? std::max(1L, static_cast<long>(std::llround(1.0 / (opt.fps * dt)))) : 0;
+  double total_mass = 0.0;
+  for (const auto& l : sim.model().links) total_mass += l.inertial.mass;
+  const Eigen::Vector3d gravity = world.physics.gravity;
+
+  RoverCommand command;
+  command.arm_q = sim.state().arm_q;
+  ScenePoses poses;
+  if (opt.frame_sink) opt.frame_sink->begin(sim.scene());
+
+  const bool tty = opt.progress && isatty(fileno(stderr));
+  const auto wall_start = Clock::now();
+  auto last_progress = wall_start;
+  double step_wall = 0.0;
+  Eigen::Vector3d last_pos = sim.state().body.translation;
+  Eigen::Vector2d stuck_anchor = last_pos.head<2>();
+  double stuck_since = 0.0;
+  sum.min_stability_margin = std::numeric_limits<double>::infinity();
+  std::string outcome;
+  const int rocker_l = sim.model().rocker_joints[0] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[0])].child_link : -1;
+  const int rocker_r = sim.model().rocker_joints[1] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[1])].child_link : -1;
+
+  auto record = [&](long step) {
+    const RoverState& s = sim.state();
+    const double margin = stability_margin(s, total_mass, gravity, sim.model());
+    if (std::isfinite(margin)) sum.min_stability_margin = std::min(sum.min_stability_margin, margin);
+    if (telemetry.get() && step % telemetry_every == 0) {
+      write_row(telemetry.get(), s, controller.tool_target(), margin);
+      ++sum.telemetry_rows;
+    }
+    if (opt.frame_sink && frame_every > 0 && step % frame_every == 0) {
+      sim.scene_poses(poses);
+      opt.frame_sink->frame(poses);
+    }
+  };
+
+  try {
+    record(0);
+    long step = 0;
+    for (; step < total_steps; ++step) {
+      if (opt.interrupt && opt.interrupt->load(std::memory_order_relaxed)) {
+        sum.interrupted = true;
+        outcome = "timeout";
+        break;
+      }
+      if (step % control_every == 0) {
+        controller.update(sim.state(), command);
+        sim.set_command(command);
+      }
+      const auto t0 = Clock::now();
+      sim.step();
+      step_wall += std::chrono::duration<double>(Clock::now() - t0).count();
+      const RoverState& s = sim.state();
+
+      // outcome checks
+      double lin = 0.0, ang = 0.0;
+      sim.max_speeds(lin, ang);
+      if (!sim.finite() || lin > world.outcome.max_linear_speed || ang > world.outcome.max_angular_speed) {
+        outcome = "diverged";
+        ++step;
+        break;
+      }
+      sum.distance_m += (s.body.translation - last_pos).head<2>().norm();
+      last_pos = s.body.translation;
+      sum.max_roll_deg = std::max(sum.max_roll_deg, std::fabs(s.roll) * kRadToDeg);
+      sum.max_pitch_deg = std::max(sum.max_pitch_deg, std::fabs(s.pitch) * kRadToDeg);
+      if (rocker_l >= 0 && rocker_r >= 0) {
+        const double pl = roll_pitch_yaw(sim.link_pose(rocker_l).rotation).y();
+        const double pr = roll_pitch_yaw(sim.link_pose(rocker_r).rotation).y();
+        sum.max_differential_error_deg =
+            std::max(sum.max_differential_error_deg, std::fabs(s.pitch - 0.5 * (pl + pr)) * kRadToDeg);
+      }
+      record(step + 1);
+      if (std::fabs(s.roll) > world.outcome.tip_angle || std::fabs(s.pitch) > world.outcome.tip_angle ||
+          s.body.rotation(2, 2) < 0.0) {
+        outcome = "tipped_over";
+        ++step;
+        break;
+      }
+      if (controller.driving()) {
+        if ((s.body.translation.head<2>() - stuck_anchor).norm() > world.outcome.stuck_distance) {
+          stuck_anchor = s.body.translation.head<2>();
+          stuck_since = s.time;
+        } else if (s.time - stuck_since > world.outcome.stuck_time) {
+          outcome = "stuck";
+          ++step;
+          break;
+        }
+      } else {
+        stuck_anchor = s.body.translation.head<2>();
+        stuck_since = s.time;
+      }
+      if (controller.finished()) {
+        outcome = "completed";
+        ++step;
+        break;
+      }
+      if (tty) {
+        const auto now = Clock::now();
+        if (now - last_progress > std::chrono::milliseconds(250)) {
+          last_progress = now;
+          const double wall = std::chrono::duration<double>(now - wall_start).count();
+          std::fprintf(stderr, "\r%s  t=%7.2f/%.0f s  x=%6.2f y=%6.2f  rtf=%5.1f ", world.name.c_str(), s.time,
+                       world.duration, s.body.translation.x(), s.body.translation.y(), wall > 0 ? s.time / wall : 0.0);
+          std::fflush(stderr);
+        }
+      }
+    }
+    if (outcome.empty()) outcome = world.mission.empty() ? "completed" : "timeout";
+    sum.steps = sim.steps();
+  } catch (...) {
+    if (telemetry.get()) std::fflush(telemetry.get());
+    if (opt.frame_sink) opt.frame_sink->end();
+    throw;
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  const RoverState& s = sim.state();
+  sum.outcome = outcome;
+  sum.sim_time_s = s.time;
+  sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;
+  sum.mean_step_us = sum.steps > 0 ? 1e6 * step_wall / static_cast<double>(sum.steps) : 0.0;
+  if (!std::isfinite(sum.min_stability_margin)) sum.min_stability_margin = std::numeric_limits<double>::quiet_NaN();
+  sum.final_x = s.body.translation.x();
+  sum.final_y = s.body.translation.y();
+  sum.final_z = s.body.translation.z();
+  sum.final_roll = s.roll * kRadToDeg;
+  sum.final_pitch = s.pitch * kRadToDeg;
+  sum.final_yaw = s.yaw * kRadToDeg;
+  sum.goals = controller.goals();
+  if (opt.frame_sink) sum.frames_written = opt.frame_sink->end();
+  telemetry.close();
+
+  if (summary_file.get()) {
+    const std::string text = summary_json(sum);
+    std::fwrite(text.data(), 1, text.size(), summary_file.get());
+    summary_file.close();
+  }
+  return sum;
+}
+
+}  // namespace mobmanip::sim

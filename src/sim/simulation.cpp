@@ -1,0 +1,914 @@
+// The ODE world: rover bodies and joints from the RoverModel, terrain, contacts, motors, the
+// rocker differential linkage, and the per-step state read-out.
+
+#include "mobmanip/sim/simulation.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <mutex>
+
+#include "mobmanip/sim/error.hpp"
+#include "terrain.hpp"
+
+namespace mobmanip::sim {
+namespace {
+
+constexpr double kPiD = 3.14159265358979323846;
+
+// what a geom is, stored in its user data as (tag + 1)
+enum GeomTag : std::intptr_t { kTagWheel0 = 0, kTagRover = 16, kTagStatic = 32, kTagDynamic = 48 };
+
+void* tag_ptr(std::intptr_t tag) { return reinterpret_cast<void*>(tag + 1); }
+std::intptr_t geom_tag(dGeomID g) { return reinterpret_cast<std::intptr_t>(dGeomGetData(g)) - 1; }
+
+void ode_init_once() {
+  static std::once_flag flag;
+  std::call_once(flag, [] {
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+  });
+}
+
+Eigen::Vector3d to_eigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+Eigen::Matrix3d to_eigen_rotation(const dReal* r) {  // ODE dMatrix3 is row-major 3x4
+  Eigen::Matrix3d m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+void to_ode_rotation(const Eigen::Matrix3d& m, dMatrix3 r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
+    r[i * 4 + 3] = 0.0;
+  }
+}
+
+}  // namespace
+
+Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& r) {
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
+}
+
+Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+struct Simulation::Impl {
+  WorldDescription world;
+  RoverModel model;
+  dWorldID ode_world = nullptr;
+  dSpaceID static_space = nullptr, rover_space = nullptr, dynamic_space = nullptr;
+  dJointGroupID contact_group = nullptr;
+
+  // rover bodies: one per group of links joined by fixed joints
+  struct Body {
+    dBodyID id = nullptr;
+    int root_link = -1;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the root link frame
+    double mass = 0.0;
+  };
+  std::vector<Body> bodies;
+  std::vector<int> link_body;      // body of each link
+  std::vector<Frame> link_in_root; // link frame in its body's root link frame
+  std::vector<dJointID> joint_ids; // per model joint (null for fixed)
+  std::vector<double> joint_unwrapped, joint_prev;  // continuous angle tracking
+  std::vector<dGeomID> rover_geoms;
+  std::array<dJointID, kWheelCount> wheel_joint{}, steer_joint{};
+  std::array<int, 5> arm_joint_index{};
+  dBodyID diff_bar = nullptr;
+  int root_body = 0;
+
+  // static and dynamic obstacles
+  std::vector<dGeomID> static_geoms;
+  struct DynamicObstacle {
+    dBodyID body;
+    dGeomID geom;
+    std::string name;
+  };
+  std::vector<DynamicObstacle> dynamic_obstacles;
+  std::deque<detail::HeightGrid> grids;         // heights (ODE keeps pointers into them)
+  std::deque<std::vector<double>> ode_heights;  // heights in ODE's sample order
+  std::vector<dHeightfieldDataID> hf_data;
+  struct ConvexData {
+    std::vector<dReal> planes, points;
+    std::vector<unsigned int> polygons;
+    std::vector<int> indices;  // trimesh
+  };
+  std::deque<ConvexData> convex_data;
+  std::vector<dTriMeshDataID> trimesh_data;
+
+  RoverCommand command;
+  RoverState state;
+  SceneDescription scene;
+  long step_count = 0;
+  double contact_erp = 0.2, contact_cfm = 1e-5;
+  std::vector<dContact> contact_buffer;
+  int contacts_this_step = 0;
+  std::array<bool, kWheelCount> wheel_touch{};
+
+  ~Impl() {
+    if (contact_group) dJointGroupDestroy(contact_group);
+    if (ode_world) dWorldDestroy(ode_world);
+    // destroying a space destroys the geoms in it (cleanup mode 1, the default)
+    if (rover_space) dSpaceDestroy(rover_space);
+    if (dynamic_space) dSpaceDestroy(dynamic_space);
+    if (static_space) dSpaceDestroy(static_space);
+    for (auto d : hf_data) dGeomHeightfieldDataDestroy(d);
+    for (auto d : trimesh_data) dGeomTriMeshDataDestroy(d);
+  }
+
+  [[noreturn]] void fail(const std::string& msg) const { throw InputError(world.path + ": " + msg); }
+
+  // ---------------------------------------------------------------------------------------------
+  void apply_model_overrides() {
+    const auto& r = world.rover;
+    if (r.wheel_radius > 0.0) {
+      for (int i = 0; i < kWheelCount; ++i) {
+        model.geometry.wheel_radius[static_cast<std::size_t>(i)] = r.wheel_radius;
+        const int wj = model.wheel_joints[static_cast<std::size_t>(i)];
+        if (wj < 0) continue;
+        Link& wl = model.links[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(wj)].child_link)];
+        for (auto* list : {&wl.collisions, &wl.visuals})
+          for (auto& g : *list)
+            if (g.type == GeometryType::Cylinder || g.type == GeometryType::Sphere) g.radius = r.wheel_radius;
+      }
+    }
+    if (r.wheel_torque > 0.0)
+      for (int wj : model.wheel_joints)
+        if (wj >= 0) model.joints[static_cast<std::size_t>(wj)].effort = r.wheel_torque;
+  }
+
+  // world pose of every link at the zero configuration, the body placed at `base`
+  std::vector<Frame> zero_pose_links(const Frame& base) const {
+    std::vector<Frame> T(model.links.size());
+    std::vector<bool> done(model.links.size(), false);
+    T[0] = base;
+    done[0] = true;
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (const auto& j : model.joints) {
+        const auto p = static_cast<std::size_t>(j.parent_link), c = static_cast<std::size_t>(j.child_link);
+        if (done[p] && !done[c]) {
+          T[c] = T[p] * j.origin;
+          done[c] = true;
+          progress = true;
+        }
+      }
+    }
+    return T;
+  }
+
+  void build_terrain() {
+    const Eigen::Vector2d spawn = world.rover.position.head<2>();
+    if (world.ground.enabled) {
+      dGeomID g = dCreatePlane(static_space, 0, 0, 1, world.ground.height);
+      dGeomSetData(g, tag_ptr(kTagStatic));
+      static_geoms.push_back(g);
+    }
+    for (const auto& spec : world.heightfields) {
+      grids.push_back(detail::make_height_grid(spec, spawn, world.path));
+      const detail::HeightGrid& grid = grids.back();
+      // ODE's heightfield: local x = width (world x), local z = depth, heights along local y. A rotation
+      // of +90 deg about x maps local y to world z and local z to world -y, so ODE row j is world row ny-1-j.
+      std::vector<double>& h = ode_heights.emplace_back(grid.heights.size());
+      for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i)
+          h[static_cast<std::size_t>(j * grid.nx + i)] = grid.heights[static_cast<std::size_t>((grid.ny - 1 - j) * grid.nx + i)];
+      dHeightfieldDataID d = dGeomHeightfieldDataCreate();
+      hf_data.push_back(d);
+      const double thickness = std::max(1.0, grid.max_height - grid.min_height);
+      dGeomHeightfieldDataBuildDouble(d, h.data(), 0, grid.size_x, grid.size_y, grid.nx, grid.ny, 1.0, 0.0, thickness, 0);
+      dGeomHeightfieldDataSetBounds(d, grid.min_height, grid.max_height);
+      dGeomID g = dCreateHeightfield(static_space, d, 1);
+      dMatrix3 R;
+      dRFromAxisAndAngle(R, 1, 0, 0, 0.5 * kPiD);
+      dGeomSetRotation(g, R);
+      dGeomSetPosition(g, grid.centre.x(), grid.centre.y(), grid.centre.z());
+      dGeomSetData(g, tag_ptr(kTagStatic));
+      static_geoms.push_back(g);
+      SceneHeightfield sh;
+      sh.samples_x = grid.nx;
+      sh.samples_y = grid.ny;
+      sh.size_x = grid.size_x;
+      sh.size_y = grid.size_y;
+      sh.centre = grid.centre;
+      sh.heights.assign(grid.heights.begin(), grid.heights.end());
+      scene.heightfields.push_back(std::move(sh));
+    }
+    scene.ground_plane = world.ground.enabled;
+
+    // a static geom placed at `pose`, drawn with `mesh`
+    auto place_static = [&](dGeomID g, const Frame& pose, SceneMesh mesh, const Eigen::Vector4f& rgba) {
+      dGeomSetPosition(g, pose.translation.x(), pose.translation.y(), pose.translation.z());
+      dMatrix3 R;
+      to_ode_rotation(pose.rotation, R);
+      dGeomSetRotation(g, R);
+      dGeomSetData(g, tag_ptr(kTagStatic));
+      static_geoms.push_back(g);
+      scene.meshes.push_back(std::move(mesh));
+      SceneObject o;
+      o.mesh = static_cast<int>(scene.meshes.size()) - 1;
+      o.local = pose;
+      o.rgba = rgba;
+      scene.objects.push_back(o);
+    };
+    auto add_static_box = [&](const Eigen::Vector3d& size, const Frame& pose, const Eigen::Vector4f& rgba) {
+      place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba);
+    };
+
+    for (const auto& s : world.stairs) {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      for (int k = 0; k < s.steps; ++k) {
+        const double top = (k + 1) * s.rise;
+        const double len = k + 1 == s.steps ? s.run + s.landing : s.run;
+        const Eigen::Vector3d centre_local(k * s.run + 0.5 * len, 0.0, 0.5 * top);
+        add_static_box(Eigen::Vector3d(len, s.width, top), Frame{R, s.position + R * centre_local},
+                       Eigen::Vector4f(0.62f, 0.6f, 0.58f, 1.0f));
+      }
+    }
+    for (const auto& r : world.ramps) {
+      const double angle = std::atan2(r.height, r.length), slope = std::hypot(r.length, r.height);
+      const double thick = 0.2;
+      const Eigen::Matrix3d Ryaw = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Matrix3d Rpitch = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      // the top face runs from the foot edge (0, 0, 0) to (length, 0, height); the box hangs below it
+      const Eigen::Vector3d top_mid(0.5 * r.length, 0.0, 0.5 * r.height);
+      const Eigen::Vector3d normal = Rpitch * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d centre_local = top_mid - 0.5 * thick * normal;
+      add_static_box(Eigen::Vector3d(slope, r.width, thick), Frame{Ryaw * Rpitch, r.position + Ryaw * centre_local},
+                     Eigen::Vector4f(0.55f, 0.58f, 0.62f, 1.0f));
+    }
+    for (const auto& b : world.boxes) {
+      const Frame pose{rotation_from_rpy(b.rpy), b.position};
+      if (b.mass <= 0.0) {
+        add_static_box(b.size, pose, b.rgba);
+        continue;
+      }
+      dBodyID body = dBodyCreate(ode_world);
+      dMass m;
+      dMassSetBoxTotal(&m, b.mass, b.size.x(), b.size.y(), b.size.z());
+      dBodySetMass(body, &m);
+      dGeomID g = dCreateBox(dynamic_space, b.size.x(), b.size.y(), b.size.z());
+      dGeomSetBody(g, body);
+      dGeomSetData(g, tag_ptr(kTagDynamic));
+      set_body_pose(body, pose);
+      add_dynamic_scene(g, detail::box_mesh(b.size), b.rgba, b.name);
+      dynamic_obstacles.push_back({body, g, b.name});
+    }
+    int field = 0;
+    for (const auto& rf : world.rocks) {
+      mobmanip::detail::SplitMix64 rng(rf.seed * 0x100000001b3ULL + world.seed);
+      for (int i = 0; i < rf.count; ++i) {
+        const double size = rng.uniform(rf.size_min, rf.size_max);
+        detail::ConvexShape shape = detail::make_rock(rng, size);
+        const double x = rng.uniform(rf.region[0], rf.region[2]), y = rng.uniform(rf.region[1], rf.region[3]);
+        const double yaw = rng.uniform(-kPiD, kPiD);
+        const double hz = shape.half_extents.z();
+        const double ground = terrain_height(x, y);
+        const Frame pose{Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                         Eigen::Vector3d(x, y, ground + hz - 2.0 * hz * rf.embed)};
+        ConvexData& cd = convex_data.emplace_back();
+        for (const auto& p : shape.points) cd.points.insert(cd.points.end(), {p.x(), p.y(), p.z()});
+        for (const auto& pl : shape.planes) cd.planes.insert(cd.planes.end(), {pl[0], pl[1], pl[2], pl[3]});
+        for (const auto& f : shape.faces) {
+          cd.polygons.insert(cd.polygons.end(), {3u, static_cast<unsigned>(f[0]), static_cast<unsigned>(f[1]),
+                                                 static_cast<unsigned>(f[2])});
+          cd.indices.insert(cd.indices.end(), {f[0], f[1], f[2]});
+        }
+        dSpaceID space = rf.dynamic ? dynamic_space : static_space;
+        dGeomID g;
+        if (rf.shape == "trimesh") {
+          dTriMeshDataID td = dGeomTriMeshDataCreate();
+          trimesh_data.push_back(td);
+          dGeomTriMeshDataBuildDouble(td, cd.points.data(), 3 * sizeof(dReal), static_cast<int>(shape.points.size()),
+                                      cd.indices.data(), static_cast<int>(cd.indices.size()), 3 * sizeof(int));
+          g = dCreateTriMesh(space, td, nullptr, nullptr, nullptr);
+        } else {
+          g = dCreateConvex(space, cd.planes.data(), static_cast<unsigned>(shape.planes.size()), cd.points.data(),
+                            static_cast<unsigned>(shape.points.size()), cd.polygons.data());
+        }
+        const std::string name = "rock_" + std::to_string(field) + "_" + std::to_string(i);
+        const Eigen::Vector4f rgba(0.45f, 0.42f, 0.38f, 1.0f);
+        if (rf.dynamic) {
+          dBodyID body = dBodyCreate(ode_world);
+          dMass m;  // the inertia of the bounding ellipsoid, the mass of the hull
+          const double mass = rf.density * shape.volume;
+          const Eigen::Vector3d e = shape.half_extents;
+          dMassSetParameters(&m, mass, 0, 0, 0, 0.2 * mass * (e.y() * e.y() + e.z() * e.z()),
+                             0.2 * mass * (e.x() * e.x() + e.z() * e.z()), 0.2 * mass * (e.x() * e.x() + e.y() * e.y()), 0, 0, 0);
+          dBodySetMass(body, &m);
+          dGeomSetBody(g, body);
+          set_body_pose(body, pose);
+          dGeomSetData(g, tag_ptr(kTagDynamic));
+          add_dynamic_scene(g, detail::convex_mesh(shape), rgba, name);
+          dynamic_obstacles.push_back({body, g, name});
+        } else {
+          place_static(g, pose, detail::convex_mesh(shape), rgba);
+        }
+      }
+      ++field;
+    }
+    for (const auto& mk : world.markers) {
+      scene.meshes.push_back(detail::sphere_mesh(mk.radius));
+      SceneObject o;
+      o.mesh = static_cast<int>(scene.meshes.size()) - 1;
+      o.local.translation = mk.position;
+      o.rgba = mk.rgba;
+      o.cast_shadow = false;
+      scene.objects.push_back(o);
+    }
+  }
+
+  std::vector<std::pair<dGeomID, std::string>> pending_dynamic_scene;
+  void add_dynamic_scene(dGeomID g, SceneMesh mesh, const Eigen::Vector4f& rgba, const std::string& name) {
+    scene.meshes.push_back(std::move(mesh));
+    SceneObject o;
+    o.mesh = static_cast<int>(scene.meshes.size()) - 1;
+    o.body = -2 - static_cast<int>(pending_dynamic_scene.size());  // fixed up once the link count is known
+    o.rgba = rgba;
+    scene.objects.push_back(o);
+    pending_dynamic_scene.emplace_back(g, name);
+  }
+
+  static void set_body_pose(dBodyID b, const Frame& f) {
+    dBodySetPosition(b, f.translation.x(), f.translation.y(), f.translation.z());
+    dMatrix3 R;
+    to_ode_rotation(f.rotation, R);
+    dBodySetRotation(b, R);
+  }
+
+  double terrain_height(double x, double y) const {
+    double h = world.ground.enabled ? world.ground.height : -std::numeric_limits<double>::infinity();
+    for (const auto& g : grids) h = std::max(h, g.height_at(x, y));
+    return std::isfinite(h) ? h : 0.0;
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  void build_rover() {
+    const std::size_t nl = model.links.size();
+    if (nl == 0) fail("the rover model has no links");
+    for (int i = 0; i < kWheelCount; ++i)
+      if (model.wheel_joints[static_cast<std::size_t>(i)] < 0 ||
+          model.wheel_joints[static_cast<std::size_t>(i)] >= static_cast<int>(model.joints.size()))
+        fail("the rover model lacks wheel_" + std::to_string(i + 1) + "_joint");
+    // group links joined by fixed joints
+    link_body.assign(nl, -1);
+    link_in_root.assign(nl, Frame{});
+    std::vector<std::vector<int>> child_joints(nl);
+    for (std::size_t j = 0; j < model.joints.size(); ++j)
+      child_joints[static_cast<std::size_t>(model.joints[j].parent_link)].push_back(static_cast<int>(j));
+    std::vector<int> stack{0};
+    bodies.push_back(Body{nullptr, 0, Eigen::Vector3d::Zero(), 0.0});
+    link_body[0] = 0;
+    while (!stack.empty()) {
+      const int l = stack.back();
+      stack.pop_back();
+      for (int j : child_joints[static_cast<std::size_t>(l)]) {
+        const Joint& jt = model.joints[static_cast<std::size_t>(j)];
+        const auto c = static_cast<std::size_t>(jt.child_link);
+        if (jt.type == JointType::Fixed) {
+          link_body[c] = link_body[static_cast<std::size_t>(l)];
+          link_in_root[c] = link_in_root[static_cast<std::size_t>(l)] * jt.origin;
+        } else {
+          bodies.push_back(Body{nullptr, jt.child_link, Eigen::Vector3d::Zero(), 0.0});
+          link_body[c] = static_cast<int>(bodies.size()) - 1;
+        }
+        stack.push_back(jt.child_link);
+      }
+    }
+    // spawn: the body frame at the requested pose, lifted so the lowest wheel clears the terrain
+    Frame base{rotation_from_rpy(world.rover.rpy), world.rover.position};
+    base.translation.z() = 0.0;
+    {
+      std::vector<Frame> T0 = zero_pose_links(base);
+      double lift = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < kWheelCount; ++i) {
+        const int wl = model.joints[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])].child_link;
+        const Eigen::Vector3d c = T0[static_cast<std::size_t>(wl)].translation;
+        const double r = model.geometry.wheel_radius[static_cast<std::size_t>(i)];
+        lift = std::max(lift, terrain_height(c.x(), c.y()) + world.rover.clearance + r - c.z());
+      }
+      base.translation.z() = lift + world.rover.position.z();
+    }
+    const std::vector<Frame> T = zero_pose_links(base);
+
+    // mass properties per body, in the root link frame
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      double m = 0.0;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (std::size_t l = 0; l < nl; ++l) {
+        if (link_body[l] != static_cast<int>(b)) continue;
+        const Inertial& in = model.links[l].inertial;
+        m += in.mass;
+        c += in.mass * (link_in_root[l].rotation * in.com + link_in_root[l].translation);
+      }
+      if (m < 1e-6) {
+        bodies[b].mass = 0.01;  // massless link: a token mass so ODE has something to integrate
+        bodies[b].com.setZero();
+      } else {
+        bodies[b].mass = m;
+        bodies[b].com = c / m;
+      }
+      Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+      for (std::size_t l = 0; l < nl; ++l) {
+        if (link_body[l] != static_cast<int>(b)) continue;
+        const Inertial& in = model.links[l].inertial;
+        const Eigen::Matrix3d& R = link_in_root[l].rotation;
+        const Eigen::Vector3d d = R * in.com + link_in_root[l].translation - bodies[b].com;
+        I += R * in.inertia * R.transpose() + in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+      }
+      // keep the tensor positive definite (tiny links, rounding in the URDF)
+      const double floor_value = 1e-6 * std::max(1.0, I.trace());
+      I += floor_value * Eigen::Matrix3d::Identity();
+      dBodyID id = dBodyCreate(ode_world);
+      dMass mass;
+      dMassSetParameters(&mass, bodies[b].mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+      dBodySetMass(id, &mass);
+      const Frame& root = T[static_cast<std::size_t>(bodies[b].root_link)];
+      set_body_pose(id, Frame{root.rotation, root.rotation * bodies[b].com + root.translation});
+      dBodySetAutoDisableFlag(id, 0);
+      bodies[b].id = id;
+    }
+    root_body = link_body[0];
+
+    // collision geoms, in the body (centre-of-mass) frame
+    for (std::size_t l = 0; l < nl; ++l) {
+      const Body& b = bodies[static_cast<std::size_t>(link_body[l])];
+      std::intptr_t tag = kTagRover;
+      for (int i = 0; i < kWheelCount; ++i)
+        if (model.joints[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])].child_link ==
+            static_cast<int>(l))
+          tag = kTagWheel0 + i;
+      for (const Geometry& geo : model.links[l].collisions) {
+        dGeomID g = nullptr;
+        switch (geo.type) {
+          case GeometryType::Box: g = dCreateBox(rover_space, geo.box_size.x(), geo.box_size.y(), geo.box_size.z()); break;
+          case GeometryType::Cylinder: g = dCreateCylinder(rover_space, geo.radius, geo.length); break;
+          case GeometryType::Sphere: g = dCreateSphere(rover_space, geo.radius); break;
+          case GeometryType::Mesh: {
+            if (geo.mesh < 0 || geo.mesh >= static_cast<int>(model.meshes.size())) continue;
+            const Mesh& mesh = model.meshes[static_cast<std::size_t>(geo.mesh)];
+            if (mesh.indices.size() < 3) continue;
+            dTriMeshDataID td = dGeomTriMeshDataCreate();
+            trimesh_data.push_back(td);
+            dGeomTriMeshDataBuildSingle(td, mesh.vertices.data(), sizeof(Eigen::Vector3f),
+                                        static_cast<int>(mesh.vertices.size()), mesh.indices.data(),
+                                        static_cast<int>(mesh.indices.size()), 3 * sizeof(std::uint32_t));
+            g = dCreateTriMesh(rover_space, td, nullptr, nullptr, nullptr);
+            break;
+          }
+        }
+        if (!g) continue;
+        dGeomSetBody(g, b.id);
+        const Frame off = link_in_root[l] * geo.origin;
+        dGeomSetOffsetPosition(g, off.translation.x() - b.com.x(), off.translation.y() - b.com.y(),
+                               off.translation.z() - b.com.z());
+        dMatrix3 R;
+        to_ode_rotation(off.rotation, R);
+        dGeomSetOffsetRotation(g, R);
+        dGeomSetData(g, tag_ptr(tag));
+        rover_geoms.push_back(g);
+      }
+    }
+
+    // joints
+    joint_ids.assign(model.joints.size(), nullptr);
+    joint_unwrapped.assign(model.joints.size(), 0.0);
+    joint_prev.assign(model.joints.size(), 0.0);
+    for (std::size_t j = 0; j < model.joints.size(); ++j) {
+      const Joint& jt = model.joints[j];
+      if (jt.type == JointType::Fixed) continue;
+      dBodyID parent = bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(jt.parent_link)])].id;
+      dBodyID child = bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(jt.child_link)])].id;
+      const Frame& Tp = T[static_cast<std::size_t>(jt.parent_link)];
+      const Frame Tj = Tp * jt.origin;
+      const Eigen::Vector3d axis = (Tj.rotation * jt.axis).normalized();
+      dJointID id;
+      if (jt.type == JointType::Prismatic) {
+        id = dJointCreateSlider(ode_world, nullptr);
+        dJointAttach(id, child, parent);
+        dJointSetSliderAxis(id, axis.x(), axis.y(), axis.z());
+        if (jt.upper > jt.lower) {
+          dJointSetSliderParam(id, dParamLoStop, jt.lower);
+          dJointSetSliderParam(id, dParamHiStop, jt.upper);
+        }
+      } else {
+        id = dJointCreateHinge(ode_world, nullptr);
+        dJointAttach(id, child, parent);  // body1 = child: angle and rate are the child's about the axis
+        dJointSetHingeAnchor(id, Tj.translation.x(), Tj.translation.y(), Tj.translation.z());
+        dJointSetHingeAxis(id, axis.x(), axis.y(), axis.z());
+        if (jt.type == JointType::Revolute && jt.upper > jt.lower) {
+          dJointSetHingeParam(id, dParamLoStop, std::max(jt.lower, -kPiD));
+          dJointSetHingeParam(id, dParamHiStop, std::min(jt.upper, kPiD));
+        }
+      }
+      joint_ids[j] = id;
+    }
+    for (int i = 0; i < kWheelCount; ++i) {
+      wheel_joint[static_cast<std::size_t>(i)] = joint_ids[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])];
+      const int sj = model.steer_joints[static_cast<std::size_t>(i)];
+      steer_joint[static_cast<std::size_t>(i)] = sj >= 0 ? joint_ids[static_cast<std::size_t>(sj)] : nullptr;
+    }
+    for (int i = 0; i < 5; ++i) arm_joint_index[static_cast<std::size_t>(i)] = model.arm_joints[static_cast<std::size_t>(i)];
+    // passive joints (rockers, bogies, anything not actuated): a little Coulomb friction via a zero-velocity motor
+    for (std::size_t j = 0; j < model.joints.size(); ++j) {
+      if (!joint_ids[j] || model.joints[j].type == JointType::Prismatic) continue;
+      dJointSetHingeParam(joint_ids[j], dParamVel, 0.0);
+      dJointSetHingeParam(joint_ids[j], dParamFMax, world.rover.passive_friction);
+    }
+    build_differential(T);
+  }
+
+  // The rocker differential: a bar hinged to the body about the body x axis, above and ahead of the rocker
+  // pivots; each bar end is tied by a massless rod (DBall) to a lever point on its rocker ahead of the
+  // pivot. A rocker turning by q about its (lateral) pivot moves its lever point vertically by about
+  // -d sin q, the rod moves the bar end by the same amount, and the bar's rotation moves the other end
+  // the opposite way: the rockers turn by opposite angles relative to the body.
+  void build_differential(const std::vector<Frame>& T) {
+    const int jl = model.rocker_joints[0], jr = model.rocker_joints[1];
+    if (jl < 0 || jr < 0 || !joint_ids[static_cast<std::size_t>(jl)] || !joint_ids[static_cast<std::size_t>(jr)]) return;
+    dVector3 pl, pr;
+    dJointGetHingeAnchor(joint_ids[static_cast<std::size_t>(jl)], pl);
+    dJointGetHingeAnchor(joint_ids[static_cast<std::size_t>(jr)], pr);
+    const Eigen::Vector3d p_left = to_eigen(pl), p_right = to_eigen(pr);
+    const Eigen::Matrix3d& Rb = T[0].rotation;
+    const Eigen::Vector3d ex = Rb.col(0), ez = Rb.col(2);
+    const double half = 0.5 * (p_left - p_right).norm();
+    const double lever = 0.5 * half, rod = 0.6 * half;
+    const Eigen::Vector3d a_left = p_left + lever * ex, a_right = p_right + lever * ex;
+    const Eigen::Vector3d b_left = a_left + rod * ez, b_right = a_right + rod * ez;
+    const Eigen::Vector3d hinge = 0.5 * (b_left + b_right);
+
+    diff_bar = dBodyCreate(ode_world);
+    dMass m;
+    dMassSetBoxTotal(&m, 0.2, 0.02, 2.0 * half, 0.02);
+    dMatrix3 R;
+    to_ode_rotation(Rb, R);
+    dMassRotate(&m, R);
+    dBodySetMass(diff_bar, &m);
+    dBodySetPosition(diff_bar, hinge.x(), hinge.y(), hinge.z());
+    dBodySetRotation(diff_bar, R);
+    dBodySetAutoDisableFlag(diff_bar, 0);
+    dJointID h = dJointCreateHinge(ode_world, nullptr);
+    dJointAttach(h, diff_bar, bodies[static_cast<std::size_t>(root_body)].id);
+    dJointSetHingeAnchor(h, hinge.x(), hinge.y(), hinge.z());
+    dJointSetHingeAxis(h, ex.x(), ex.y(), ex.z());
+    const dBodyID rocker_body[2] = {
+        bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(jl)].child_link)])].id,
+        bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(jr)].child_link)])].id};
+    const Eigen::Vector3d a[2] = {a_left, a_right}, bb[2] = {b_left, b_right};
+    for (int s = 0; s < 2; ++s) {
+      dJointID rodj = dJointCreateDBall(ode_world, nullptr);
+      dJointAttach(rodj, rocker_body[s], diff_bar);
+      dJointSetDBallAnchor1(rodj, a[s].x(), a[s].y(), a[s].z());
+      dJointSetDBallAnchor2(rodj, bb[s].x(), bb[s].y(), bb[s].z());
+      dJointSetDBallDistance(rodj, rod);
+    }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  void build_scene_rover() {
+    for (std::size_t l = 0; l < model.links.size(); ++l) {
+      scene.body_names.push_back(model.links[l].name);
+      for (const Geometry& g : model.links[l].visuals) {
+        SceneMesh mesh;
+        switch (g.type) {
+          case GeometryType::Box: mesh = detail::box_mesh(g.box_size); break;
+          case GeometryType::Cylinder: mesh = detail::cylinder_mesh(g.radius, g.length); break;
+          case GeometryType::Sphere: mesh = detail::sphere_mesh(g.radius); break;
+          case GeometryType::Mesh:
+            if (g.mesh < 0 || g.mesh >= static_cast<int>(model.meshes.size())) continue;
+            mesh.vertices = model.meshes[static_cast<std::size_t>(g.mesh)].vertices;
+            mesh.normals = model.meshes[static_cast<std::size_t>(g.mesh)].normals;
+            mesh.indices = model.meshes[static_cast<std::size_t>(g.mesh)].indices;
+            break;
+        }
+        scene.meshes.push_back(std::move(mesh));
+        SceneObject o;
+        o.mesh = static_cast<int>(scene.meshes.size()) - 1;
+        o.body = static_cast<int>(l);
+        o.local = g.origin;
+        o.rgba = g.rgba;
+        scene.objects.push_back(o);
+      }
+    }
+    for (auto& o : scene.objects)
+      if (o.body <= -2) o.body = static_cast<int>(model.links.size()) + (-2 - o.body);
+    for (const auto& d : pending_dynamic_scene) scene.body_names.push_back(d.second);
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  static void near_callback(void* data, dGeomID o1, dGeomID o2) {
+    static_cast<Impl*>(data)->collide_pair(o1, o2);
+  }
+
+  void collide_pair(dGeomID o1, dGeomID o2) {
+    dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
+    if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+    const int max_n = world.contact.max_per_pair;
+    const int n = dCollide(o1, o2, max_n, &contact_buffer[0].geom, sizeof(dContact));
+    if (n <= 0) return;
+    const std::intptr_t t1 = geom_tag(o1), t2 = geom_tag(o2);
+    const bool w1 = t1 >= kTagWheel0 && t1 < kTagWheel0 + kWheelCount, w2 = t2 >= kTagWheel0 && t2 < kTagWheel0 + kWheelCount;
+    const int wheel = w1 ? static_cast<int>(t1 - kTagWheel0) : w2 ? static_cast<int>(t2 - kTagWheel0) : -1;
+    Eigen::Vector3d axle = Eigen::Vector3d::Zero();
+    if (wheel >= 0) {
+      dVector3 a;
+      dJointGetHingeAxis(wheel_joint[static_cast<std::size_t>(wheel)], a);
+      axle = to_eigen(a);
+      wheel_touch[static_cast<std::size_t>(wheel)] = true;
+    }
+    const auto& k = world.contact;
+    for (int i = 0; i < n; ++i) {
+      dContact& c = contact_buffer[static_cast<std::size_t>(i)];
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.soft_erp = contact_erp;
+      c.surface.soft_cfm = contact_cfm;
+      c.surface.bounce = 0.0;
+      c.surface.bounce_vel = 0.0;
+      if (wheel >= 0) {
+        // fdir1 = the rolling direction: perpendicular to the axle and the contact normal
+        const Eigen::Vector3d nrm = to_eigen(c.geom.normal);
+        Eigen::Vector3d roll = axle.cross(nrm);
+        const double len = roll.norm();
+        if (len > 1e-6) {
+          roll /= len;
+          c.surface.mode |= dContactMu2 | dContactFDir1;
+          c.fdir1[0] = roll.x();
+          c.fdir1[1] = roll.y();
+          c.fdir1[2] = roll.z();
+          c.fdir1[3] = 0.0;
+          c.surface.mu = k.mu;
+          c.surface.mu2 = k.mu2;
+          if (k.slip1 > 0.0) {
+            c.surface.mode |= dContactSlip1;
+            c.surface.slip1 = k.slip1;
+          }
+          if (k.slip2 > 0.0) {
+            c.surface.mode |= dContactSlip2;
+            c.surface.slip2 = k.slip2;
+          }
+        } else {
+          c.surface.mu = std::min(k.mu, k.mu2);  // touching the wheel's flat side
+        }
+      } else {
+        c.surface.mu = k.obstacle_mu;
+      }
+      dJointID j = dJointCreateContact(ode_world, contact_group, &c);
+      dJointAttach(j, b1, b2);
+    }
+    contacts_this_step += n;
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  double hinge_angle(std::size_t j) const { return joint_unwrapped[j]; }
+
+  void apply_command() {
+    const double dt = world.physics.dt;
+    for (int i = 0; i < kWheelCount; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      dJointSetHingeParam(wheel_joint[si], dParamVel, command.wheel_rate[si]);
+      dJointSetHingeParam(wheel_joint[si], dParamFMax, model.joints[static_cast<std::size_t>(model.wheel_joints[si])].effort);
+      if (dJointID s = steer_joint[si]) {
+        const Joint& jt = model.joints[static_cast<std::size_t>(model.steer_joints[si])];
+        servo(s, jt, hinge_angle(static_cast<std::size_t>(model.steer_joints[si])), command.steer[si], 0.0,
+              world.rover.steer_gain, dt);
+      }
+    }
+    for (int i = 0; i < 5; ++i) {
+      const int ji = arm_joint_index[static_cast<std::size_t>(i)];
+      if (ji < 0 || !joint_ids[static_cast<std::size_t>(ji)]) continue;
+      const Joint& jt = model.joints[static_cast<std::size_t>(ji)];
+      servo(joint_ids[static_cast<std::size_t>(ji)], jt, hinge_angle(static_cast<std::size_t>(ji)), command.arm_q[i],
+            command.arm_qd[i], world.rover.arm_gain, dt);
+    }
+  }
+
+  // position servo as a velocity motor: v = qd_ff + gain (target - q), capped by the joint's speed and
+  // by what reaches the target in one step; the motor torque is capped by the joint's effort
+  static void servo(dJointID j, const Joint& jt, double q, double target, double qd_ff, double gain, double dt) {
+    if (jt.type == JointType::Revolute && jt.upper > jt.lower) target = std::clamp(target, jt.lower, jt.upper);
+    double v = qd_ff + gain * (target - q);
+    const double vmax = jt.velocity > 0.0 ? jt.velocity : 10.0;
+    v = std::clamp(v, -vmax, vmax);
+    (void)dt;
+    dJointSetHingeParam(j, dParamVel, v);
+    dJointSetHingeParam(j, dParamFMax, jt.effort > 0.0 ? jt.effort : 50.0);
+  }
+
+  void step() {
+    apply_command();
+    contacts_this_step = 0;
+    wheel_touch.fill(false);
+    for (dGeomID g : rover_geoms) dSpaceCollide2(g, reinterpret_cast<dGeomID>(static_space), this, &near_callback);
+    if (!dynamic_obstacles.empty()) {
+      dSpaceCollide(dynamic_space, this, &near_callback);
+      dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(static_space), this, &near_callback);
+      dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(rover_space), this, &near_callback);
+    }
+    dWorldQuickStep(ode_world, world.physics.dt);
+    dJointGroupEmpty(contact_group);
+    ++step_count;
+    read_state();
+  }
+
+  void track_joints() {
+    for (std::size_t j = 0; j < joint_ids.size(); ++j) {
+      if (!joint_ids[j]) continue;
+      if (model.joints[j].type == JointType::Prismatic) {
+        joint_unwrapped[j] = dJointGetSliderPosition(joint_ids[j]);
+        continue;
+      }
+      const double a = dJointGetHingeAngle(joint_ids[j]);
+      double d = a - joint_prev[j];
+      if (d > kPiD) d -= 2.0 * kPiD;
+      if (d < -kPiD) d += 2.0 * kPiD;
+      joint_unwrapped[j] += d;
+      joint_prev[j] = a;
+    }
+  }
+
+  Frame body_frame(std::size_t b) const {
+    const dBodyID id = bodies[b].id;
+    const Eigen::Matrix3d R = to_eigen_rotation(dBodyGetRotation(id));
+    return Frame{R, to_eigen(dBodyGetPosition(id)) - R * bodies[b].com};  // the root link's frame
+  }
+
+  Frame link_pose(int l) const {
+    return body_frame(static_cast<std::size_t>(link_body[static_cast<std::size_t>(l)])) * link_in_root[static_cast<std::size_t>(l)];
+  }
+
+  double joint_rate(int j) const {
+    const dJointID id = joint_ids[static_cast<std::size_t>(j)];
+    if (!id) return 0.0;
+    return model.joints[static_cast<std::size_t>(j)].type == JointType::Prismatic ? dJointGetSliderPositionRate(id)
+                                                                                 : dJointGetHingeAngleRate(id);
+  }
+
+  void read_state() {
+    track_joints();
+    RoverState& s = state;
+    s.time = step_count * world.physics.dt;
+    s.body = link_pose(0);
+    const Eigen::Vector3d rpy = roll_pitch_yaw(s.body.rotation);
+    s.roll = rpy.x();
+    s.pitch = rpy.y();
+    s.yaw = rpy.z();
+    const dBodyID rb = bodies[static_cast<std::size_t>(root_body)].id;
+    dVector3 v;
+    dBodyGetPointVel(rb, s.body.translation.x(), s.body.translation.y(), s.body.translation.z(), v);
+    s.linear_velocity = to_eigen(v);
+    s.angular_velocity = to_eigen(dBodyGetAngularVel(rb));
+    for (int i = 0; i < kWheelCount; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      const auto wj = static_cast<std::size_t>(model.wheel_joints[si]);
+      s.wheel_rate[si] = dJointGetHingeAngleRate(wheel_joint[si]);
+      s.wheel_angle[si] = joint_unwrapped[wj];
+      s.steer[si] = model.steer_joints[si] >= 0 ? joint_unwrapped[static_cast<std::size_t>(model.steer_joints[si])] : 0.0;
+      s.wheel_centre[si] = link_pose(model.joints[wj].child_link).translation;
+      s.wheel_contact[si] = wheel_touch[si];
+    }
+    for (int side = 0; side < 2; ++side) {
+      const int rj = model.rocker_joints[static_cast<std::size_t>(side)], bj = model.bogie_joints[static_cast<std::size_t>(side)];
+      s.rocker[static_cast<std::size_t>(side)] = rj >= 0 ? joint_unwrapped[static_cast<std::size_t>(rj)] : 0.0;
+      s.bogie[static_cast<std::size_t>(side)] = bj >= 0 ? joint_unwrapped[static_cast<std::size_t>(bj)] : 0.0;
+    }
+    for (int i = 0; i < 5; ++i) {
+      const int aj = arm_joint_index[static_cast<std::size_t>(i)];
+      s.arm_q[i] = aj >= 0 ? joint_unwrapped[static_cast<std::size_t>(aj)] : 0.0;
+    }
+    s.tool = model.tool_link >= 0 ? link_pose(model.tool_link).translation : s.body.translation;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    double mass = 0.0;
+    for (const auto& b : bodies) {
+      com += b.mass * to_eigen(dBodyGetPosition(b.id));
+      mass += b.mass;
+    }
+    s.com = com / mass;
+    s.contacts = contacts_this_step;
+  }
+};
+
+// -------------------------------------------------------------------------------------------------
+Simulation::Simulation(const WorldDescription& world, const RoverModel& model) : impl_(std::make_unique<Impl>()) {
+  ode_init_once();
+  Impl& m = *impl_;
+  m.world = world;
+  m.model = model;
+  m.apply_model_overrides();
+  const auto& ph = world.physics;
+  m.ode_world = dWorldCreate();
+  dWorldSetGravity(m.ode_world, ph.gravity.x(), ph.gravity.y(), ph.gravity.z());
+  dWorldSetERP(m.ode_world, ph.erp);
+  dWorldSetCFM(m.ode_world, ph.cfm);
+  dWorldSetQuickStepNumIterations(m.ode_world, ph.iterations);
+  dWorldSetQuickStepW(m.ode_world, ph.sor);
+  dWorldSetContactSurfaceLayer(m.ode_world, world.contact.surface_layer);
+  dWorldSetContactMaxCorrectingVel(m.ode_world, world.contact.max_correcting_vel);
+  dWorldSetAutoDisableFlag(m.ode_world, 0);
+  // soft contact from a spring-damper: ERP = h k / (h k + c), CFM = 1 / (h k + c)
+  const double hk = ph.dt * world.contact.stiffness, c = world.contact.damping;
+  m.contact_erp = hk / (hk + c);
+  m.contact_cfm = 1.0 / (hk + c);
+
+  // the static world: a quadtree over the extent of everything placed (or a hash space)
+  Eigen::Vector2d lo = world.rover.position.head<2>() - Eigen::Vector2d(5, 5), hi = world.rover.position.head<2>() + Eigen::Vector2d(5, 5);
+  auto grow = [&](const Eigen::Vector2d& p, double r) {
+    lo = lo.cwiseMin(p - Eigen::Vector2d(r, r));
+    hi = hi.cwiseMax(p + Eigen::Vector2d(r, r));
+  };
+  for (const auto& h : world.heightfields) grow(h.position.head<2>(), 0.5 * h.size.maxCoeff());
+  for (const auto& r : world.rocks) {
+    grow(r.region.head<2>(), r.size_max);
+    grow(r.region.tail<2>(), r.size_max);
+  }
+  for (const auto& s : world.stairs) grow(s.position.head<2>(), s.steps * s.run + s.landing + s.width);
+  for (const auto& r : world.ramps) grow(r.position.head<2>(), r.length + r.width);
+  for (const auto& b : world.boxes) grow(b.position.head<2>(), b.size.norm());
+  for (const auto& t : world.mission) grow(t.point.head<2>(), 2.0);
+  if (ph.space == "hash") {
+    m.static_space = dHashSpaceCreate(nullptr);
+    dHashSpaceSetLevels(m.static_space, -3, 4);
+  } else {
+    const Eigen::Vector2d centre = 0.5 * (lo + hi), ext = hi - lo;
+    dVector3 cen = {centre.x(), centre.y(), 0.0, 0.0};
+    dVector3 extents = {ext.x(), ext.y(), 100.0, 0.0};
+    m.static_space = dQuadTreeSpaceCreate(nullptr, cen, extents, 6);
+  }
+  m.rover_space = dSimpleSpaceCreate(nullptr);
+  m.dynamic_space = dHashSpaceCreate(nullptr);
+  m.contact_group = dJointGroupCreate(0);
+  m.contact_buffer.resize(static_cast<std::size_t>(std::max(1, world.contact.max_per_pair)));
+
+  m.build_terrain();
+  m.build_rover();
+  m.build_scene_rover();
+  m.read_state();
+  m.command.steer.fill(0.0);
+  m.command.arm_q = m.state.arm_q;
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::set_command(const RoverCommand& command) { impl_->command = command; }
+void Simulation::step() { impl_->step(); }
+const RoverState& Simulation::state() const { return impl_->state; }
+const RoverModel& Simulation::model() const { return impl_->model; }
+const WorldDescription& Simulation::world() const { return impl_->world; }
+double Simulation::dt() const { return impl_->world.physics.dt; }
+long Simulation::steps() const { return impl_->step_count; }
+
+bool Simulation::finite() const {
+  for (const auto& b : impl_->bodies) {
+    const dReal* p = dBodyGetPosition(b.id);
+    const dReal* v = dBodyGetLinearVel(b.id);
+    const dReal* w = dBodyGetAngularVel(b.id);
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(p[i]) || !std::isfinite(v[i]) || !std::isfinite(w[i])) return false;
+  }
+  return true;
+}
+
+void Simulation::max_speeds(double& linear, double& angular) const {
+  linear = angular = 0.0;
+  for (std::size_t b = 0; b < impl_->bodies.size(); ++b) {
+    linear = std::max(linear, to_eigen(dBodyGetLinearVel(impl_->bodies[b].id)).norm());
+    // wheels spin by design: count their angular speed only off the axle... simply skip wheel bodies
+    bool wheel = false;
+    for (int wj : impl_->model.wheel_joints)
+      if (impl_->link_body[static_cast<std::size_t>(impl_->model.joints[static_cast<std::size_t>(wj)].child_link)] ==
+          static_cast<int>(b))
+        wheel = true;
+    if (!wheel) angular = std::max(angular, to_eigen(dBodyGetAngularVel(impl_->bodies[b].id)).norm());
+  }
+}
+
+double Simulation::joint_position(int joint) const { return impl_->joint_unwrapped[static_cast<std::size_t>(joint)]; }
+double Simulation::joint_rate(int joint) const { return impl_->joint_rate(joint); }
+Frame Simulation::link_pose(int link) const { return impl_->link_pose(link); }
+double Simulation::terrain_height(double x, double y) const { return impl_->terrain_height(x, y); }
+const SceneDescription& Simulation::scene() const { return impl_->scene; }
+
+void Simulation::scene_poses(ScenePoses& poses) const {
+  const Impl& m = *impl_;
+  poses.time = m.state.time;
+  poses.bodies.resize(m.model.links.size() + m.dynamic_obstacles.size());
+  for (std::size_t l = 0; l < m.model.links.size(); ++l) poses.bodies[l] = m.link_pose(static_cast<int>(l));
+  for (std::size_t d = 0; d < m.dynamic_obstacles.size(); ++d) {
+    const dBodyID b = m.dynamic_obstacles[d].body;
+    poses.bodies[m.model.links.size() + d] = Frame{to_eigen_rotation(dBodyGetRotation(b)), to_eigen(dBodyGetPosition(b))};
+  }
+  poses.focus = m.state.body.translation;
+  poses.focus_yaw = m.state.yaw;
+}
+
+}  // namespace mobmanip::sim

@@ -1,0 +1,573 @@
+// World file reader (tinyxml2): every element and attribute of docs/world-format.md, strictly.
+
+#include <tinyxml2.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/world.hpp"
+
+namespace mobmanip::sim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// One element being read: checks that only known attributes are present and parses them.
+class Element {
+ public:
+  Element(const tinyxml2::XMLElement* e, const std::string& file, std::set<std::string> allowed)
+      : e_(e), file_(file) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (!allowed.count(a->Name())) {
+        std::string list;
+        for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
+        fail("unknown attribute '" + std::string(a->Name()) + "' of <" + e->Name() + "> (allowed: " +
+             (list.empty() ? "none" : list) + ")");
+      }
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw InputError(file_ + ":" + std::to_string(e_->GetLineNum()) + ": " + msg);
+  }
+  int line() const { return e_->GetLineNum(); }
+  bool has(const char* name) const { return e_->Attribute(name) != nullptr; }
+
+  std::string text(const char* name, const std::string& fallback = "") const {
+    const char* v = e_->Attribute(name);
+    return v ? std::string(v) : fallback;
+  }
+
+  // a list of finite numbers; exactly `n` of them when n > 0
+  std::vector<double> numbers(const char* name, int n) const {
+    const char* v = e_->Attribute(name);
+    std::vector<double> out;
+    std::istringstream in(v ? v : "");
+    std::string tok;
+    while (in >> tok) {
+      char* end = nullptr;
+      errno = 0;
+      const double x = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+        fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: bad number '" + tok + "'");
+      out.push_back(x);
+    }
+    if (n > 0 && static_cast<int>(out.size()) != n)
+      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: expected " + std::to_string(n) +
+           " numbers, got " + std::to_string(out.size()) + " ('" + (v ? v : "") + "')");
+    return out;
+  }
+  void number(const char* name, double& out, double lo = -HUGE_VAL, double hi = HUGE_VAL) const {
+    if (!has(name)) return;
+    const double x = numbers(name, 1)[0];
+    if (x < lo || x > hi)
+      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: " + fmt(x) + " is out of range [" +
+           fmt(lo) + ", " + fmt(hi) + "]");
+    out = x;
+  }
+  void angle(const char* name, double& out_rad, double lo_deg = -HUGE_VAL, double hi_deg = HUGE_VAL) const {
+    double d = out_rad / kDeg;
+    number(name, d, lo_deg, hi_deg);
+    out_rad = d * kDeg;
+  }
+  void integer(const char* name, int& out, int lo, int hi) const {
+    if (!has(name)) return;
+    const double x = numbers(name, 1)[0];
+    if (x != std::floor(x)) fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: '" + text(name) + "' is not an integer");
+    double d = x;
+    number(name, d, lo, hi);
+    out = static_cast<int>(d);
+  }
+  void seed(const char* name, std::uint64_t& out) const {
+    if (!has(name)) return;
+    int v = 0;
+    integer(name, v, 0, 2147483647);
+    out = static_cast<std::uint64_t>(v);
+  }
+  void vec3(const char* name, Eigen::Vector3d& out) const {
+    if (!has(name)) return;
+    const auto v = numbers(name, 3);
+    out = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  void angles3(const char* name, Eigen::Vector3d& out_rad) const {
+    if (!has(name)) return;
+    const auto v = numbers(name, 3);
+    out_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kDeg;
+  }
+  void rgba(const char* name, Eigen::Vector4f& out) const {
+    if (!has(name)) return;
+    const auto v = numbers(name, 4);
+    for (int i = 0; i < 4; ++i) {
+      if (v[static_cast<std::size_t>(i)] < 0.0 || v[static_cast<std::size_t>(i)] > 1.0)
+        fail("attribute '" + std::string(name) + "': colour components are in [0, 1]");
+      out[i] = static_cast<float>(v[static_cast<std::size_t>(i)]);
+    }
+  }
+  void boolean(const char* name, bool& out) const {
+    if (!has(name)) return;
+    const std::string v = text(name);
+    if (v == "true" || v == "1") out = true;
+    else if (v == "false" || v == "0") out = false;
+    else fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: expected true or false, got '" + v + "'");
+  }
+  void choice(const char* name, std::string& out, const std::set<std::string>& options) const {
+    if (!has(name)) return;
+    const std::string v = text(name);
+    if (!options.count(v)) {
+      std::string list;
+      for (const auto& o : options) list += (list.empty() ? "" : "|") + o;
+      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: '" + v + "' is not one of " + list);
+    }
+    out = v;
+  }
+  // a file path relative to the world file, which must exist
+  void path(const char* name, std::string& out, const std::string& world_dir) const {
+    if (!has(name)) return;
+    const std::string v = text(name);
+    if (v.empty()) fail("attribute '" + std::string(name) + "' of <" + e_->Name() + "> is empty");
+    fs::path p(v);
+    if (p.is_relative()) p = fs::path(world_dir) / p;
+    p = p.lexically_normal();
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) fail("file not found: '" + v + "' (" + p.string() + ")");
+    out = p.string();
+  }
+  void require(const char* name) const {
+    if (!has(name)) fail("<" + std::string(e_->Name()) + "> needs the attribute '" + name + "'");
+  }
+  static std::string fmt(double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  }
+
+ private:
+  const tinyxml2::XMLElement* e_;
+  const std::string& file_;
+};
+
+void check_no_children(const tinyxml2::XMLElement* e, const std::string& file) {
+  if (const tinyxml2::XMLElement* c = e->FirstChildElement())
+    throw InputError(file + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" + c->Name() + "> inside <" +
+                     e->Name() + "> (it takes no child elements)");
+}
+
+void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldDescription& w) {
+  Element(m, file, {});
+  int index = 0;
+  for (const tinyxml2::XMLElement* t = m->FirstChildElement(); t; t = t->NextSiblingElement(), ++index) {
+    check_no_children(t, file);
+    MissionTask task;
+    task.line = t->GetLineNum();
+    const std::string kind = t->Name();
+    task.name = kind + "_" + std::to_string(index + 1);
+    if (kind == "drive_to") {
+      Element e(t, file, {"name", "position", "speed", "tolerance", "timeout"});
+      e.require("position");
+      task.type = MissionTask::Type::DriveTo;
+      const auto p = e.numbers("position", 2);
+      task.point = Eigen::Vector3d(p[0], p[1], 0.0);
+      e.number("speed", task.speed, 0.0, 5.0);
+      e.number("tolerance", task.tolerance, 0.001, 10.0);
+      e.number("timeout", task.timeout, 0.0, 1e6);
+      task.name = e.text("name", task.name);
+    } else if (kind == "turn_in_place") {
+      Element e(t, file, {"name", "heading_deg", "rate", "tolerance_deg", "timeout"});
+      e.require("heading_deg");
+      task.type = MissionTask::Type::TurnInPlace;
+      e.angle("heading_deg", task.heading, -360.0, 360.0);
+      e.number("rate", task.rate, 0.01, 3.0);
+      task.tolerance = 2.0 * kDeg;
+      e.angle("tolerance_deg", task.tolerance, 0.01, 90.0);
+      e.number("timeout", task.timeout, 0.0, 1e6);
+      task.name = e.text("name", task.name);
+    } else if (kind == "arm_line") {
+      Element e(t, file, {"name", "from", "to", "frame", "speed", "tolerance", "timeout"});
+      e.require("to");
+      task.type = MissionTask::Type::ArmLine;
+      e.vec3("to", task.point);
+      task.has_from = e.has("from");
+      e.vec3("from", task.from);
+      e.choice("frame", task.frame, {"arm", "body", "world"});
+      task.speed = 0.05;
+      e.number("speed", task.speed, 1e-4, 2.0);
+      task.tolerance = 0.005;
+      e.number("tolerance", task.tolerance, 1e-4, 1.0);
+      e.number("timeout", task.timeout, 0.0, 1e6);
+      task.name = e.text("name", task.name);
+    } else if (kind == "arm_joints") {
+      Element e(t, file, {"name", "q_deg", "duration"});
+      e.require("q_deg");
+      task.type = MissionTask::Type::ArmJoints;
+      const auto q = e.numbers("q_deg", 5);
+      for (int i = 0; i < 5; ++i) task.q[i] = q[static_cast<std::size_t>(i)] * kDeg;
+      task.duration = 2.0;
+      e.number("duration", task.duration, 0.01, 1e4);
+      task.name = e.text("name", task.name);
+    } else if (kind == "reach") {
+      Element e(t, file, {"name", "position", "tolerance", "speed", "timeout"});
+      e.require("position");
+      task.type = MissionTask::Type::Reach;
+      e.vec3("position", task.point);
+      task.tolerance = 0.01;
+      e.number("tolerance", task.tolerance, 1e-4, 1.0);
+      task.speed = 0.05;
+      e.number("speed", task.speed, 1e-4, 2.0);
+      e.number("timeout", task.timeout, 0.0, 1e6);
+      task.name = e.text("name", task.name);
+    } else if (kind == "wait") {
+      Element e(t, file, {"name", "duration"});
+      e.require("duration");
+      task.type = MissionTask::Type::Wait;
+      e.number("duration", task.duration, 0.0, 1e6);
+      task.name = e.text("name", task.name);
+    } else {
+      throw InputError(file + ":" + std::to_string(t->GetLineNum()) + ": unknown element <" + kind +
+                       "> in <mission> (allowed: drive_to, turn_in_place, arm_line, arm_joints, reach, wait)");
+    }
+    w.mission.push_back(task);
+  }
+}
+
+}  // namespace
+
+WorldDescription parse_world(const std::string& xml, const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    const char* detail = doc.ErrorStr();
+    std::string msg = detail ? detail : "malformed XML";
+    for (char& ch : msg)
+      if (ch == '\n' || ch == '\r') ch = ' ';
+    throw InputError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": XML error: " + msg);
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "world")
+    throw InputError(path + ":" + std::to_string(root ? root->GetLineNum() : 1) + ": the root element must be <world>");
+
+  WorldDescription w;
+  std::error_code ec;
+  w.path = fs::absolute(fs::path(path), ec).lexically_normal().string();
+  const std::string dir = fs::path(w.path).parent_path().string();
+  w.name = fs::path(path).stem().string();
+  {
+    Element e(root, path, {"name", "duration", "seed"});
+    w.name = e.text("name", w.name);
+    e.number("duration", w.duration, 0.0, 1e6);
+    e.seed("seed", w.seed);
+  }
+
+  bool have_rover = false;
+  std::set<std::string> singletons;
+  for (const tinyxml2::XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string kind = c->Name();
+    auto once = [&]() {
+      if (!singletons.insert(kind).second)
+        throw InputError(path + ":" + std::to_string(c->GetLineNum()) + ": <" + kind + "> may appear only once");
+    };
+    if (kind == "mission") {
+      once();
+      read_mission(c, path, w);
+      continue;
+    }
+    check_no_children(c, path);
+    if (kind == "physics") {
+      once();
+      Element e(c, path, {"dt", "gravity", "iterations", "sor", "erp", "cfm", "space"});
+      auto& p = w.physics;
+      e.number("dt", p.dt, 1e-5, 0.05);
+      e.vec3("gravity", p.gravity);
+      e.integer("iterations", p.iterations, 1, 500);
+      e.number("sor", p.sor, 0.1, 2.0);
+      e.number("erp", p.erp, 0.0, 1.0);
+      e.number("cfm", p.cfm, 0.0, 1.0);
+      e.choice("space", p.space, {"quadtree", "hash"});
+    } else if (kind == "contact") {
+      once();
+      Element e(c, path, {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",
+                          "max_correcting_vel"});
+      auto& k = w.contact;
+      e.number("mu", k.mu, 0.0, 100.0);
+      e.number("mu2", k.mu2, 0.0, 100.0);
+      e.number("slip1", k.slip1, 0.0, 1.0);
+      e.number("slip2", k.slip2, 0.0, 1.0);
+      e.number("stiffness", k.stiffness, 1.0, 1e12);
+      e.number("damping", k.damping, 0.0, 1e12);
+      e.number("obstacle_mu", k.obstacle_mu, 0.0, 100.0);
+      e.integer("max_per_pair", k.max_per_pair, 1, 16);
+      e.number("surface_layer", k.surface_layer, 0.0, 0.1);
+      e.number("max_correcting_vel", k.max_correcting_vel, 0.0, 100.0);
+    } else if (kind == "rover") {
+      once();
+      have_rover = true;
+      Element e(c, path, {"urdf", "position", "rpy_deg", "clearance", "speed", "wheel_radius", "wheel_torque",
+                          "steer_gain", "arm_gain", "passive_friction", "control_rate"});
+      e.require("urdf");
+      auto& r = w.rover;
+      e.path("urdf", r.urdf, dir);
+      e.vec3("position", r.position);
+      e.angles3("rpy_deg", r.rpy);
+      e.number("clearance", r.clearance, 0.0, 5.0);
+      e.number("speed", r.speed, 0.0, 5.0);
+      e.number("wheel_radius", r.wheel_radius, 0.01, 2.0);
+      e.number("wheel_torque", r.wheel_torque, 0.0, 1e5);
+      e.number("steer_gain", r.steer_gain, 0.1, 1e3);
+      e.number("arm_gain", r.arm_gain, 0.1, 1e3);
+      e.number("passive_friction", r.passive_friction, 0.0, 1e3);
+      e.number("control_rate", r.control_rate, 1.0, 10000.0);
+    } else if (kind == "ground") {
+      once();
+      Element e(c, path, {"height"});
+      w.ground.enabled = true;
+      e.number("height", w.ground.height);
+    } else if (kind == "heightfield") {
+      Element e(c, path, {"png", "size", "samples", "position", "amplitude", "feature", "octaves", "seed",
+                          "flat_radius"});
+      HeightfieldSpec h;
+      h.line = e.line();
+      e.path("png", h.png, dir);
+      if (e.has("size")) {
+        const auto s = e.numbers("size", 2);
+        if (s[0] <= 0.0 || s[1] <= 0.0) e.fail("attribute 'size' of <heightfield>: extents must be positive");
+        h.size = Eigen::Vector2d(s[0], s[1]);
+      }
+      if (e.has("samples")) {
+        if (!h.png.empty()) e.fail("attribute 'samples' of <heightfield>: a PNG heightfield takes its samples from the image");
+        const auto s = e.numbers("samples", 2);
+        for (double v : s)
+          if (v != std::floor(v) || v < 2 || v > 4096) e.fail("attribute 'samples' of <heightfield>: integers in [2, 4096]");
+        h.samples_x = static_cast<int>(s[0]);
+        h.samples_y = static_cast<int>(s[1]);
+      }
+      e.vec3("position", h.position);
+      e.number("amplitude", h.amplitude, 0.0, 100.0);
+      e.number("feature", h.feature, 1e-3, 1e4);
+      e.integer("octaves", h.octaves, 1, 8);
+      e.seed("seed", h.seed);
+      e.number("flat_radius", h.flat_radius, 0.0, 1e4);
+      w.heightfields.push_back(h);
+    } else if (kind == "rocks") {
+      Element e(c, path, {"count", "seed", "size", "region", "density", "dynamic", "shape", "embed"});
+      RockField r;
+      r.line = e.line();
+      e.integer("count", r.count, 0, 100000);
+      e.seed("seed", r.seed);
+      if (e.has("size")) {
+        const auto s = e.numbers("size", 2);
+        if (s[0] <= 0.0 || s[1] < s[0]) e.fail("attribute 'size' of <rocks>: expected 0 < min <= max");
+        r.size_min = s[0];
+        r.size_max = s[1];
+      }
+      if (e.has("region")) {
+        const auto g = e.numbers("region", 4);
+        if (g[2] <= g[0] || g[3] <= g[1]) e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
+        r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
+      }
+      e.number("density", r.density, 1.0, 1e5);
+      e.boolean("dynamic", r.dynamic);
+      e.choice("shape", r.shape, {"convex", "trimesh"});
+      e.number("embed", r.embed, 0.0, 0.9);
+      w.rocks.push_back(r);
+    } else if (kind == "stairs") {
+      Element e(c, path, {"position", "yaw_deg", "steps", "rise", "run", "width", "landing"});
+      StairsSpec s;
+      s.line = e.line();
+      e.vec3("position", s.position);
+      e.angle("yaw_deg", s.yaw, -360.0, 360.0);
+      e.integer("steps", s.steps, 1, 200);
+      e.number("rise", s.rise, 0.001, 5.0);
+      e.number("run", s.run, 0.01, 50.0);
+      e.number("width", s.width, 0.01, 100.0);
+      e.number("landing", s.landing, 0.0, 1000.0);
+      w.stairs.push_back(s);
+    } else if (kind == "ramp") {
+      Element e(c, path, {"position", "yaw_deg", "length", "width", "height"});
+      RampSpec r;
+      r.line = e.line();
+      e.vec3("position", r.position);
+      e.angle("yaw_deg", r.yaw, -360.0, 360.0);
+      e.number("length", r.length, 0.01, 1000.0);
+      e.number("width", r.width, 0.01, 1000.0);
+      e.number("height", r.height, 0.001, 100.0);
+      w.ramps.push_back(r);
+    } else if (kind == "box") {
+      Element e(c, path, {"name", "position", "size", "rpy_deg", "mass", "rgba"});
+      BoxSpec b;
+      b.line = e.line();
+      b.name = e.text("name", "box_" + std::to_string(w.boxes.size() + 1));
+      e.vec3("position", b.position);
+      e.vec3("size", b.size);
+      if ((b.size.array() <= 0.0).any()) e.fail("attribute 'size' of <box>: extents must be positive");
+      e.angles3("rpy_deg", b.rpy);
+      e.number("mass", b.mass, 0.0, 1e6);
+      e.rgba("rgba", b.rgba);
+      w.boxes.push_back(b);
+    } else if (kind == "marker") {
+      Element e(c, path, {"name", "position", "radius", "rgba"});
+      MarkerSpec m;
+      m.name = e.text("name", "marker_" + std::to_string(w.markers.size() + 1));
+      e.vec3("position", m.position);
+      e.number("radius", m.radius, 1e-4, 10.0);
+      e.rgba("rgba", m.rgba);
+      w.markers.push_back(m);
+    } else if (kind == "outcome") {
+      once();
+      Element e(c, path, {"tip_angle_deg", "stuck_time", "stuck_distance", "max_linear_speed", "max_angular_speed"});
+      auto& o = w.outcome;
+      e.angle("tip_angle_deg", o.tip_angle, 1.0, 180.0);
+      e.number("stuck_time", o.stuck_time, 0.1, 1e6);
+      e.number("stuck_distance", o.stuck_distance, 0.0, 100.0);
+      e.number("max_linear_speed", o.max_linear_speed, 0.1, 1e6);
+      e.number("max_angular_speed", o.max_angular_speed, 0.1, 1e7);
+    } else if (kind == "telemetry") {
+      once();
+      Element e(c, path, {"rate"});
+      e.number("rate", w.telemetry_rate, 0.1, 10000.0);
+    } else {
+      throw InputError(path + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" + kind +
+                       "> in <world> (allowed: physics, contact, rover, ground, heightfield, rocks, stairs, ramp, box, "
+                       "marker, mission, outcome, telemetry)");
+    }
+  }
+  if (!have_rover) throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
+  if (!w.ground.enabled && w.heightfields.empty())
+    throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
+  return w;
+}
+
+WorldDescription load_world(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || fs::is_directory(path, ec)) throw InputError(path + ": cannot open the world file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_world(text.str(), path);
+}
+
+namespace {
+
+struct OverrideKey {
+  const char* key;
+  const char* help;
+  double lo, hi;
+  std::function<void(WorldDescription&, double)> apply;
+};
+
+const std::vector<OverrideKey>& override_table() {
+  static const std::vector<OverrideKey> table = {
+      {"physics.dt", "step size (s)", 1e-5, 0.05, [](WorldDescription& w, double v) { w.physics.dt = v; }},
+      {"physics.iterations", "quickstep iterations", 1, 500,
+       [](WorldDescription& w, double v) { w.physics.iterations = static_cast<int>(v); }},
+      {"physics.sor", "quickstep over-relaxation", 0.1, 2.0, [](WorldDescription& w, double v) { w.physics.sor = v; }},
+      {"physics.erp", "joint ERP", 0.0, 1.0, [](WorldDescription& w, double v) { w.physics.erp = v; }},
+      {"physics.cfm", "joint CFM", 0.0, 1.0, [](WorldDescription& w, double v) { w.physics.cfm = v; }},
+      {"friction", "wheel friction mu and mu2 together", 0.0, 100.0,
+       [](WorldDescription& w, double v) { w.contact.mu = w.contact.mu2 = v; }},
+      {"contact.mu", "wheel friction along the rolling direction", 0.0, 100.0,
+       [](WorldDescription& w, double v) { w.contact.mu = v; }},
+      {"contact.mu2", "wheel friction along the axle", 0.0, 100.0, [](WorldDescription& w, double v) { w.contact.mu2 = v; }},
+      {"contact.slip1", "longitudinal force-dependent slip", 0.0, 1.0,
+       [](WorldDescription& w, double v) { w.contact.slip1 = v; }},
+      {"contact.slip2", "lateral force-dependent slip", 0.0, 1.0, [](WorldDescription& w, double v) { w.contact.slip2 = v; }},
+      {"contact.stiffness", "contact stiffness (N/m)", 1.0, 1e12,
+       [](WorldDescription& w, double v) { w.contact.stiffness = v; }},
+      {"contact.damping", "contact damping (N s/m)", 0.0, 1e12,
+       [](WorldDescription& w, double v) { w.contact.damping = v; }},
+      {"contact.obstacle_mu", "friction of non-wheel contacts", 0.0, 100.0,
+       [](WorldDescription& w, double v) { w.contact.obstacle_mu = v; }},
+      {"speed", "cruise speed of drive tasks (m/s)", 0.0, 5.0, [](WorldDescription& w, double v) { w.rover.speed = v; }},
+      {"wheel_radius", "radius of every wheel (m)", 0.01, 2.0,
+       [](WorldDescription& w, double v) { w.rover.wheel_radius = v; }},
+      {"wheel_torque", "wheel motor torque limit (N m)", 0.0, 1e5,
+       [](WorldDescription& w, double v) { w.rover.wheel_torque = v; }},
+      {"rover.x", "spawn x (m)", -1e6, 1e6, [](WorldDescription& w, double v) { w.rover.position.x() = v; }},
+      {"rover.y", "spawn y (m)", -1e6, 1e6, [](WorldDescription& w, double v) { w.rover.position.y() = v; }},
+      {"rover.yaw_deg", "spawn heading (deg)", -360, 360, [](WorldDescription& w, double v) { w.rover.rpy.z() = v * kDeg; }},
+      {"rover.control_rate", "controller rate (Hz)", 1.0, 10000.0,
+       [](WorldDescription& w, double v) { w.rover.control_rate = v; }},
+      {"step_height", "rise of every stairs step (m)", 0.001, 5.0,
+       [](WorldDescription& w, double v) {
+         for (auto& s : w.stairs) s.rise = v;
+       }},
+      {"stairs.run", "tread depth of every stairs step (m)", 0.01, 50.0,
+       [](WorldDescription& w, double v) {
+         for (auto& s : w.stairs) s.run = v;
+       }},
+      {"rocks.count", "number of rocks of every rock field", 0, 100000,
+       [](WorldDescription& w, double v) {
+         for (auto& r : w.rocks) r.count = static_cast<int>(v);
+       }},
+      {"rocks.size_max", "largest rock diameter (m)", 1e-3, 10.0,
+       [](WorldDescription& w, double v) {
+         for (auto& r : w.rocks) {
+           r.size_max = v;
+           r.size_min = std::min(r.size_min, v);
+         }
+       }},
+      {"terrain.amplitude", "heightfield amplitude (m)", 0.0, 100.0,
+       [](WorldDescription& w, double v) {
+         for (auto& h : w.heightfields) h.amplitude = v;
+       }},
+      {"telemetry.rate", "telemetry rows per second (Hz)", 0.1, 10000.0,
+       [](WorldDescription& w, double v) { w.telemetry_rate = v; }},
+      {"outcome.tip_angle_deg", "tip-over angle (deg)", 1.0, 180.0,
+       [](WorldDescription& w, double v) { w.outcome.tip_angle = v * kDeg; }},
+      {"outcome.stuck_time", "time without progress that counts as stuck (s)", 0.1, 1e6,
+       [](WorldDescription& w, double v) { w.outcome.stuck_time = v; }},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> world_override_keys() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& k : override_table()) out.emplace_back(k.key, k.help);
+  return out;
+}
+
+void apply_world_override(WorldDescription& world, const std::string& key, const std::string& value) {
+  for (const auto& k : override_table()) {
+    if (key != k.key) continue;
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+      throw InputError("option --set: " + key + ": bad number '" + value + "'");
+    if (v < k.lo || v > k.hi)
+      throw InputError("option --set: " + key + "=" + value + " is out of range [" + Element::fmt(k.lo) + ", " +
+                       Element::fmt(k.hi) + "]");
+    if ((key == "physics.iterations" || key == "rocks.count") && v != std::floor(v))
+      throw InputError("option --set: " + key + "=" + value + " is not an integer");
+    k.apply(world, v);
+    return;
+  }
+  std::string list;
+  for (const auto& k : override_table()) list += (list.empty() ? "" : ", ") + std::string(k.key);
+  throw InputError("option --set: unknown key '" + key + "' (known: " + list + ")");
+}
+
+std::string find_world_file(const std::string& name, const std::string& installed_dir) {
+  std::error_code ec;
+  if (fs::is_regular_file(name, ec)) return name;
+  const fs::path p(name);
+  if (p.is_relative()) {
+    const fs::path local = fs::path("worlds") / p;
+    if (fs::is_regular_file(local, ec)) return local.string();
+    if (!installed_dir.empty()) {
+      const fs::path inst = fs::path(installed_dir) / p;
+      if (fs::is_regular_file(inst, ec)) return inst.string();
+    }
+  }
+  return {};
+}
+
+}  // namespace mobmanip::sim
