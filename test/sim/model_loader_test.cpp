@@ -511,9 +511,13 @@ TEST_F(ModelLoaderFiles, MissingWheelJoint) {
   expect_error(load_error(broken), 0, {"missing joint 'wheel_4_joint'"});
 }
 
-TEST_F(ModelLoaderFiles, MissingSteerJoint) {
-  const std::string broken = replace_once(absolute_, "<joint name=\"steer_6_joint\"", "<joint name=\"steer_six_joint\"");
-  expect_error(load_error(broken), 0, {"missing joint 'steer_6_joint'"});
+TEST_F(ModelLoaderFiles, MissingSteerRockerOrBogieJoint) {
+  for (const std::string name : {"steer_6_joint", "rocker_left_joint", "bogie_right_joint"}) {
+    SCOPED_TRACE(name);
+    // renamed everywhere (the right rocker's <mimic> names the left one)
+    const std::string broken = replace_all(absolute_, "\"" + name + "\"", "\"renamed_" + name + "\"");
+    expect_error(load_error(broken), 0, {"missing joint '" + name + "'"});
+  }
 }
 
 TEST_F(ModelLoaderFiles, MissingArmJoint) {
