@@ -479,7 +479,10 @@ class Loader {
     const fs::path path = resolve_mesh_path(m.filename, urdf_dir_, src_, line, owner);
     const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
     if (!(scale.cwiseAbs().minCoeff() > 0.0)) src_.fail(line, owner + ": mesh scale must be non-zero");
-    const std::string key = path.string() + "|" + format_vector(scale);
+    std::ostringstream key_text;
+    key_text.precision(17);
+    key_text << path.string() << "|" << scale.x() << " " << scale.y() << " " << scale.z();
+    const std::string key = key_text.str();
     const auto it = mesh_cache_.find(key);
     if (it != mesh_cache_.end()) return it->second;
     model_.meshes.push_back(load_mesh(path, scale, src_, line, owner));
