@@ -3,8 +3,12 @@
 /// \brief Umbrella header of libmobmanip, the kinematics library (Eigen only).
 
 #include "mobmanip/analytic_ik.hpp"
+#include "mobmanip/cartesian_line.hpp"
 #include "mobmanip/dh.hpp"
+#include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
 #include "mobmanip/paper_arm.hpp"
+#include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/rotation.hpp"
+#include "mobmanip/stability.hpp"

@@ -1,0 +1,197 @@
+#pragma once
+/// \file
+/// \brief Cartesian straight-line motion of the tool (the paper's Fig. 12 experiment), solved by IK
+/// continuation and time-scaled under joint velocity and tool acceleration limits.
+///
+/// Method (docs/kinematics.md, section "Straight-line motion"):
+/// 1. The segment p(s) = p0 + s (p1 - p0), s in [0, 1], is sampled every `spacing` metres; each sample
+///    is solved with the iterative IK seeded by the previous solution and no restarts, so the joints
+///    follow one continuous branch (continuation). A jump larger than `max_joint_jump` is an error.
+/// 2. Path-speed limits: at each sample, the tool speed v(s) is capped so that no joint exceeds its
+///    velocity limit (|dq_i/ds| * s_dot <= v_max_i) and by `max_tool_speed`; a forward and a backward
+///    pass under `max_tool_acceleration` make the profile start and stop at rest.
+/// 3. The result is resampled at `dt` by interpolating joints between neighbouring samples; the
+///    deviation from the line is measured by FK of those interpolated joints.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mobmanip/ik.hpp"
+
+namespace mobmanip {
+
+/// How planning a straight line ended.
+enum class CartesianLineStatus {
+  Ok,            ///< the whole segment was solved and time-scaled
+  InvalidInput,  ///< NaN / inf, non-positive limits or spacing, or a seed outside the joint limits
+  IkFailed,      ///< no IK solution on the continuation branch at `failed_at` (e.g. out of reach)
+  JointJump,     ///< the branch jumped (a joint moved more than max_joint_jump between samples)
+};
+
+inline const char* to_string(CartesianLineStatus s) {
+  switch (s) {
+    case CartesianLineStatus::Ok: return "ok";
+    case CartesianLineStatus::InvalidInput: return "invalid_input";
+    case CartesianLineStatus::IkFailed: return "ik_failed";
+    case CartesianLineStatus::JointJump: return "joint_jump";
+  }
+  return "unknown";
+}
+
+/// Options of plan_cartesian_line().
+struct CartesianLineOptions {
+  double spacing = 0.002;               ///< m between IK samples along the line
+  double dt = 0.01;                     ///< s between output samples
+  double max_tool_speed = 0.10;         ///< m/s
+  double max_tool_acceleration = 0.25;  ///< m/s^2 along the line
+  double max_joint_jump = 0.25;         ///< rad (or m) allowed between neighbouring IK samples
+  IkTask task = IkTask::Position;       ///< Position (the paper's eq. 14) or PositionAxis/Pose: keep the start's
+};
+
+/// One time sample of a planned line.
+template <int N>
+struct CartesianLineSample {
+  double time = 0.0;                                       ///< s from the start
+  Eigen::Matrix<double, N, 1> q = Eigen::Matrix<double, N, 1>::Zero();   ///< joint positions (rad or m)
+  Eigen::Matrix<double, N, 1> qd = Eigen::Matrix<double, N, 1>::Zero();  ///< joint velocities over the next interval
+  Eigen::Vector3d commanded = Eigen::Vector3d::Zero();     ///< the point on the line at `time` (m)
+  Eigen::Vector3d actual = Eigen::Vector3d::Zero();        ///< FK of q (m)
+};
+
+/// A planned straight-line motion.
+template <int N>
+struct CartesianLine {
+  CartesianLineStatus status = CartesianLineStatus::InvalidInput;
+  std::vector<CartesianLineSample<N>> samples;  ///< at options.dt, first at t = 0, last at `duration`
+  double duration = 0.0;       ///< s
+  double max_deviation = 0.0;  ///< m, largest distance of `actual` from the segment
+  double failed_at = 1.0;      ///< fraction of the segment where planning stopped (1 when Ok)
+  bool ok() const { return status == CartesianLineStatus::Ok; }
+};
+
+/// Distance from point p to the segment [a, b] (m).
+inline double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * ab - p).norm();
+}
+
+/// \brief Plans the tool's straight-line motion from its position at q_start to `goal`.
+///
+/// \param[in] model Kinematic model (see ik.hpp), with `Frame tool_pose(const JointVector&) const`.
+/// \param[in] q_start Start configuration (within limits); the line starts at its tool position.
+/// \param[in] goal End point of the line (m, model reference frame).
+/// \param[in] max_velocity Joint velocity limits (rad/s or m/s), all positive.
+template <class Model>
+CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::Matrix<double, Model::kDof, 1>& q_start,
+                                               const Eigen::Vector3d& goal,
+                                               const Eigen::Matrix<double, Model::kDof, 1>& max_velocity,
+                                               const CartesianLineOptions& options = {}) {
+  constexpr int N = Model::kDof;
+  using Vec = Eigen::Matrix<double, N, 1>;
+  CartesianLine<N> out;
+  const bool opts_ok = options.spacing > 0.0 && options.dt > 0.0 && options.max_tool_speed > 0.0 &&
+                       options.max_tool_acceleration > 0.0 && options.max_joint_jump > 0.0 &&
+                       std::isfinite(options.spacing + options.dt + options.max_tool_speed +
+                                     options.max_tool_acceleration + options.max_joint_jump);
+  if (!opts_ok || !q_start.allFinite() || !goal.allFinite() || !max_velocity.allFinite() ||
+      !(max_velocity.array() > 0.0).all() ||
+      (q_start.array() < model.lower_limits().array()).any() || (q_start.array() > model.upper_limits().array()).any()) {
+    return out;
+  }
+  const Frame start = model.tool_pose(q_start);
+  const Eigen::Vector3d p0 = start.translation;
+  const double length = (goal - p0).norm();
+  const int intervals = std::max(1, static_cast<int>(std::ceil(length / options.spacing)));
+
+  // 1. continuation along the line
+  std::vector<Vec> qs;
+  qs.reserve(static_cast<std::size_t>(intervals) + 1);
+  qs.push_back(q_start);
+  IkOptions ik;
+  ik.task = options.task;
+  ik.tolerance = 1e-10;
+  ik.max_attempts = 1;
+  ik.max_iterations = 50;
+  ik.max_step = options.max_joint_jump;
+  Frame target = start;
+  for (int k = 1; k <= intervals; ++k) {
+    const double s = static_cast<double>(k) / intervals;
+    target.translation = p0 + s * (goal - p0);
+    const auto r = solve_ik(model, target, qs.back(), ik);
+    if (!r.ok()) {
+      out.status = CartesianLineStatus::IkFailed;
+      out.failed_at = static_cast<double>(k - 1) / intervals;
+      return out;
+    }
+    if ((r.q - qs.back()).cwiseAbs().maxCoeff() > options.max_joint_jump) {
+      out.status = CartesianLineStatus::JointJump;
+      out.failed_at = static_cast<double>(k - 1) / intervals;
+      return out;
+    }
+    qs.push_back(r.q);
+  }
+
+  // 2. path-speed profile (tool speed along the line, m/s) under joint velocity and acceleration limits
+  const double ds = length / intervals;  // m per interval
+  std::vector<double> vmax(qs.size(), options.max_tool_speed);
+  for (std::size_t k = 0; k + 1 < qs.size(); ++k) {
+    // joint rates per metre of path on this interval: dq/dl = (q_{k+1} - q_k) / ds
+    double cap = options.max_tool_speed;
+    for (int i = 0; i < N; ++i) {
+      const double dq = std::fabs(qs[k + 1][i] - qs[k][i]);
+      if (dq > 0.0 && ds > 0.0) cap = std::min(cap, max_velocity[i] * ds / dq);
+    }
+    vmax[k] = std::min(vmax[k], cap);
+    vmax[k + 1] = std::min(vmax[k + 1], cap);
+  }
+  std::vector<double> v(qs.size(), 0.0);
+  for (std::size_t k = 1; k < qs.size(); ++k)  // forward: accelerate from rest
+    v[k] = std::min(vmax[k], std::sqrt(v[k - 1] * v[k - 1] + 2.0 * options.max_tool_acceleration * ds));
+  v.back() = 0.0;
+  for (std::size_t k = qs.size() - 1; k-- > 0;)  // backward: stop at rest
+    v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2.0 * options.max_tool_acceleration * ds));
+  v.front() = 0.0;
+  // time at each sample: constant acceleration between samples, dt_k = 2 ds / (v_k + v_{k+1})
+  std::vector<double> t(qs.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < qs.size(); ++k) {
+    const double sum = v[k] + v[k + 1];
+    t[k + 1] = t[k] + (ds > 0.0 && sum > 0.0 ? 2.0 * ds / sum : 0.0);
+  }
+  out.duration = t.back();
+
+  // 3. resample at dt; joints interpolated linearly in time between samples
+  const int steps = static_cast<int>(std::ceil(out.duration / options.dt - 1e-9));
+  out.samples.reserve(static_cast<std::size_t>(steps) + 1);
+  std::size_t seg = 0;
+  for (int n = 0; n <= steps; ++n) {
+    const double time = std::min(n * options.dt, out.duration);
+    while (seg + 2 < t.size() && t[seg + 1] < time) ++seg;
+    const double span = t[seg + 1] - t[seg];
+    const double u = span > 0.0 ? std::clamp((time - t[seg]) / span, 0.0, 1.0) : 1.0;
+    CartesianLineSample<N> sample;
+    sample.time = time;
+    sample.q = qs[seg] + u * (qs[seg + 1] - qs[seg]);
+    // position along the line at this time under the constant-acceleration interval
+    const double a_seg = span > 0.0 ? (v[seg + 1] - v[seg]) / span : 0.0;
+    const double tau = u * span;
+    const double along = seg * ds + v[seg] * tau + 0.5 * a_seg * tau * tau;
+    sample.commanded = length > 0.0 ? Eigen::Vector3d(p0 + std::min(along / length, 1.0) * (goal - p0)) : p0;
+    sample.actual = model.tool_pose(sample.q).translation;
+    out.max_deviation = std::max(out.max_deviation, distance_to_segment(sample.actual, p0, goal));
+    out.samples.push_back(sample);
+  }
+  for (std::size_t n = 0; n + 1 < out.samples.size(); ++n) {
+    const double h = out.samples[n + 1].time - out.samples[n].time;
+    out.samples[n].qd = h > 0.0 ? Vec((out.samples[n + 1].q - out.samples[n].q) / h) : Vec::Zero();
+  }
+  out.samples.back().qd.setZero();
+  out.status = CartesianLineStatus::Ok;
+  out.failed_at = 1.0;
+  return out;
+}
+
+}  // namespace mobmanip

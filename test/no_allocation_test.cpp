@@ -1,0 +1,97 @@
+// Proves that the per-call paths of the library never touch the heap: FK, Jacobians, iterative and
+// closed-form IK, the wheel model, the ICR solver and the stability measure. Every global operator new
+// of this binary is counted; the counter itself is checked to see allocations.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "mobmanip/mobmanip.hpp"
+
+namespace {
+std::atomic<long> g_news{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_news;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using mobmanip::PaperArm;
+using Q = PaperArm::JointVector;
+
+// Runs f and returns how many heap allocations it made.
+template <class F>
+long allocations_of(F&& f) {
+  const long before = g_news.load();
+  f();
+  return g_news.load() - before;
+}
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  EXPECT_EQ(allocations_of([] {
+              int* volatile p = new int(3);
+              delete p;
+            }),
+            1);
+}
+
+TEST(NoAllocation, ArmKinematicsAndIk) {
+  const PaperArm arm;
+  const auto& chain = arm.chain();
+  Q q;
+  q << 0.3, -0.4, 1.1, 0.2, -0.7;
+  const mobmanip::Frame target = arm.tool_pose(q);
+  volatile double sink = 0;
+  const long n = allocations_of([&] {
+    mobmanip::DhData<5> data;
+    PaperArm::Jacobian J;
+    mobmanip::Frame f;
+    mobmanip::forward_kinematics(chain, data, q);
+    mobmanip::jacobian(chain, data, q, J);
+    arm.pose_and_jacobian(q, f, J);
+    sink = sink + f.translation.x() + J(0, 0) + chain.tool_pose(q).translation.y();
+    for (auto task : {mobmanip::IkTask::Position, mobmanip::IkTask::PositionAxis, mobmanip::IkTask::Pose}) {
+      for (auto method : {mobmanip::IkMethod::LevenbergMarquardt, mobmanip::IkMethod::NewtonRaphson}) {
+        mobmanip::IkOptions o;
+        o.task = task;
+        o.method = method;
+        sink = sink + mobmanip::solve_ik(arm, target, Q::Zero(), o).q[0];
+        sink = sink + mobmanip::solve_ik(chain, target, Q::Zero(), o).q[0];
+      }
+    }
+    sink = sink + mobmanip::solve_pose(arm, target).q[0][0];
+    sink = sink + mobmanip::solve_position_pitch(arm, target.translation, 0.3).count;
+  });
+  EXPECT_EQ(n, 0);
+}
+
+TEST(NoAllocation, WheelsIcrAndStability) {
+  const mobmanip::RockerBogieModel model{mobmanip::RockerBogieGeometry{}};
+  volatile double sink = 0;
+  const long n = allocations_of([&] {
+    const auto cmd = mobmanip::wheel_commands_from_twist(model, Eigen::Vector3d(0.3, 0.0, 0.2));
+    const auto odo = mobmanip::twist_from_wheels(model, cmd);
+    const auto icr = mobmanip::solve_icr(Eigen::Vector3d(0, 0, 0.1), Eigen::Vector2d(2.0, 1.0));
+    const auto steer = mobmanip::icr_steering(model, icr, 0.3);
+    std::array<Eigen::Vector3d, 6> contacts;
+    for (int i = 0; i < 6; ++i) {
+      const Eigen::Vector2d p = model.geometry().wheel_position(i);
+      contacts[static_cast<std::size_t>(i)] = Eigen::Vector3d(p.x(), p.y(), 0.0);
+    }
+    mobmanip::MassPoint com;
+    com.mass = 30.0;
+    com.position = Eigen::Vector3d(0.05, 0.0, 0.3);
+    const auto st = mobmanip::force_angle_stability(contacts, com);
+    sink = sink + odo.twist[0] + steer.rate[0] + st.min_measure;
+  });
+  EXPECT_EQ(n, 0);
+}
+
+}  // namespace
