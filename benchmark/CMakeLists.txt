@@ -3,10 +3,7 @@
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl QUIET)
 
-add_executable(mobmanip_bench bench_arm.cpp)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_mobile.cpp)
-  target_sources(mobmanip_bench PRIVATE bench_mobile.cpp)
-endif()
+add_executable(mobmanip_bench bench_arm.cpp bench_mobile.cpp)
 target_link_libraries(mobmanip_bench PRIVATE mobmanip::mobmanip benchmark::benchmark_main)
 mobmanip_set_warnings(mobmanip_bench)
 
@@ -17,4 +14,16 @@ if(orocos_kdl_FOUND)
   message(STATUS "mobmanip_bench: Orocos KDL found, KDL baselines included")
 else()
   message(STATUS "mobmanip_bench: Orocos KDL not found, KDL baselines skipped")
+endif()
+
+if(TARGET mobmanip_render)
+  target_sources(mobmanip_bench PRIVATE bench_render.cpp)
+  target_link_libraries(mobmanip_bench PRIVATE mobmanip::render)
+endif()
+
+if(MOBMANIP_BUILD_TESTS)
+  # smoke test: the suite starts and the fast benchmarks run (timings are read from a real run, not here)
+  add_test(NAME benchmark_smoke
+    COMMAND mobmanip_bench "--benchmark_filter=BM_ForwardKinematics$|BM_Jacobian$|BM_Wheel" --benchmark_min_time=0.01)
+  set_tests_properties(benchmark_smoke PROPERTIES LABELS benchmark)
 endif()

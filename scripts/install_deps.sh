@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs, with apt-get, the Debian packages mobmanip needs that are not installed yet.
+# Usage: scripts/install_deps.sh [--with-video] [--with-kdl]
+set -euo pipefail
+
+packages=(build-essential cmake ninja-build pkg-config python3
+          libeigen3-dev libgtest-dev libbenchmark-dev
+          libode-dev liburdfdom-dev liburdfdom-tools libassimp-dev libtinyxml2-dev
+          libosmesa6-dev libpng-dev)
+for arg in "$@"; do
+  case "$arg" in
+    --with-video) packages+=(ffmpeg) ;;
+    --with-kdl) packages+=(liborocos-kdl-dev) ;;
+    *) echo "install_deps.sh: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
