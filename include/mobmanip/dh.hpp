@@ -17,11 +17,10 @@
 #include <cmath>
 #include <limits>
 
+#include "mobmanip/constants.hpp"
 #include "mobmanip/detail/sincos.hpp"
 
 namespace mobmanip {
-
-inline constexpr double kPi = 3.14159265358979323846;
 
 /// How a joint moves.
 enum class JointType { Revolute, Prismatic };

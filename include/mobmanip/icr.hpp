@@ -110,7 +110,7 @@ inline IcrSolution solve_icr(const Eigen::Vector3d& pose, const Eigen::Vector2d&
   const double chord = std::atan2(dy, dx);  // tangent-chord angle: half the turn
   out.turn_angle = 2.0 * chord;
   out.arc_length = out.turn_angle * out.radius;  // psi and R share their sign
-  out.reverse_arc_length = 2.0 * detail::kHalfTurn * std::fabs(out.radius) - out.arc_length;
+  out.reverse_arc_length = 2.0 * kPi * std::fabs(out.radius) - out.arc_length;
   return out;
 }
 

@@ -25,15 +25,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "mobmanip/constants.hpp"
 #include "mobmanip/detail/sincos.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 
 namespace mobmanip {
-
-namespace detail {
-/// pi as a double (EIGEN_PI is a long double: mixing it in would round differently and run on the x87).
-inline constexpr double kHalfTurn = 3.14159265358979323846;
-}  // namespace detail
 
 /// \brief Table 2's alpha_i (rad): polar angle of wheel `index` (0-based) in the body frame.
 inline double table2_alpha(const RockerBogieGeometry& g, int index) {
@@ -41,10 +37,10 @@ inline double table2_alpha(const RockerBogieGeometry& g, int index) {
   const double rear = std::atan(g.b / (2.0 * g.c));
   switch (index) {
     case 0: return front;
-    case 1: return 0.5 * detail::kHalfTurn;
-    case 2: return detail::kHalfTurn - rear;
-    case 3: return -detail::kHalfTurn + rear;
-    case 4: return -0.5 * detail::kHalfTurn;
+    case 1: return 0.5 * kPi;
+    case 2: return kPi - rear;
+    case 3: return -kPi + rear;
+    case 4: return -0.5 * kPi;
     default: return -front;
   }
 }
@@ -55,9 +51,9 @@ inline double table2_alpha(const RockerBogieGeometry& g, int index) {
 inline double table2_beta(const RockerBogieGeometry& g, int index, double gamma) {
   switch (index) {
     case 1: return 0.0;
-    case 4: return detail::kHalfTurn;
-    case 3: return (0.5 * detail::kHalfTurn + gamma) - 2.0 * detail::kHalfTurn - table2_alpha(g, index);
-    default: return (0.5 * detail::kHalfTurn + gamma) - table2_alpha(g, index);
+    case 4: return kPi;
+    case 3: return (0.5 * kPi + gamma) - 2.0 * kPi - table2_alpha(g, index);
+    default: return (0.5 * kPi + gamma) - table2_alpha(g, index);
   }
 }
 
@@ -201,7 +197,7 @@ inline WheelCommand wheel_commands_from_twist(const RockerBogieModel& model, con
     double sign = std::copysign(1.0, ux);
     const auto inside = [&g](double a) { return a >= g.steer_min - kAngleSlack && a <= g.steer_max + kAngleSlack; };
     if (!inside(gamma)) {
-      const double other = gamma > 0.0 ? gamma - detail::kHalfTurn : gamma + detail::kHalfTurn;
+      const double other = gamma > 0.0 ? gamma - kPi : gamma + kPi;
       if (inside(other)) {
         gamma = other;
         sign = -sign;
