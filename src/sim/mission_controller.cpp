@@ -31,6 +31,7 @@ double min_jerk_rate(double tau) {
 }
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
+constexpr double kApproachHeight = 0.08;  // m, reach: the tool comes down onto the target from this high
 
 }  // namespace
 
@@ -44,7 +45,7 @@ struct MissionController::Impl {
   std::size_t task = 0;
   enum class Phase { Start, Align, Move, Settle, Done };
   Phase phase = Phase::Start;
-  double phase_time = 0.0, task_time = 0.0;
+  double phase_time = 0.0, task_time = 0.0, task_timeout = 0.0;
   double speed = 0.0;              // current drive speed (ramped)
   bool turning_first = false;      // drive_to: turning in place towards the goal first
   int repositions = 0;
@@ -55,9 +56,12 @@ struct MissionController::Impl {
   // arm motion
   Vec5 q_start = Vec5::Zero(), q_goal = Vec5::Zero(), q_cmd = Vec5::Zero();
   bool arm_initialised = false;
-  double move_time = 1.0;
+  double move_time = 1.0, approach_time = 1.0;
   Eigen::Vector3d line_from = Eigen::Vector3d::Zero(), line_to = Eigen::Vector3d::Zero();  // arm frame or world
   bool line_in_world = false;
+  bool tool_down = false;                                      // reach: IK with the tool axis pointing down
+  bool direct = false;                                         // reach: without the approach from above
+  Eigen::Vector3d down_in_arm = -Eigen::Vector3d::UnitZ();     // world -z in the arm frame (this step)
   double line_max_dev = 0.0;
   Eigen::Vector3d tool_target = Eigen::Vector3d::Constant(kNaN);
   std::vector<GoalReport> reports;
@@ -72,15 +76,17 @@ struct MissionController::Impl {
     const Frame b = arm_base_world(s);
     return b.rotation * arm_point + b.translation;
   }
-  // position IK in the arm frame; seeded, optionally with restarts
+  // position IK in the arm frame; seeded, optionally with restarts; with tool_down (reach), the tool axis
+  // also points straight down in the world (5D: position and axis)
   bool arm_ik(const Eigen::Vector3d& target_arm, const Vec5& seed, Vec5& q, bool restarts) const {
     IkOptions o;
-    o.task = IkTask::Position;
+    o.task = tool_down ? IkTask::PositionAxis : IkTask::Position;
     o.tolerance = 1e-5;
     o.max_iterations = 50;
     o.max_attempts = restarts ? 40 : 1;
     o.max_step = 0.3;
-    const auto r = solve_ik(model.arm, position_target(target_arm), seed, o);
+    const Frame target = tool_down ? position_axis_target(target_arm, down_in_arm) : position_target(target_arm);
+    const auto r = solve_ik(model.arm, target, seed, o);
     q = r.q;
     return r.ok();
   }
@@ -106,6 +112,7 @@ struct MissionController::Impl {
   void next_task(bool reached, double error) {
     const MissionTask& t = world.mission[task];
     reports.push_back(GoalReport{t.name, reached, error});
+    tool_down = direct = false;
     ++task;
     phase = Phase::Start;
     phase_time = task_time = 0.0;
@@ -218,7 +225,8 @@ struct MissionController::Impl {
       return;
     }
     const MissionTask& t = world.mission[task];
-    if (task_time > timeout_of(t, s)) {
+    if (task_time == 0.0) task_timeout = timeout_of(t, s);
+    if (task_time > task_timeout) {
       double err = kNaN;
       if (t.type == MissionTask::Type::DriveTo) err = (t.point.head<2>() - s.body.translation.head<2>()).norm();
       if (t.type == MissionTask::Type::Reach) err = (t.point - s.tool).norm();
@@ -267,65 +275,118 @@ struct MissionController::Impl {
     return p;
   }
 
+  // the point of the current line at parameter u in [0, 1], in the arm frame (lines in the world frame
+  // are re-expressed through the measured body pose at every step)
+  Eigen::Vector3d line_point(const RoverState& s, double u) const {
+    const Eigen::Vector3d p = line_from + u * (line_to - line_from);
+    return line_in_world ? to_arm(s, p) : p;
+  }
+  Eigen::Vector3d line_point_world(const RoverState& s, double u) const {
+    const Eigen::Vector3d p = line_from + u * (line_to - line_from);
+    return line_in_world ? p : to_world(s, p);
+  }
+  void begin_line(const Eigen::Vector3d& from, const Eigen::Vector3d& to, bool in_world, double line_speed) {
+    line_from = from;
+    line_to = to;
+    line_in_world = in_world;
+    line_max_dev = 0.0;
+    move_time = std::max(0.5, 1.875 * (to - from).norm() / line_speed);  // min-jerk peak speed = 1.875 L / T
+  }
+  // one step along the line: position IK seeded with the last solution, its rate as feed-forward
+  bool line_step(const RoverState& s, RoverCommand& c) {
+    const double tau = phase_time / move_time, tau_next = (phase_time + control_dt) / move_time;
+    Vec5 q, q_next;
+    arm_ik(line_point(s, min_jerk(tau)), q_cmd, q, false);
+    arm_ik(line_point(s, min_jerk(tau_next)), q, q_next, false);
+    q_cmd = q;
+    c.arm_q = q;
+    c.arm_qd = (q_next - q) / control_dt;
+    tool_target = line_point_world(s, min_jerk(tau));
+    track_line_deviation(s);
+    return tau >= 1.0;
+  }
+  // hold the end of the line, re-solving through the measured body pose
+  void line_hold(const RoverState& s, RoverCommand& c) {
+    Vec5 q;
+    if (arm_ik(line_point(s, 1.0), q_cmd, q, false)) q_cmd = q;
+    hold_arm(c);
+    tool_target = line_point_world(s, 1.0);
+    track_line_deviation(s);
+  }
+  // distance of the measured tool from the segment (m)
+  void track_line_deviation(const RoverState& s) {
+    const Eigen::Vector3d a = to_arm(s, s.tool) - line_point(s, 0.0), d = line_point(s, 1.0) - line_point(s, 0.0);
+    const double len2 = d.squaredNorm();
+    const double along = len2 > 0.0 ? std::clamp(a.dot(d) / len2, 0.0, 1.0) : 0.0;
+    line_max_dev = std::max(line_max_dev, (a - along * d).norm());
+  }
+
   void arm_line_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
     stop_wheels(c);
     if (phase == Phase::Start) {
-      line_to = task_point_in_arm(s, t, t.point);
-      line_from = t.has_from ? task_point_in_arm(s, t, t.from) : to_arm(s, s.tool);
-      line_max_dev = 0.0;
-      Vec5 q;
-      if (t.has_from && arm_ik(line_from, q_cmd, q, true)) {
-        begin_joint_move(q_cmd, q);
-        phase = Phase::Align;  // first move to the start of the line
-      } else {
-        if (t.has_from) {  // the start is out of reach
+      const bool world_frame = t.frame == "world";
+      auto in_frame = [&](const Eigen::Vector3d& p) { return world_frame ? p : task_point_in_arm(s, t, p); };
+      const Eigen::Vector3d from = t.has_from ? in_frame(t.from) : (world_frame ? s.tool : to_arm(s, s.tool));
+      begin_line(from, in_frame(t.point), world_frame, t.speed);
+      phase = Phase::Move;
+      if (t.has_from) {  // first a joint move to the start of the line
+        Vec5 q;
+        if (!arm_ik(line_point(s, 0.0), q_cmd, q, true)) {
           next_task(false, kNaN);
           return;
         }
-        phase = Phase::Move;
-        move_time = std::max(0.5, 1.875 * (line_to - line_from).norm() / t.speed);
+        const double line_time = move_time;
+        begin_joint_move(q_cmd, q);
+        approach_time = move_time;
+        move_time = line_time;
+        phase = Phase::Align;
       }
       phase_time = 0.0;
     }
     if (phase == Phase::Align) {
-      if (joint_move_step(c) && phase_time > move_time + 0.5) {
+      const double line_time = move_time;
+      move_time = approach_time;
+      const bool done = joint_move_step(c) && phase_time > approach_time + 0.5;
+      move_time = line_time;
+      tool_target = line_point_world(s, 0.0);
+      if (done) {
         phase = Phase::Move;
         phase_time = 0.0;
-        move_time = std::max(0.5, 1.875 * (line_to - line_from).norm() / t.speed);
       }
-      tool_target = to_world(s, line_from);
       return;
     }
-    const Eigen::Vector3d d = line_to - line_from;
     if (phase == Phase::Move) {
-      const double tau = phase_time / move_time;
-      const double tau_next = (phase_time + control_dt) / move_time;
-      const Eigen::Vector3d p = line_from + min_jerk(tau) * d;
-      const Eigen::Vector3d p_next = line_from + min_jerk(tau_next) * d;
-      Vec5 q, q_next;
-      arm_ik(p, q_cmd, q, false);
-      arm_ik(p_next, q, q_next, false);
-      q_cmd = q;
-      c.arm_q = q;
-      c.arm_qd = (q_next - q) / control_dt;
-      tool_target = to_world(s, p);
-      if (tau >= 1.0) {
+      if (line_step(s, c)) {
         phase = Phase::Settle;
         phase_time = 0.0;
       }
-    } else {
-      hold_arm(c);
-      tool_target = to_world(s, line_to);
+      return;
     }
-    // deviation of the actual tool from the line (arm frame), during the move and settling
-    const Eigen::Vector3d a = to_arm(s, s.tool) - line_from;
-    const double len = d.norm();
-    const double along = len > 0.0 ? std::clamp(a.dot(d) / (len * len), 0.0, 1.0) : 0.0;
-    line_max_dev = std::max(line_max_dev, (a - along * d).norm());
-    if (phase == Phase::Settle && phase_time > 0.5) {
-      const double end_err = (to_arm(s, s.tool) - line_to).norm();
+    line_hold(s, c);
+    if (phase_time > 0.5) {
+      const double end_err = (to_arm(s, s.tool) - line_point(s, 1.0)).norm();
       next_task(end_err <= t.tolerance && line_max_dev <= t.tolerance, line_max_dev);
     }
+  }
+
+  // the horizontal distance from the arm base at which the target can be reached with the tool pointing
+  // down, assuming the body stands level at its current height facing the target: the first of a few
+  // candidates (nearest the middle of the arm's reach first) for which the IK converges
+  double standoff_distance(const RoverState& s, const Eigen::Vector3d& target) {
+    const double height = target.z() - (s.body.translation.z() + model.arm_base.translation.z());
+    const double span = model.arm.joint(1).a + model.arm.joint(2).a;
+    const Eigen::Vector3d saved = down_in_arm;
+    down_in_arm = -Eigen::Vector3d::UnitZ();
+    double best = 0.6 * span;
+    for (double f : {0.6, 0.5, 0.7, 0.4, 0.8, 0.3, 0.9}) {
+      Vec5 q;
+      if (arm_ik(Eigen::Vector3d(f * span, 0.0, height), Vec5::Zero(), q, true)) {
+        best = f * span;
+        break;
+      }
+    }
+    down_in_arm = saved;
+    return best;
   }
 
   void reach_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
@@ -348,13 +409,17 @@ struct MissionController::Impl {
       return;
     }
     stop_wheels(c);
-    tool_target = t.point;
+    tool_down = !direct;
+    down_in_arm = -arm_base_world(s).rotation.transpose().col(2);
+    const Eigen::Vector3d approach = t.point + Eigen::Vector3d(0.0, 0.0, kApproachHeight);
     if (phase == Phase::Start) {
-      if (std::fabs(s.linear_velocity.norm()) > 0.02 && phase_time < 2.0) return;  // let the base settle
-      Vec5 q;
-      if (arm_ik(to_arm(s, t.point), q_cmd, q, true)) {
-        begin_joint_move(q_cmd, q);
-        phase = Phase::Move;
+      tool_target = t.point;
+      if (s.linear_velocity.norm() > 0.02 && phase_time < 2.0) return;  // let the base settle
+      Vec5 q_target, q_approach;
+      // reachable: the target itself and the approach point above it, from the same IK branch
+      if (arm_ik(to_arm(s, t.point), q_cmd, q_target, true) && arm_ik(to_arm(s, approach), q_target, q_approach, false)) {
+        begin_joint_move(q_cmd, q_approach);
+        phase = Phase::Align;
         phase_time = 0.0;
       } else if (repositions < 2) {
         // stand-off: the arm base at a comfortable horizontal reach from the target, facing it
@@ -363,28 +428,51 @@ struct MissionController::Impl {
         Eigen::Vector2d dir = target - here;
         if (dir.norm() < 1e-6) dir = Eigen::Vector2d(std::cos(s.yaw), std::sin(s.yaw));
         dir.normalize();
-        const double arm_offset = model.arm_base.translation.x();
-        const double comfortable = 0.5 * (model.arm.joint(1).a + model.arm.joint(2).a) + 0.1;
-        sub_goal = target - dir * (arm_offset + comfortable);
+        sub_goal = target - dir * (model.arm_base.translation.x() + standoff_distance(s, t.point));
         sub_heading = std::atan2(dir.y(), dir.x());
         sub_drive = true;
         phase = Phase::Start;
       } else {
-        next_task(false, (t.point - s.tool).norm());
+        // last resort: any tool orientation, straight to the target
+        tool_down = false;
+        Vec5 q;
+        if (arm_ik(to_arm(s, t.point), q_cmd, q, true)) {
+          begin_joint_move(q_cmd, q);
+          begin_line(t.point, t.point, true, t.speed);
+          phase = Phase::Align;
+          phase_time = 0.0;
+          direct = true;
+        } else {
+          next_task(false, (t.point - s.tool).norm());
+        }
       }
       return;
     }
-    if (phase == Phase::Move) {
-      if (joint_move_step(c)) {
+    tool_down = !direct;
+    if (phase == Phase::Align && direct) {
+      if (joint_move_step(c) && phase_time > move_time + 0.3) {
         phase = Phase::Settle;
         phase_time = 0.0;
       }
       return;
     }
-    // settle: re-solve with the measured body pose until the tool is there
-    Vec5 q;
-    if (arm_ik(to_arm(s, t.point), q_cmd, q, false)) q_cmd = q;
-    hold_arm(c);
+    if (phase == Phase::Align) {  // joint move to the approach point above the target
+      tool_target = approach;
+      if (joint_move_step(c) && phase_time > move_time + 0.3) {
+        begin_line(approach, t.point, true, t.speed);
+        phase = Phase::Move;
+        phase_time = 0.0;
+      }
+      return;
+    }
+    if (phase == Phase::Move) {  // straight down onto the target
+      if (line_step(s, c)) {
+        phase = Phase::Settle;
+        phase_time = 0.0;
+      }
+      return;
+    }
+    line_hold(s, c);
     const double err = (t.point - s.tool).norm();
     if ((err <= 0.5 * t.tolerance && phase_time > 0.5) || phase_time > 3.0) next_task(err <= t.tolerance, err);
   }

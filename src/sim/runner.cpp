@@ -42,7 +42,7 @@ class OutputFile {
 };
 
 // force-angle margin (rad) of the support polygon of the wheels in contact (all six when fewer than 3)
-double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity, const RoverModel& model) {
+double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity) {
   std::array<Eigen::Vector3d, kWheelCount> pts;
   int n = 0;
   for (int pass = 0; pass < 2 && n < 3; ++pass) {
@@ -50,7 +50,7 @@ double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d&
     for (int i = 0; i < kWheelCount; ++i) {
       const auto si = static_cast<std::size_t>(i);
       if (pass == 0 && !s.wheel_contact[si]) continue;
-      pts[static_cast<std::size_t>(n++)] = s.wheel_centre[si] - model.geometry.wheel_radius[si] * Eigen::Vector3d::UnitZ();
+      pts[static_cast<std::size_t>(n++)] = s.wheel_ground[si];
     }
   }
   MassPoint com;
@@ -204,7 +204,7 @@ RunSummary run_simulation(const RunOptions& opt) {
 
   auto record = [&](long step) {
     const RoverState& s = sim.state();
-    const double margin = stability_margin(s, total_mass, gravity, sim.model());
+    const double margin = stability_margin(s, total_mass, gravity);
     if (std::isfinite(margin)) sum.min_stability_margin = std::min(sum.min_stability_margin, margin);
     if (telemetry.get() && step % telemetry_every == 0) {
       write_row(telemetry.get(), s, controller.tool_target(), margin);

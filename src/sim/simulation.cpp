@@ -81,6 +81,7 @@ struct Simulation::Impl {
   std::vector<Frame> link_in_root; // link frame in its body's root link frame
   std::vector<dJointID> joint_ids; // per model joint (null for fixed)
   std::vector<double> joint_unwrapped, joint_prev;  // continuous angle tracking
+  std::vector<double> servo_integral;               // per joint, rad s
   std::vector<dGeomID> rover_geoms;
   std::array<dJointID, kWheelCount> wheel_joint{}, steer_joint{};
   std::array<int, 5> arm_joint_index{};
@@ -114,6 +115,8 @@ struct Simulation::Impl {
   std::vector<dContact> contact_buffer;
   int contacts_this_step = 0;
   std::array<bool, kWheelCount> wheel_touch{};
+  std::array<Eigen::Vector3d, kWheelCount> wheel_contact_point{};
+  std::array<double, kWheelCount> wheel_last_touch{};  // s, sim time of the last contact
 
   ~Impl() {
     if (contact_group) dJointGroupDestroy(contact_group);
@@ -484,6 +487,7 @@ struct Simulation::Impl {
     joint_ids.assign(model.joints.size(), nullptr);
     joint_unwrapped.assign(model.joints.size(), 0.0);
     joint_prev.assign(model.joints.size(), 0.0);
+    servo_integral.assign(model.joints.size(), 0.0);
     for (std::size_t j = 0; j < model.joints.size(); ++j) {
       const Joint& jt = model.joints[j];
       if (jt.type == JointType::Fixed) continue;
@@ -543,7 +547,7 @@ struct Simulation::Impl {
     const Eigen::Matrix3d& Rb = T[0].rotation;
     const Eigen::Vector3d ex = Rb.col(0), ez = Rb.col(2);
     const double half = 0.5 * (p_left - p_right).norm();
-    const double lever = 0.5 * half, rod = 0.6 * half;
+    const double lever = 0.8 * half, rod = 0.6 * half;
     const Eigen::Vector3d a_left = p_left + lever * ex, a_right = p_right + lever * ex;
     const Eigen::Vector3d b_left = a_left + rod * ez, b_right = a_right + rod * ez;
     const Eigen::Vector3d hinge = 0.5 * (b_left + b_right);
@@ -572,6 +576,7 @@ struct Simulation::Impl {
       dJointSetDBallAnchor1(rodj, a[s].x(), a[s].y(), a[s].z());
       dJointSetDBallAnchor2(rodj, bb[s].x(), bb[s].y(), bb[s].z());
       dJointSetDBallDistance(rodj, rod);
+      dJointSetDBallParam(rodj, dParamERP, 0.5);  // stiffer than the world default: the loop carries body pitch
     }
   }
 
@@ -626,6 +631,7 @@ struct Simulation::Impl {
       dJointGetHingeAxis(wheel_joint[static_cast<std::size_t>(wheel)], a);
       axle = to_eigen(a);
       wheel_touch[static_cast<std::size_t>(wheel)] = true;
+      wheel_contact_point[static_cast<std::size_t>(wheel)] = to_eigen(contact_buffer[0].geom.pos);
     }
     const auto& k = world.contact;
     for (int i = 0; i < n; ++i) {
@@ -680,8 +686,8 @@ struct Simulation::Impl {
       dJointSetHingeParam(wheel_joint[si], dParamFMax, model.joints[static_cast<std::size_t>(model.wheel_joints[si])].effort);
       if (dJointID s = steer_joint[si]) {
         const Joint& jt = model.joints[static_cast<std::size_t>(model.steer_joints[si])];
-        servo(s, jt, hinge_angle(static_cast<std::size_t>(model.steer_joints[si])), command.steer[si], 0.0,
-              world.rover.steer_gain, dt);
+        const auto sj = static_cast<std::size_t>(model.steer_joints[si]);
+        servo(s, jt, hinge_angle(sj), command.steer[si], 0.0, world.rover.steer_gain, dt, servo_integral[sj]);
       }
     }
     for (int i = 0; i < 5; ++i) {
@@ -689,18 +695,23 @@ struct Simulation::Impl {
       if (ji < 0 || !joint_ids[static_cast<std::size_t>(ji)]) continue;
       const Joint& jt = model.joints[static_cast<std::size_t>(ji)];
       servo(joint_ids[static_cast<std::size_t>(ji)], jt, hinge_angle(static_cast<std::size_t>(ji)), command.arm_q[i],
-            command.arm_qd[i], world.rover.arm_gain, dt);
+            command.arm_qd[i], world.rover.arm_gain, dt, servo_integral[static_cast<std::size_t>(ji)]);
     }
   }
 
   // position servo as a velocity motor: v = qd_ff + gain (target - q), capped by the joint's speed and
   // by what reaches the target in one step; the motor torque is capped by the joint's effort
-  static void servo(dJointID j, const Joint& jt, double q, double target, double qd_ff, double gain, double dt) {
+  // plus an integral term (gain^2 / 4: critically damped) that removes the steady-state error an
+  // iterative solver leaves when a joint carries a load (gravity on the arm); it is capped (anti-windup)
+  static void servo(dJointID j, const Joint& jt, double q, double target, double qd_ff, double gain, double dt,
+                    double& integral) {
     if (jt.type == JointType::Revolute && jt.upper > jt.lower) target = std::clamp(target, jt.lower, jt.upper);
-    double v = qd_ff + gain * (target - q);
+    const double e = target - q;
+    const double ki = 0.25 * gain * gain, cap = 0.3;
+    integral = std::clamp(integral + e * dt, -cap / ki, cap / ki);
+    double v = qd_ff + gain * e + ki * integral;
     const double vmax = jt.velocity > 0.0 ? jt.velocity : 10.0;
     v = std::clamp(v, -vmax, vmax);
-    (void)dt;
     dJointSetHingeParam(j, dParamVel, v);
     dJointSetHingeParam(j, dParamFMax, jt.effort > 0.0 ? jt.effort : 50.0);
   }
@@ -775,7 +786,13 @@ struct Simulation::Impl {
       s.wheel_angle[si] = joint_unwrapped[wj];
       s.steer[si] = model.steer_joints[si] >= 0 ? joint_unwrapped[static_cast<std::size_t>(model.steer_joints[si])] : 0.0;
       s.wheel_centre[si] = link_pose(model.joints[wj].child_link).translation;
-      s.wheel_contact[si] = wheel_touch[si];
+      // a wheel counts as in contact if it touched within the last 0.1 s (contacts flicker on rough ground)
+      if (wheel_touch[si]) {
+        wheel_last_touch[si] = s.time;
+        s.wheel_ground[si] = wheel_contact_point[si];
+      }
+      s.wheel_contact[si] = step_count > 0 && s.time - wheel_last_touch[si] <= 0.1;
+      if (!s.wheel_contact[si]) s.wheel_ground[si] = s.wheel_centre[si] - model.geometry.wheel_radius[si] * Eigen::Vector3d::UnitZ();
     }
     for (int side = 0; side < 2; ++side) {
       const int rj = model.rocker_joints[static_cast<std::size_t>(side)], bj = model.bogie_joints[static_cast<std::size_t>(side)];

@@ -48,7 +48,8 @@ struct RoverState {
   Eigen::Matrix<double, 5, 1> arm_q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad
   Eigen::Vector3d tool = Eigen::Vector3d::Zero();             ///< m, tool point in the world
   std::array<Eigen::Vector3d, kWheelCount> wheel_centre{};    ///< m, world
-  std::array<bool, kWheelCount> wheel_contact{};              ///< the wheel touched something this step
+  std::array<bool, kWheelCount> wheel_contact{};              ///< the wheel touched something in the last 0.1 s
+  std::array<Eigen::Vector3d, kWheelCount> wheel_ground{};    ///< m, world: last contact point (or below the centre)
   Eigen::Vector3d com = Eigen::Vector3d::Zero();              ///< m, whole-rover centre of mass, world
   int contacts = 0;                                           ///< contact points this step
 };
