@@ -38,14 +38,19 @@ class OsMesaContext final : public GlContext {
       read_pixels_ = reinterpret_cast<ReadPixelsFn>(OSMesaGetProcAddress("glReadPixels"));
       pixel_store_ = reinterpret_cast<PixelStoreiFn>(OSMesaGetProcAddress("glPixelStorei"));
     }
-    const std::size_t row = static_cast<std::size_t>(width) * 3u;
-    scratch_.resize(row * static_cast<std::size_t>(height));  // no-op after the first frame
-    pixel_store_(GL_PACK_ALIGNMENT, 1);
-    read_pixels_(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, scratch_.data());
-    // GL's first row is the bottom one
-    for (int y = 0; y < height; ++y) {
-      std::memcpy(rgb + static_cast<std::size_t>(y) * row,
-                  scratch_.data() + static_cast<std::size_t>(height - 1 - y) * row, row);
+    // RGBA is Mesa's memcpy path (RGB goes through a per-pixel conversion); drop alpha and flip here
+    const auto w = static_cast<std::size_t>(width);
+    scratch_.resize(w * static_cast<std::size_t>(height) * 4u);  // no-op after the first frame
+    pixel_store_(GL_PACK_ALIGNMENT, 4);
+    read_pixels_(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+    for (int y = 0; y < height; ++y) {  // GL's first row is the bottom one
+      const std::uint8_t* src = scratch_.data() + static_cast<std::size_t>(height - 1 - y) * w * 4u;
+      std::uint8_t* dst = rgb + static_cast<std::size_t>(y) * w * 3u;
+      for (std::size_t x = 0; x < w; ++x) {
+        dst[3 * x] = src[4 * x];
+        dst[3 * x + 1] = src[4 * x + 1];
+        dst[3 * x + 2] = src[4 * x + 2];
+      }
     }
   }
 

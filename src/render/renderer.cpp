@@ -32,8 +32,11 @@ void main() {
 constexpr const char* kSceneFragment = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
-uniform vec4 u_albedo;          // display (sRGB-like) colour
+uniform vec4 u_albedo;          // linear colour (display colour squared)
 uniform int u_grid;             // 1: draw the 1 m / 10 m grid
+uniform int u_normal_map;       // 1: shading normal from u_normals (terrain), else the vertex normal
+uniform sampler2D u_normals;    // terrain normals, n * 0.5 + 0.5, one texel per sample
+uniform vec4 u_normals_uv;      // uv = world.xy * u_normals_uv.xy + u_normals_uv.zw
 uniform vec3 u_to_light;        // unit, towards the sun
 uniform vec3 u_sun;             // linear radiance
 uniform vec3 u_sky_ambient;
@@ -58,18 +61,23 @@ float sun_visibility(vec3 p, vec3 n) {
   vec4 s = u_light_view_proj * vec4(p + n * u_normal_offset, 1.0);
   vec3 c = s.xyz * 0.5 + 0.5;
   if (c.x <= 0.0 || c.y <= 0.0 || c.x >= 1.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
-  float sum = 0.0;
-  for (int j = -1; j <= 1; ++j)
-    for (int i = -1; i <= 1; ++i)
-      sum += texture(u_shadow_map, vec3(c.xy + vec2(i, j) * u_shadow_texel, c.z));
+  // four bilinear comparisons half a texel apart: a 3 x 3 texel tent filter
+  float h = 0.5 * u_shadow_texel;
+  float sum = texture(u_shadow_map, vec3(c.x - h, c.y - h, c.z)) + texture(u_shadow_map, vec3(c.x + h, c.y - h, c.z)) +
+              texture(u_shadow_map, vec3(c.x - h, c.y + h, c.z)) + texture(u_shadow_map, vec3(c.x + h, c.y + h, c.z));
   vec2 edge = min(c.xy, 1.0 - c.xy);
-  return mix(1.0, sum / 9.0, clamp(min(edge.x, edge.y) * 12.0, 0.0, 1.0));
+  return mix(1.0, 0.25 * sum, clamp(min(edge.x, edge.y) * 12.0, 0.0, 1.0));
 }
 
 void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 albedo = pow(u_albedo.rgb, vec3(2.2));
+  vec3 n;
+  if (u_normal_map != 0) {
+    n = normalize(texture(u_normals, v_world.xy * u_normals_uv.xy + u_normals_uv.zw).xyz * 2.0 - 1.0);
+  } else {
+    n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+  }
+  vec3 albedo = u_albedo.rgb;
   if (u_grid != 0) {
     float fade = clamp(1.0 - length(v_world - u_eye) / 80.0, 0.0, 1.0);
     float g = max(0.30 * grid_line(v_world.xy, 1.0, 1.0), 0.55 * grid_line(v_world.xy, 10.0, 1.6));
@@ -81,7 +89,7 @@ void main() {
   vec3 colour = albedo * (ambient + u_sun * (lambert * visible));
   float haze = 1.0 - exp(-length(v_world - u_eye) / u_haze_distance);
   colour = mix(colour, u_haze, haze);
-  frag_colour = vec4(pow(colour, vec3(1.0 / 2.2)), 1.0);
+  frag_colour = vec4(sqrt(colour), 1.0);  // gamma 2
 }
 )";
 
@@ -96,11 +104,45 @@ constexpr const char* kShadowFragment = R"(#version 330 core
 void main() {}
 )";
 
-constexpr const char* kSkyVertex = R"(#version 330 core
+// A full-screen triangle from gl_VertexID on the far plane (sky and post-processing).
+constexpr const char* kFullScreenVertex = R"(#version 330 core
 out vec2 v_ndc;
 void main() {
   v_ndc = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
-  gl_Position = vec4(v_ndc, 0.999999, 1.0);
+  gl_Position = vec4(v_ndc, 1.0, 1.0);
+}
+)";
+
+// Edge anti-aliasing on the finished image: where the local luma contrast is high, blend along the edge
+// direction (perpendicular to the luma gradient) with bilinear taps, keeping the result inside the
+// neighbourhood's luma range so that texture detail is not smeared.
+constexpr const char* kEdgeFilterFragment = R"(#version 330 core
+in vec2 v_ndc;
+uniform sampler2D u_image;
+uniform vec2 u_texel;  // 1 / size
+out vec4 frag_colour;
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+void main() {
+  vec2 uv = v_ndc * 0.5 + 0.5;
+  vec3 centre = texture(u_image, uv).rgb;
+  float lc = luma(centre);
+  float nw = luma(texture(u_image, uv + vec2(-0.5, 0.5) * u_texel).rgb);
+  float ne = luma(texture(u_image, uv + vec2(0.5, 0.5) * u_texel).rgb);
+  float sw = luma(texture(u_image, uv + vec2(-0.5, -0.5) * u_texel).rgb);
+  float se = luma(texture(u_image, uv + vec2(0.5, -0.5) * u_texel).rgb);
+  float lo = min(lc, min(min(nw, ne), min(sw, se)));
+  float hi = max(lc, max(max(nw, ne), max(sw, se)));
+  if (hi - lo < max(0.04, 0.15 * hi)) {
+    frag_colour = vec4(centre, 1.0);
+    return;
+  }
+  vec2 along = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
+  float shortest = min(abs(along.x), abs(along.y)) + max(0.03 * (nw + ne + sw + se), 0.01);
+  along = clamp(along / shortest, vec2(-6.0), vec2(6.0)) * u_texel;
+  vec3 inner = 0.5 * (texture(u_image, uv - along / 6.0).rgb + texture(u_image, uv + along / 6.0).rgb);
+  vec3 outer = 0.5 * inner + 0.25 * (texture(u_image, uv - along * 0.5).rgb + texture(u_image, uv + along * 0.5).rgb);
+  float lo_outer = luma(outer);
+  frag_colour = vec4((lo_outer < lo || lo_outer > hi) ? inner : outer, 1.0);
 }
 )";
 
@@ -155,8 +197,11 @@ struct MeshRange {
 struct GpuTerrain {
   TerrainMesh mesh;  // CPU copy of the tiles (the arrays themselves are cleared after upload)
   GLuint vao = 0, vbo = 0, ibo = 0;
+  GLuint normal_texture = 0;
+  Eigen::Vector4f normals_uv = Eigen::Vector4f::Zero();  // world xy -> texel-centred uv
   Eigen::Vector4f rgba;
   std::vector<int> level;  // per tile, this frame
+  std::vector<std::pair<float, int>> order;  // (distance from the eye, tile), nearest first, this frame
 };
 
 // Six planes (a, b, c, d) with inside a x + b y + c z + d >= 0, from a view-projection matrix.
@@ -206,9 +251,8 @@ Eigen::Matrix4f to_matrix(const Frame& f) {
   return m;
 }
 
-Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& c) {
-  return Eigen::Vector3f(std::pow(c.x(), 2.2f), std::pow(c.y(), 2.2f), std::pow(c.z(), 2.2f));
-}
+// Display colour to the shader's linear space (gamma 2, undone by a sqrt in the shader).
+Eigen::Vector3f to_linear(const Eigen::Vector3f& c) { return c.cwiseProduct(c); }
 
 }  // namespace
 
@@ -222,9 +266,9 @@ struct Renderer::Impl {
   std::string message;
 
   // programs and their uniforms
-  GLuint scene_program = 0, shadow_program = 0, sky_program = 0, overlay_program = 0;
+  GLuint scene_program = 0, shadow_program = 0, sky_program = 0, overlay_program = 0, edge_program = 0;
   struct {
-    GLint model, view_proj, albedo, grid, to_light, sun, sky_ambient, ground_ambient, eye, haze,
+    GLint model, view_proj, albedo, grid, normal_map, normals, normals_uv, to_light, sun, sky_ambient, ground_ambient, eye, haze,
         haze_distance, shadows, shadow_map, light_view_proj, shadow_texel, normal_offset;
   } su{};
   struct {
@@ -236,10 +280,14 @@ struct Renderer::Impl {
   struct {
     GLint view_proj, colour;
   } ou{};
+  struct {
+    GLint image, texel;
+  } eu{};
 
   // framebuffers
-  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
-  GLuint resolve_fbo = 0, resolve_colour = 0;
+  // draw_fbo: multisampled renderbuffers, or a colour texture (for the edge filter) and a depth buffer
+  GLuint draw_fbo = 0, draw_colour = 0, draw_depth = 0, draw_texture = 0;
+  GLuint resolve_fbo = 0, resolve_colour = 0;  // single-sampled, read back
   GLuint shadow_fbo = 0, shadow_texture = 0;
 
   // static geometry
@@ -266,12 +314,13 @@ struct Renderer::Impl {
   ~Impl() {
     if (!context.make_current() || gl.DeleteBuffers == nullptr) return;
     release_scene();
-    for (GLuint p : {scene_program, shadow_program, sky_program, overlay_program}) gl.DeleteProgram(p);
-    const GLuint fbos[] = {msaa_fbo, resolve_fbo, shadow_fbo};
+    for (GLuint p : {scene_program, shadow_program, sky_program, overlay_program, edge_program}) gl.DeleteProgram(p);
+    const GLuint fbos[] = {draw_fbo, resolve_fbo, shadow_fbo};
     gl.DeleteFramebuffers(3, fbos);
-    const GLuint rbs[] = {msaa_colour, msaa_depth, resolve_colour};
+    const GLuint rbs[] = {draw_colour, draw_depth, resolve_colour};
     gl.DeleteRenderbuffers(3, rbs);
-    gl.DeleteTextures(1, &shadow_texture);
+    const GLuint textures[] = {shadow_texture, draw_texture};
+    gl.DeleteTextures(2, textures);
     const GLuint vaos[] = {empty_vao, ground_vao, overlay_vao};
     gl.DeleteVertexArrays(3, vaos);
     const GLuint bufs[] = {ground_vbo, overlay_vbo};
@@ -281,6 +330,7 @@ struct Renderer::Impl {
   void release_scene() {
     for (auto& t : terrains) {
       gl.DeleteVertexArrays(1, &t.vao);
+      gl.DeleteTextures(1, &t.normal_texture);
       const GLuint bufs[] = {t.vbo, t.ibo};
       gl.DeleteBuffers(2, bufs);
     }
@@ -350,12 +400,15 @@ struct Renderer::Impl {
 
     scene_program = link(kSceneVertex, kSceneFragment, "scene");
     shadow_program = scene_program ? link(kShadowVertex, kShadowFragment, "shadow") : 0;
-    sky_program = shadow_program ? link(kSkyVertex, kSkyFragment, "sky") : 0;
+    sky_program = shadow_program ? link(kFullScreenVertex, kSkyFragment, "sky") : 0;
     overlay_program = sky_program ? link(kOverlayVertex, kOverlayFragment, "overlay") : 0;
-    if (overlay_program == 0) return false;
+    edge_program = overlay_program ? link(kFullScreenVertex, kEdgeFilterFragment, "edge filter") : 0;
+    if (edge_program == 0) return false;
     auto u = [&](GLuint p, const char* n) { return gl.GetUniformLocation(p, n); };
     su = {u(scene_program, "u_model"),          u(scene_program, "u_view_proj"),
           u(scene_program, "u_albedo"),         u(scene_program, "u_grid"),
+          u(scene_program, "u_normal_map"),     u(scene_program, "u_normals"),
+          u(scene_program, "u_normals_uv"),
           u(scene_program, "u_to_light"),       u(scene_program, "u_sun"),
           u(scene_program, "u_sky_ambient"),    u(scene_program, "u_ground_ambient"),
           u(scene_program, "u_eye"),            u(scene_program, "u_haze"),
@@ -366,26 +419,37 @@ struct Renderer::Impl {
     sky = {u(sky_program, "u_inverse_view_proj"), u(sky_program, "u_eye"), u(sky_program, "u_zenith"),
            u(sky_program, "u_horizon"), u(sky_program, "u_to_light")};
     ou = {u(overlay_program, "u_view_proj"), u(overlay_program, "u_colour")};
+    eu = {u(edge_program, "u_image"), u(edge_program, "u_texel")};
 
-    // colour: multisampled target resolved into a single-sampled one for read-back
+    // colour: drawn multisampled (resolved by a blit) or single-sampled into a texture (edge-filtered)
     GLint max_samples = 1;
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     const int samples = std::clamp(options.msaa_samples, 1, std::max(1, static_cast<int>(max_samples)));
     options.msaa_samples = samples;
-    gl.GenRenderbuffers(1, &msaa_colour);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_RGBA8, options.width,
-                                      options.height);
-    gl.GenRenderbuffers(1, &msaa_depth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    gl.GenFramebuffers(1, &draw_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo);
+    if (samples > 1) {
+      gl.GenRenderbuffers(1, &draw_colour);
+      gl.BindRenderbuffer(GL_RENDERBUFFER, draw_colour);
+      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, options.width, options.height);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_colour);
+    } else {
+      gl.GenTextures(1, &draw_texture);
+      gl.BindTexture(GL_TEXTURE_2D, draw_texture);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, options.width, options.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, draw_texture, 0);
+    }
+    gl.GenRenderbuffers(1, &draw_depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, draw_depth);
     gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT24,
                                       options.width, options.height);
-    gl.GenFramebuffers(1, &msaa_fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      return fail("GL: the multisampled framebuffer is incomplete");
+      return fail("GL: the colour framebuffer is incomplete");
     }
     gl.GenRenderbuffers(1, &resolve_colour);
     gl.BindRenderbuffer(GL_RENDERBUFFER, resolve_colour);
@@ -526,7 +590,7 @@ struct Renderer::Impl {
 
     for (const auto& hf : scene.heightfields) {
       GpuTerrain t;
-      t.mesh = build_terrain_mesh(hf, options.terrain_tile_cells, options.terrain_lod ? 4 : 1);
+      t.mesh = build_terrain_mesh(hf, options.terrain_tile_cells, options.terrain_lod ? 5 : 1);
       std::vector<Vertex> tv(t.mesh.positions.size());
       for (std::size_t k = 0; k < tv.size(); ++k) {
         const auto& p = t.mesh.positions[k];
@@ -534,11 +598,33 @@ struct Renderer::Impl {
         tv[k] = {{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}};
       }
       t.vao = make_indexed(&t.vbo, &t.ibo, tv, t.mesh.indices);
+      // full-resolution normals as a texture, so coarse levels of detail keep the fine shading
+      std::vector<std::uint8_t> texels(static_cast<std::size_t>(hf.samples_x * hf.samples_y) * 4u);
+      for (std::size_t k = 0; k * 4 < texels.size(); ++k) {
+        const Eigen::Vector3f& n = t.mesh.normals[k];
+        for (int c = 0; c < 3; ++c) {
+          texels[4 * k + static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(127.5f * (n[c] + 1.0f)));
+        }
+        texels[4 * k + 3] = 255;
+      }
+      gl.GenTextures(1, &t.normal_texture);
+      gl.BindTexture(GL_TEXTURE_2D, t.normal_texture);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, hf.samples_x, hf.samples_y, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      const double dx = hf.size_x / (hf.samples_x - 1), dy = hf.size_y / (hf.samples_y - 1);
+      const double x_min = hf.centre.x() - 0.5 * hf.size_x, y_min = hf.centre.y() - 0.5 * hf.size_y;
+      t.normals_uv = Eigen::Vector4d(1.0 / (dx * hf.samples_x), 1.0 / (dy * hf.samples_y),
+                                     (0.5 - x_min / dx) / hf.samples_x, (0.5 - y_min / dy) / hf.samples_y)
+                         .cast<float>();
       t.mesh.positions = {};
       t.mesh.normals = {};
       t.mesh.indices = {};
       t.rgba = hf.rgba;
       t.level.assign(t.mesh.tiles.size(), 0);
+      t.order.resize(t.mesh.tiles.size());
       terrains.push_back(std::move(t));
     }
     ground_plane = scene.ground_plane;
@@ -565,8 +651,11 @@ struct Renderer::Impl {
     }
   }
 
-  // Level of detail per terrain tile from the projected cell size at the tile's nearest point.
-  void choose_terrain_levels(const CameraView& view) {
+  // Level of detail per terrain tile from the projected cell size at the tile's nearest point; full
+  // resolution (what ODE collides with) near the focus whatever the distance to the eye.
+  void choose_terrain_levels(const CameraView& view, const Eigen::Vector3d& focus_point) {
+    const Eigen::Vector2f focus = focus_point.head<2>().cast<float>();
+    const float exact = static_cast<float>(options.terrain_exact_radius);
     const float pixels_per_radian = static_cast<float>(options.height / (2.0 * std::tan(0.5 * view.fov_y)));
     const Eigen::Vector3f eye = view.eye.cast<float>();
     for (auto& t : terrains) {
@@ -575,13 +664,16 @@ struct Renderer::Impl {
         const Eigen::Vector3f nearest = eye.cwiseMax(tile.box_min).cwiseMin(tile.box_max);
         const float distance = std::max((nearest - eye).norm(), 1e-3f);
         const float cell_pixels = t.mesh.cell_size * pixels_per_radian / distance;
+        const Eigen::Vector2f near_focus = focus.cwiseMax(tile.box_min.head<2>()).cwiseMin(tile.box_max.head<2>());
         int level = 0;
-        while (level + 1 < t.mesh.levels &&
+        while ((near_focus - focus).norm() > exact && level + 1 < t.mesh.levels &&
                cell_pixels * static_cast<float>(1 << (level + 1)) <= static_cast<float>(options.terrain_lod_pixels)) {
           ++level;
         }
         t.level[k] = level;
+        t.order[k] = {distance, static_cast<int>(k)};
       }
+      std::sort(t.order.begin(), t.order.end());
     }
   }
 
@@ -599,27 +691,35 @@ struct Renderer::Impl {
     return sphere_visible(f, c, r.radius);
   }
 
-  // albedo_location < 0: no colour (the shadow pass)
-  long long draw_terrain(const Frustum& f, GLint model_location, GLint albedo_location, bool count_stats) {
+  // Tiles in front-to-back order; colour_pass: set the albedo and count culled / drawn tiles.
+  long long draw_terrain(const Frustum& f, GLint model_location, bool colour_pass) {
     long long triangles = 0;
     const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
     for (auto& t : terrains) {
       gl.BindVertexArray(t.vao);
-      if (albedo_location >= 0) gl.Uniform4f(albedo_location, t.rgba.x(), t.rgba.y(), t.rgba.z(), t.rgba.w());
+      if (colour_pass) {
+        set_albedo(t.rgba);
+        gl.Uniform1i(su.normal_map, 1);
+        gl.Uniform4f(su.normals_uv, t.normals_uv.x(), t.normals_uv.y(), t.normals_uv.z(), t.normals_uv.w());
+        gl.ActiveTexture(GL_TEXTURE1);
+        gl.BindTexture(GL_TEXTURE_2D, t.normal_texture);
+      }
       gl.UniformMatrix4fv(model_location, 1, GL_FALSE, identity.data());
-      for (std::size_t k = 0; k < t.mesh.tiles.size(); ++k) {
+      for (const auto& entry : t.order) {
+        const auto k = static_cast<std::size_t>(entry.second);
         const auto& tile = t.mesh.tiles[k];
         if (!box_visible(f, tile.box_min, tile.box_max)) {
-          if (count_stats) ++stats.terrain_tiles_culled;
+          if (colour_pass) ++stats.terrain_tiles_culled;
           continue;
         }
         const auto level = static_cast<std::size_t>(t.level[k]);
         gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tile.count[level]), GL_UNSIGNED_INT,
                         reinterpret_cast<const void*>(static_cast<std::size_t>(tile.first[level]) * sizeof(std::uint32_t)));
         triangles += tile.count[level] / 3;
-        if (count_stats) ++stats.terrain_tiles_drawn;
+        if (colour_pass) ++stats.terrain_tiles_drawn;
       }
     }
+    if (colour_pass) gl.Uniform1i(su.normal_map, 0);
     return triangles;
   }
 
@@ -654,7 +754,7 @@ struct Renderer::Impl {
     gl.PolygonOffset(1.5f, 2.0f);
     gl.UseProgram(shadow_program);
     gl.UniformMatrix4fv(shu.light_view_proj, 1, GL_FALSE, light_view_proj.data());
-    stats.shadow_triangles = draw_terrain(f, shu.model, -1, false);
+    stats.shadow_triangles = options.terrain_casts_shadows ? draw_terrain(f, shu.model, false) : 0;
     if (mesh_vao != 0) {
       gl.BindVertexArray(mesh_vao);
       for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -691,11 +791,16 @@ struct Renderer::Impl {
     }
   }
 
+  void set_albedo(const Eigen::Vector4f& rgba) {
+    const Eigen::Vector3f c = to_linear(rgba.head<3>());
+    gl.Uniform4f(su.albedo, c.x(), c.y(), c.z(), rgba.w());
+  }
+
   void render(const sim::ScenePoses& poses, const CameraView& view) {
     stats = RenderStats{};
     if (!context.make_current()) return;
     place_objects(poses);
-    choose_terrain_levels(view);
+    choose_terrain_levels(view, poses.focus);
     if (options.shadows) shadow_pass(poses);
 
     const double aspect = static_cast<double>(options.width) / options.height;
@@ -704,30 +809,16 @@ struct Renderer::Impl {
     const Eigen::Vector3f eye = view.eye.cast<float>();
     const Eigen::Vector3f zenith = options.sky_zenith, horizon = options.sky_horizon;
 
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo);
     gl.Viewport(0, 0, options.width, options.height);
     gl.ClearColor(horizon.x(), horizon.y(), horizon.z(), 1.0f);
     gl.ClearDepth(1.0);
     gl.DepthMask(GL_TRUE);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-    // sky: a full-screen triangle behind everything, no depth writes
-    gl.Disable(GL_DEPTH_TEST);
-    gl.DepthMask(GL_FALSE);
-    gl.UseProgram(sky_program);
-    const Eigen::Matrix4f inverse_view_proj = view_proj.inverse();
-    gl.UniformMatrix4fv(sky.inverse_view_proj, 1, GL_FALSE, inverse_view_proj.data());
-    gl.Uniform3f(sky.eye, eye.x(), eye.y(), eye.z());
-    gl.Uniform3f(sky.zenith, zenith.x(), zenith.y(), zenith.z());
-    gl.Uniform3f(sky.horizon, horizon.x(), horizon.y(), horizon.z());
-    gl.Uniform3f(sky.to_light, to_light.x(), to_light.y(), to_light.z());
-    gl.BindVertexArray(empty_vao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.Enable(GL_DEPTH_TEST);
-    gl.DepthMask(GL_TRUE);
     gl.DepthFunc(GL_LESS);
 
-    // lit geometry
+    // lit geometry, roughly front to back so that the early depth test skips hidden fragments
     gl.UseProgram(scene_program);
     gl.UniformMatrix4fv(su.view_proj, 1, GL_FALSE, view_proj.data());
     gl.UniformMatrix4fv(su.light_view_proj, 1, GL_FALSE, light_view_proj.data());
@@ -736,16 +827,18 @@ struct Renderer::Impl {
     gl.Uniform3f(su.sky_ambient, 0.20f, 0.24f, 0.32f);
     gl.Uniform3f(su.ground_ambient, 0.10f, 0.09f, 0.08f);
     gl.Uniform3f(su.eye, eye.x(), eye.y(), eye.z());
-    const Eigen::Vector3f haze = srgb_to_linear(horizon);
+    const Eigen::Vector3f haze = to_linear(horizon);
     gl.Uniform3f(su.haze, haze.x(), haze.y(), haze.z());
     gl.Uniform1f(su.haze_distance, static_cast<float>(options.haze_distance));
     gl.Uniform1i(su.shadows, options.shadows ? 1 : 0);
     gl.Uniform1i(su.shadow_map, 0);
+    gl.Uniform1i(su.normals, 1);
+    gl.Uniform1i(su.normal_map, 0);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, shadow_texture);
-    const float radius = static_cast<float>(options.shadow_radius);
     gl.Uniform1f(su.shadow_texel, 1.0f / static_cast<float>(options.shadow_map_size));
-    gl.Uniform1f(su.normal_offset, 3.0f * radius / static_cast<float>(options.shadow_map_size));
+    gl.Uniform1f(su.normal_offset,
+                 3.0f * static_cast<float>(options.shadow_radius) / static_cast<float>(options.shadow_map_size));
 
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
@@ -758,15 +851,14 @@ struct Renderer::Impl {
           ++stats.objects_culled;
           continue;
         }
-        const Eigen::Vector4f& c = objects[i].rgba;
-        gl.Uniform4f(su.albedo, c.x(), c.y(), c.z(), c.w());
+        set_albedo(objects[i].rgba);
         draw_mesh(i, su.model);
         ++stats.objects_drawn;
         stats.triangles += meshes[static_cast<std::size_t>(objects[i].mesh)].index_count / 3;
       }
     }
     gl.Uniform1i(su.grid, options.ground_grid ? 1 : 0);
-    stats.triangles += draw_terrain(f, su.model, su.albedo, true);
+    stats.triangles += draw_terrain(f, su.model, true);
     gl.Disable(GL_CULL_FACE);
 
     if (ground_plane) {
@@ -777,8 +869,7 @@ struct Renderer::Impl {
       model(0, 3) = std::round(static_cast<float>(view.target.x()));
       model(1, 3) = std::round(static_cast<float>(view.target.y()));
       gl.UniformMatrix4fv(su.model, 1, GL_FALSE, model.data());
-      const Eigen::Vector3f& g = options.ground_rgb;
-      gl.Uniform4f(su.albedo, g.x(), g.y(), g.z(), 1.0f);
+      set_albedo(Eigen::Vector4f(options.ground_rgb.x(), options.ground_rgb.y(), options.ground_rgb.z(), 1.0f));
       gl.Enable(GL_POLYGON_OFFSET_FILL);
       gl.PolygonOffset(1.0f, 4.0f);
       gl.BindVertexArray(ground_vao);
@@ -797,7 +888,8 @@ struct Renderer::Impl {
         gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(overlay_capacity * sizeof(Eigen::Vector3f)),
                       nullptr, GL_STREAM_DRAW);
       }
-      gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(overlay_vertices.size() * sizeof(Eigen::Vector3f)),
+      gl.BufferSubData(GL_ARRAY_BUFFER, 0,
+                       static_cast<GLsizeiptr>(overlay_vertices.size() * sizeof(Eigen::Vector3f)),
                        overlay_vertices.data());
       gl.UseProgram(overlay_program);
       gl.UniformMatrix4fv(ou.view_proj, 1, GL_FALSE, view_proj.data());
@@ -805,15 +897,43 @@ struct Renderer::Impl {
       gl.Uniform3f(ou.colour, c.x(), c.y(), c.z());
       gl.DepthFunc(GL_LEQUAL);
       gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay_vertices.size()));
-      gl.DepthFunc(GL_LESS);
     }
+
+    // sky last: a full-screen triangle on the far plane, shaded only where the depth is still clear
+    gl.DepthFunc(GL_LEQUAL);
+    gl.DepthMask(GL_FALSE);
+    gl.UseProgram(sky_program);
+    const Eigen::Matrix4f inverse_view_proj = view_proj.inverse();
+    gl.UniformMatrix4fv(sky.inverse_view_proj, 1, GL_FALSE, inverse_view_proj.data());
+    gl.Uniform3f(sky.eye, eye.x(), eye.y(), eye.z());
+    gl.Uniform3f(sky.zenith, zenith.x(), zenith.y(), zenith.z());
+    gl.Uniform3f(sky.horizon, horizon.x(), horizon.y(), horizon.z());
+    gl.Uniform3f(sky.to_light, to_light.x(), to_light.y(), to_light.z());
+    gl.BindVertexArray(empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.DepthMask(GL_TRUE);
+    gl.DepthFunc(GL_LESS);
     gl.BindVertexArray(0);
 
-    // resolve the samples
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-    gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,
-                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    // into the read-back buffer: resolve the samples, or edge-filter, or copy
+    if (options.msaa_samples <= 1 && options.edge_antialiasing) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+      gl.Disable(GL_DEPTH_TEST);
+      gl.UseProgram(edge_program);
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, draw_texture);
+      gl.Uniform1i(eu.image, 0);
+      gl.Uniform2f(eu.texel, 1.0f / static_cast<float>(options.width), 1.0f / static_cast<float>(options.height));
+      gl.BindVertexArray(empty_vao);
+      gl.DrawArrays(GL_TRIANGLES, 0, 3);
+      gl.BindVertexArray(0);
+      gl.Enable(GL_DEPTH_TEST);
+    } else {
+      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo);
+      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+      gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,
+                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
   }
 
   void read_rgb(std::uint8_t* rgb) {

@@ -124,19 +124,20 @@ TEST_F(RendererTest, SilhouetteIsWhereTheProjectionPutsIt) {
     for (int x = 0; x < kWidth; ++x) {
       const double cx = x + 0.5, cy = y + 0.5;
       const bool hit = ray_hits_box(cx, cy);
-      // skip pixels within 1.5 px of the silhouette edge (anti-aliased)
+      // skip pixels within 3 px of the silhouette edge (the edge filter blends up to 3 px along edges)
       bool edge = false;
-      for (double o : {-1.5, 1.5}) {
+      for (double o : {-3.0, -1.5, 1.5, 3.0}) {
         edge = edge || ray_hits_box(cx + o, cy) != hit || ray_hits_box(cx, cy + o) != hit;
       }
       if (edge) continue;
       ++checked;
       const bool red = is_box_red(pixel(rgb, x, y));
-      EXPECT_EQ(red, hit) << "pixel " << x << ", " << y;
+      const Rgb c = pixel(rgb, x, y);
+      EXPECT_EQ(red, hit) << "pixel " << x << ", " << y << " = " << c.r << " " << c.g << " " << c.b;
       (hit ? inside : outside)++;
     }
   }
-  EXPECT_GT(inside, 150);
+  EXPECT_GT(inside, 100);
   EXPECT_GT(outside, 10000);
   EXPECT_EQ(stats_.objects_drawn, 1);
 }
@@ -198,6 +199,63 @@ TEST_F(RendererTest, OverlayLineIsDrawn) {
   const Rgb c = pixel(rgb, static_cast<int>(p.x()), static_cast<int>(p.y()));
   EXPECT_GT(c.r, 200);
   EXPECT_LT(c.b, 80);
+}
+
+TEST_F(RendererTest, MultisampledImageAgrees) {
+  auto options = small_options();
+  options.msaa_samples = 4;
+  const auto rgb = render(options);
+  ASSERT_FALSE(rgb.empty());
+  EXPECT_TRUE(is_box_red(at(rgb, kBoxCentre + Eigen::Vector3d(0.0, 0.0, kBoxHalf.z()))));
+  const Rgb sky = pixel(rgb, kWidth / 2, 2);
+  EXPECT_GT(sky.b, sky.r + 20);
+  const Rgb lit = at(rgb, kBoxCentre + Eigen::Vector3d(kBoxHalf.x(), 0.0, 0.0));
+  const Rgb dark = at(rgb, kBoxCentre + Eigen::Vector3d(0.0, -kBoxHalf.y(), 0.0));
+  EXPECT_GT(lit.sum(), dark.sum() + 60);
+}
+
+// A Gaussian hill lit from +x: the slope facing the sun is brighter, the hill is where the projection puts it.
+TEST_F(RendererTest, HeightfieldIsShadedFromItsSlopes) {
+  ms::SceneHeightfield hf;
+  hf.samples_x = hf.samples_y = 41;
+  hf.size_x = hf.size_y = 8.0;
+  for (int iy = 0; iy < 41; ++iy) {
+    for (int ix = 0; ix < 41; ++ix) {
+      const double x = -4.0 + 0.2 * ix, y = -4.0 + 0.2 * iy;
+      hf.heights.push_back(static_cast<float>(1.2 * std::exp(-(x * x + y * y) / 2.0)));
+    }
+  }
+  hf.rgba = Eigen::Vector4f(0.3f, 0.7f, 0.3f, 1.0f);
+  scene_.heightfields.push_back(hf);
+  scene_.objects.clear();
+  scene_.sun_direction = Eigen::Vector3d(-1.0, 0.0, -1.0);
+  view_.eye = Eigen::Vector3d(0.0, -7.0, 3.5);
+  view_.target = Eigen::Vector3d(0.0, 0.0, 0.5);
+  const auto rgb = render(small_options());
+  ASSERT_FALSE(rgb.empty());
+  auto hill = [](double x) { return Eigen::Vector3d(x, 0.0, 1.2 * std::exp(-x * x / 2.0)); };
+  const Rgb top = at(rgb, hill(0.0)), sunny = at(rgb, hill(1.0)), away = at(rgb, hill(-1.0));
+  for (const Rgb& c : {top, sunny, away}) EXPECT_GT(c.g, c.r + 20) << "green terrain";
+  EXPECT_GT(sunny.sum(), away.sum() + 60) << "sunny " << sunny.sum() << " away " << away.sum();
+  EXPECT_GT(stats_.terrain_tiles_drawn, 0);
+}
+
+TEST_F(RendererTest, DistantTerrainUsesCoarserLevels) {
+  ms::SceneHeightfield hf;
+  hf.samples_x = hf.samples_y = 257;
+  hf.size_x = hf.size_y = 64.0;
+  hf.heights.assign(257u * 257u, 0.0f);
+  scene_.heightfields.push_back(hf);
+  view_.eye = Eigen::Vector3d(-4.0, 0.0, 2.0);
+  view_.target = Eigen::Vector3d(10.0, 0.0, 0.0);
+  auto options = small_options();
+  options.terrain_lod = false;
+  render(options);
+  const long long full = stats_.triangles;
+  options.terrain_lod = true;
+  render(options);
+  EXPECT_LT(stats_.triangles, full / 2) << "lod " << stats_.triangles << " full " << full;
+  EXPECT_GT(stats_.terrain_tiles_culled, 0) << "tiles behind the eye are culled";
 }
 
 TEST_F(RendererTest, BadMeshIndexIsRejected) {

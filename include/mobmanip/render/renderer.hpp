@@ -3,12 +3,15 @@
 /// \brief Draws a SceneDescription from per-frame ScenePoses into an off-screen RGB image.
 ///
 /// Pipeline per frame: a depth-only shadow pass from the sun (orthographic, centred on the focus, snapped
-/// to whole shadow texels so shadows do not shimmer as the camera moves), then the colour pass into a
-/// multisampled framebuffer: sky gradient, ground plane with a 1 m / 10 m grid, the heightfields (tiled,
-/// frustum-culled, level of detail by projected cell size), the meshes (frustum-culled by bounding
-/// sphere), overlay polylines; the multisampled image is resolved and read back. Shading: Lambert from one
-/// directional light plus a sky/ground hemisphere ambient, shadow lookups with 3x3 hardware-filtered PCF,
-/// distance haze.
+/// to whole shadow texels so shadows do not shimmer as the camera moves; meshes, and heightfields when
+/// terrain_casts_shadows), then the colour pass, roughly front to back so the early depth test skips
+/// hidden fragments: meshes (frustum-culled by bounding sphere), heightfields (tiled, frustum-culled,
+/// level of detail by projected cell size, full resolution near the focus, shaded with a full-resolution
+/// normal texture), the ground plane with a 1 m / 10 m grid, overlay polylines, and last the sky gradient
+/// where nothing else was drawn. Anti-aliasing: a post-process edge filter by default, or 4x MSAA
+/// (msaa_samples = 4; about 4x the rasterisation cost on llvmpipe). Shading: Lambert from one directional
+/// light plus a sky/ground hemisphere ambient, shadow lookups with a 3x3-texel tent PCF (four hardware
+/// bilinear comparisons), distance haze, gamma 2.
 ///
 /// The renderer never allocates on the per-frame path once the first frame has sized its scratch buffers
 /// (overlay vertices grow to the largest frame seen).
@@ -29,13 +32,19 @@ namespace mobmanip::render {
 struct RenderOptions {
   int width = 640;               ///< px
   int height = 480;              ///< px
-  int msaa_samples = 4;          ///< multisample anti-aliasing samples (1 = off)
+  /// Multisample anti-aliasing samples (1 = off). 4 gives the best edges but costs about 4x the
+  /// rasterisation time on llvmpipe; the default uses the edge filter instead.
+  int msaa_samples = 1;
+  /// Post-process edge anti-aliasing (luma-edge-directed blend) when msaa_samples is 1.
+  bool edge_antialiasing = true;
   bool shadows = true;
-  int shadow_map_size = 2048;    ///< texels per side
-  double shadow_radius = 14.0;   ///< m, half-width of the square around the focus that receives shadows
+  int shadow_map_size = 1024;    ///< texels per side
+  bool terrain_casts_shadows = false;  ///< heightfields in the shadow pass (self-shadowing relief)
+  double shadow_radius = 10.0;   ///< m, half-width of the square around the focus that receives shadows
   bool terrain_lod = true;       ///< coarser terrain tiles far from the eye
-  double terrain_lod_pixels = 3.0;  ///< px, the largest projected cell size a coarse level may have
-  int terrain_tile_cells = 32;   ///< cells per terrain tile side
+  double terrain_lod_pixels = 16.0;  ///< px, the largest projected cell size a coarse level may have
+  double terrain_exact_radius = 4.0; ///< m, tiles this close to the focus (horizontally) stay at full resolution
+  int terrain_tile_cells = 16;   ///< cells per terrain tile side
   bool ground_grid = true;       ///< 1 m grid lines on the ground plane and the heightfields
   Eigen::Vector3f sky_zenith{0.22f, 0.42f, 0.78f};
   Eigen::Vector3f sky_horizon{0.78f, 0.85f, 0.93f};
