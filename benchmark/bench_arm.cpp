@@ -94,20 +94,23 @@ BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 void BM_IkAnalytic(benchmark::State& state) {
   const auto& t = targets();
   std::size_t i = 0;
-  long ok = 0, n = 0;
   for (auto _ : state) {
     const auto s = mobmanip::solve_pose(t.arm, t.pose[i], 1e-9);
     benchmark::DoNotOptimize(s);
-    bool hit = false;
-    for (int k = 0; k < s.count && !hit; ++k) {
-      hit = mobmanip::bench::reaches(t.arm, s.q[static_cast<std::size_t>(k)], t.pose[i], true);
-    }
-    ok += hit;
-    ++n;
     if (++i == t.q.size()) i = 0;
   }
-  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+  // success over the whole target set, checked outside the timed loop (FK of each solution)
+  long ok = 0;
+  for (std::size_t k = 0; k < t.q.size(); ++k) {
+    const auto s = mobmanip::solve_pose(t.arm, t.pose[k], 1e-9);
+    bool hit = false;
+    for (int j = 0; j < s.count && !hit; ++j) {
+      hit = mobmanip::bench::reaches(t.arm, s.q[static_cast<std::size_t>(j)], t.pose[k], true);
+    }
+    ok += hit;
+  }
+  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(t.q.size());
 }
-BENCHMARK(BM_IkAnalytic)->Iterations(kTargetCount);
+BENCHMARK(BM_IkAnalytic);
 
 }  // namespace

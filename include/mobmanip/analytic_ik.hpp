@@ -55,48 +55,60 @@ struct AnalyticIkSolutions {
 
 namespace detail {
 
-/// Wraps an angle into [-pi, pi).
+/// Wraps an angle into [-pi, pi) (exact for the |x| < 4 pi that the solvers produce; fmod beyond).
 inline double wrap_angle(double x) {
-  x = std::fmod(x + kPi, 2.0 * kPi);
-  if (x < 0.0) x += 2.0 * kPi;
-  return x - kPi;
+  if (!(std::fabs(x) < 4.0 * kPi)) {
+    x = std::fmod(x, 2.0 * kPi);
+  }
+  while (x >= kPi) x -= 2.0 * kPi;
+  while (x < -kPi) x += 2.0 * kPi;
+  return x;
 }
 
 /// Brings x into [lo, hi] by a multiple of 2 pi when that is possible; returns false otherwise.
 inline bool fit_in_limits(double& x, double lo, double hi) {
   x = wrap_angle(x);
-  for (double cand : {x, x + 2.0 * kPi, x - 2.0 * kPi}) {
-    if (cand >= lo && cand <= hi) {
-      x = cand;
-      return true;
-    }
+  if (x >= lo && x <= hi) return true;
+  if (x + 2.0 * kPi >= lo && x + 2.0 * kPi <= hi) {
+    x += 2.0 * kPi;
+    return true;
+  }
+  if (x - 2.0 * kPi >= lo && x - 2.0 * kPi <= hi) {
+    x -= 2.0 * kPi;
+    return true;
   }
   return false;
 }
 
-/// Solves the planar part for one q1 and adds the (up to two) solutions to `out`.
-inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double q5, bool back,
-                            AnalyticIkSolutions& out) {
+/// \brief Solves the planar part for one q1 and adds the (up to two) solutions to `out`.
+/// \param[in] r, h Target in the arm plane (m): radial from the base axis along (cos q1, sin q1), height
+///            above the shoulder. \param[in] psi, s_psi, c_psi The tool axis' plane angle and its sine and cosine.
+inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double s_psi,
+                            double c_psi, double q5, bool back, AnalyticIkSolutions& out) {
   const PaperArmParameters& p = arm.parameters();
-  const double phi = psi - 0.5 * kPi;  // q2 + q3 + q4
-  double sp, cp;
-  detail::sincos(phi, sp, cp);
+  // phi = q2 + q3 + q4 = psi - pi/2: sin phi = -cos psi, cos phi = sin psi
+  const double sp = -c_psi, cp = s_psi;
   // wrist point: subtract the fixed l4 / l5 offsets of the last link
   const double wr = r - p.l4 * cp + p.l5 * sp;
   const double wh = h - p.l4 * sp - p.l5 * cp;
   const double D = (wr * wr + wh * wh - p.l2 * p.l2 - p.l3 * p.l3) / (2.0 * p.l2 * p.l3);
   if (!(std::fabs(D) <= 1.0 + 1e-12)) return;
-  const double q3_abs = std::acos(std::max(-1.0, std::min(1.0, D)));
+  const double c3 = std::max(-1.0, std::min(1.0, D));
+  const double q3_abs = std::acos(c3);
+  const double s3_abs = std::sqrt(std::max(0.0, 1.0 - c3 * c3));
   const int n_elbow = q3_abs == 0.0 || q3_abs == kPi ? 1 : 2;  // a stretched or folded arm has one elbow
   for (int e = 0; e < n_elbow; ++e) {
     const double q3 = e == 0 ? q3_abs : -q3_abs;
-    double s3, c3;
-    detail::sincos(q3, s3, c3);
-    const double q2 = std::atan2(wh, wr) - std::atan2(p.l3 * s3, p.l2 + p.l3 * c3);
-    PaperArm::JointVector q(q1, q2, q3, phi - q2 - q3, q5);
+    const double s3 = e == 0 ? s3_abs : -s3_abs;
+    // q2 = atan2(wh, wr) - atan2(l3 s3, l2 + l3 c3), as one atan2 of the difference angle
+    const double kx = p.l2 + p.l3 * c3, ky = p.l3 * s3;
+    const double q2 = std::atan2(wh * kx - wr * ky, wr * kx + wh * ky);
+    PaperArm::JointVector q(q1, q2, q3, psi - 0.5 * kPi - q2 - q3, q5);
     ++out.geometric_count;
     bool in = true;
-    for (int i = 0; i < 5; ++i) in = fit_in_limits(q[i], p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]) && in;
+    for (int i = 0; i < 5; ++i) {
+      in = fit_in_limits(q[i], p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]) && in;
+    }
     if (in && out.count < 4) {
       out.q[static_cast<std::size_t>(out.count)] = q;
       out.branch[static_cast<std::size_t>(out.count)] = AnalyticIkBranch{back, q3 < 0.0};
@@ -129,12 +141,14 @@ inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen
   if (!position.allFinite() || !std::isfinite(pitch) || !std::isfinite(roll) || !std::isfinite(azimuth_hint)) {
     return out;
   }
-  const double rho = std::hypot(position.x(), position.y());
+  const double rho = std::sqrt(position.x() * position.x() + position.y() * position.y());
   const double azimuth = rho > 1e-12 ? std::atan2(position.y(), position.x()) : azimuth_hint;
   const double h = position.z() - arm.parameters().l1;
   // facing the target: r = +rho, plane angle psi = pitch; back to it: r = -rho, psi = pi - pitch
-  detail::solve_arm_plane(arm, azimuth, rho, h, pitch, roll, false, out);
-  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, roll, true, out);
+  double sp, cp;
+  detail::sincos(pitch, sp, cp);
+  detail::solve_arm_plane(arm, azimuth, rho, h, pitch, sp, cp, roll, false, out);
+  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll, true, out);
   detail::finish_status(out);
   return out;
 }
@@ -152,25 +166,36 @@ inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, 
   const Eigen::Vector3d a = target.rotation.col(2), x5 = target.rotation.col(0);
   // the arm plane: through the base axis and the tool point, or the tool axis when the point is on it
   double azimuth = azimuth_hint;
-  if (std::hypot(p.x(), p.y()) > 1e-9) {
+  if (p.x() * p.x() + p.y() * p.y() > 1e-18) {
     azimuth = std::atan2(p.y(), p.x());
-  } else if (std::hypot(a.x(), a.y()) > 1e-9) {
+  } else if (a.x() * a.x() + a.y() * a.y() > 1e-18) {
     azimuth = std::atan2(a.y(), a.x());
   }
-  for (int back = 0; back < 2; ++back) {
-    const double q1 = azimuth + (back ? kPi : 0.0);
-    double s1, c1;
-    detail::sincos(q1, s1, c1);
-    const Eigen::Vector3d u(c1, s1, 0.0), n(s1, -c1, 0.0);
-    if (std::fabs(p.dot(n)) > tolerance || std::fabs(a.dot(n)) > tolerance) continue;  // not in this plane
-    const double psi = std::atan2(a.z(), a.dot(u));
-    const double phi = psi - 0.5 * kPi;
-    double sp, cp;
-    detail::sincos(phi, sp, cp);
-    const Eigen::Vector3d x4(cp * c1, cp * s1, sp), y4(-s1, c1, 0.0);
-    const double q5 = std::atan2(x5.dot(y4), x5.dot(x4));
-    detail::solve_arm_plane(arm, q1, p.dot(u), p.z() - arm.parameters().l1, psi, q5, back != 0, out);
+  const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
+  double c1, s1;
+  if (rho > 1e-9) {
+    c1 = p.x() / rho;
+    s1 = p.y() / rho;
+  } else {
+    detail::sincos(azimuth, s1, c1);
   }
+  // front plane: radial u = (c1, s1, 0), normal n = (s1, -c1, 0); the back plane reverses both, which
+  // turns psi into pi - psi, x4 and y4 into -x4 and -y4 (so q5 into q5 + pi), r into -r
+  const Eigen::Vector3d u(c1, s1, 0.0), n(s1, -c1, 0.0);
+  if (std::fabs(p.dot(n)) > tolerance || std::fabs(a.dot(n)) > tolerance) {  // not in the arm plane
+    detail::finish_status(out);
+    return out;
+  }
+  const double au = a.dot(u);
+  const double psi = std::atan2(a.z(), au);
+  const double norm = std::sqrt(a.z() * a.z() + au * au);
+  const double s_psi = a.z() / norm, c_psi = au / norm;
+  // x4 = e(phi) in the plane, phi = psi - pi/2; y4 = -n
+  const Eigen::Vector3d x4(s_psi * c1, s_psi * s1, -c_psi), y4(-s1, c1, 0.0);
+  const double q5 = std::atan2(x5.dot(y4), x5.dot(x4));
+  const double r = p.dot(u), h = p.z() - arm.parameters().l1;
+  detail::solve_arm_plane(arm, azimuth, r, h, psi, s_psi, c_psi, q5, false, out);
+  detail::solve_arm_plane(arm, azimuth + kPi, -r, h, kPi - psi, s_psi, -c_psi, q5 + kPi, true, out);
   detail::finish_status(out);
   return out;
 }
