@@ -42,7 +42,7 @@ RenderStatus FrameWriter::begin(const sim::SceneDescription& scene) {
   GlContextOptions context_options;
   context_options.width = ro.width;
   context_options.height = ro.height;
-  context_ = create_osmesa_context(context_options, &error);
+  context_ = create_offscreen_context(context_options, &error);
   if (!context_) {
     message_ = error;
     return RenderStatus::kContextFailed;

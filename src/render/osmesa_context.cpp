@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,8 +14,6 @@ namespace mobmanip::render {
 namespace {
 
 using GetStringFn = const GLubyte* (*)(GLenum);
-using ReadPixelsFn = void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
-using PixelStoreiFn = void (*)(GLenum, GLint);
 
 class OsMesaContext final : public GlContext {
  public:
@@ -31,27 +28,6 @@ class OsMesaContext final : public GlContext {
 
   GlProc get_proc_address(const char* name) const override {
     return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
-  }
-
-  void read_framebuffer(int width, int height, std::uint8_t* rgb) override {
-    if (read_pixels_ == nullptr) {
-      read_pixels_ = reinterpret_cast<ReadPixelsFn>(OSMesaGetProcAddress("glReadPixels"));
-      pixel_store_ = reinterpret_cast<PixelStoreiFn>(OSMesaGetProcAddress("glPixelStorei"));
-    }
-    // RGBA is Mesa's memcpy path (RGB goes through a per-pixel conversion); drop alpha and flip here
-    const auto w = static_cast<std::size_t>(width);
-    scratch_.resize(w * static_cast<std::size_t>(height) * 4u);  // no-op after the first frame
-    pixel_store_(GL_PACK_ALIGNMENT, 4);
-    read_pixels_(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-    for (int y = 0; y < height; ++y) {  // GL's first row is the bottom one
-      const std::uint8_t* src = scratch_.data() + static_cast<std::size_t>(height - 1 - y) * w * 4u;
-      std::uint8_t* dst = rgb + static_cast<std::size_t>(y) * w * 3u;
-      for (std::size_t x = 0; x < w; ++x) {
-        dst[3 * x] = src[4 * x];
-        dst[3 * x + 1] = src[4 * x + 1];
-        dst[3 * x + 2] = src[4 * x + 2];
-      }
-    }
   }
 
   std::string description() const override {
@@ -69,9 +45,6 @@ class OsMesaContext final : public GlContext {
   int width_, height_;
   bool core_;
   std::vector<unsigned char> buffer_;
-  std::vector<std::uint8_t> scratch_;
-  ReadPixelsFn read_pixels_ = nullptr;
-  PixelStoreiFn pixel_store_ = nullptr;
 };
 
 // "4.5 (Core Profile) Mesa 22.3.6" -> 45

@@ -11,6 +11,7 @@ function(mobmanip_add_render_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS render)
 endfunction()
 
+mobmanip_add_render_test(gl_context_test)
 mobmanip_add_render_test(camera_test)
 mobmanip_add_render_test(heightfield_mesh_test)
 mobmanip_add_render_test(png_io_test)

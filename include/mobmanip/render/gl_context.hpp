@@ -3,13 +3,14 @@
 /// \brief An off-screen OpenGL context behind a small interface, so the backend can change.
 ///
 /// The renderer needs only three things from a context: to make it current on the calling thread, to look
-/// up GL entry points by name, and to read back the bound framebuffer. OSMesa provides all three today;
-/// Mesa removed OSMesa in 25.1, and an EGL surfaceless context (EGL_MESA_platform_surfaceless +
-/// eglGetProcAddress) can implement this same interface without touching the renderer.
+/// up GL entry points by name, and to read back the bound framebuffer. Two implementations: OSMesa
+/// (create_osmesa_context) and, because Mesa removed OSMesa in 25.1, an EGL surfaceless display
+/// (create_egl_context); the renderer does not know which one it runs on.
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace mobmanip::render {
 
@@ -29,9 +30,10 @@ class GlContext {
   virtual bool make_current() = 0;
   /// The address of a GL function (e.g. "glDrawElements"), or nullptr.
   virtual GlProc get_proc_address(const char* name) const = 0;
-  /// \brief Reads the bound read framebuffer as packed RGB8, top row first.
+  /// \brief Reads the bound read framebuffer as packed RGB8, top row first (same for every backend:
+  ///        glReadPixels of RGBA, Mesa's fast path, then alpha dropped and rows flipped).
   /// \param[out] rgb width * height * 3 bytes.
-  virtual void read_framebuffer(int width, int height, std::uint8_t* rgb) = 0;
+  void read_framebuffer(int width, int height, std::uint8_t* rgb);
   /// Human-readable backend, GL version and renderer, e.g. "OSMesa 4.5 (Core Profile) Mesa 22.3.6, llvmpipe".
   virtual std::string description() const = 0;
   /// True when the context is a core-profile context (false: legacy / compatibility fallback).
@@ -39,10 +41,22 @@ class GlContext {
 
  protected:
   GlContext() = default;
+
+ private:
+  std::vector<std::uint8_t> rgba_;  // read-back scratch, sized by the first frame
+  GlProc read_pixels_ = nullptr, pixel_store_ = nullptr;
+};
+
+/// Which implementation create_offscreen_context uses.
+enum class GlBackend {
+  kAuto,    ///< MOBMANIP_GL_BACKEND=osmesa|egl if set, else OSMesa, else EGL
+  kOsMesa,  ///< Mesa's OSMesa (removed from Mesa in 25.1)
+  kEgl,     ///< an EGL surfaceless display (EGL_MESA_platform_surfaceless)
 };
 
 /// Options for creating an off-screen context.
 struct GlContextOptions {
+  GlBackend backend = GlBackend::kAuto;
   int width = 640;    ///< size of the backend's own buffer (px); the renderer uses its own FBOs
   int height = 480;
   /// llvmpipe rasterizer threads (sets LP_NUM_THREADS before the first context when it is unset);
@@ -53,5 +67,13 @@ struct GlContextOptions {
 /// \brief Creates an OSMesa context: GL 3.3 core via OSMesaCreateContextAttribs, else a legacy context.
 /// \param[out] error Why it failed (when the result is null).
 std::unique_ptr<GlContext> create_osmesa_context(const GlContextOptions& options, std::string* error);
+
+/// \brief Creates a GL 3.3 core context on an EGL surfaceless display (no window system, no OSMesa).
+/// \param[out] error Why it failed (when the result is null), e.g. when built without EGL.
+std::unique_ptr<GlContext> create_egl_context(const GlContextOptions& options, std::string* error);
+
+/// \brief Creates a context with options.backend (kAuto: MOBMANIP_GL_BACKEND, else OSMesa, then EGL).
+/// \param[out] error Every backend's reason when none works.
+std::unique_ptr<GlContext> create_offscreen_context(const GlContextOptions& options, std::string* error);
 
 }  // namespace mobmanip::render
