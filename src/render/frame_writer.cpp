@@ -1,4 +1,4 @@
-// The simulator's sink: context + renderer + camera + PNG / video outputs.
+// The simulator's sink: context + renderer + camera on the caller's thread, PNG / video on a writer thread.
 #include "mobmanip/render/frame_writer.hpp"
 
 #include <cstdio>
@@ -18,6 +18,9 @@ RenderStatus FrameWriter::begin(const sim::SceneDescription& scene) {
   finish();
   frames_written_ = 0;
   any_frame_ = false;
+  produced_ = consumed_ = 0;
+  stopping_ = false;
+  writer_status_ = RenderStatus::kOk;
   camera_.reset();
   write_pngs_ = !options_.frames_dir.empty();
   const bool want_video = !options_.video_path.empty();
@@ -60,16 +63,20 @@ RenderStatus FrameWriter::begin(const sim::SceneDescription& scene) {
     context_.reset();
     return uploaded;
   }
-  rgb_.assign(static_cast<std::size_t>(ro.width) * static_cast<std::size_t>(ro.height) * 3u, 0);
-  active_ = true;
 
   RenderStatus status = RenderStatus::kOk;
   if (want_video) {
     status = video_.open(options_.video_path, ro.width, ro.height, options_.fps);
     if (status != RenderStatus::kOk) message_ = video_.message();
-    // without PNGs and without video there is nothing left to do
-    if (status != RenderStatus::kOk && !write_pngs_) active_ = false;
   }
+  if (!write_pngs_ && !video_.is_open()) {  // nothing left to write to
+    renderer_.reset();
+    context_.reset();
+    return status;
+  }
+  for (auto& image : ring_) image.assign(static_cast<std::size_t>(ro.width) * static_cast<std::size_t>(ro.height) * 3u, 0);
+  writer_ = std::thread([this] { writer_loop(); });
+  active_ = true;
   return status;
 }
 
@@ -91,47 +98,106 @@ RenderStatus FrameWriter::frame(const sim::ScenePoses& poses) {
   any_frame_ = true;
 
   renderer_->render(poses, camera_.update(poses));
-  renderer_->read_rgb(rgb_.data());
+  std::vector<std::uint8_t>* slot = nullptr;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return produced_ - consumed_ < kRing; });  // a free buffer
+    slot = &ring_[produced_ % kRing];
+  }
+  renderer_->read_rgb(slot->data());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++produced_;
+  }
+  changed_.notify_all();
+  return take_writer_status();
+}
 
+RenderStatus FrameWriter::take_writer_status() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const RenderStatus s = writer_status_;
+  if (s != RenderStatus::kOk) message_ = writer_message_;
+  writer_status_ = RenderStatus::kOk;
+  return s;
+}
+
+void FrameWriter::writer_loop() {
+  for (;;) {
+    const std::vector<std::uint8_t>* image = nullptr;
+    int index = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return consumed_ < produced_ || stopping_; });
+      if (consumed_ == produced_) return;  // stopping and drained
+      image = &ring_[consumed_ % kRing];
+      index = static_cast<int>(consumed_);
+    }
+    write_one(*image, index);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++consumed_;
+    }
+    changed_.notify_all();
+  }
+}
+
+void FrameWriter::write_one(const std::vector<std::uint8_t>& rgb, int index) {
   RenderStatus status = RenderStatus::kOk;
+  std::string error;
   bool written = false;
   if (write_pngs_) {
     char name[32];
-    std::snprintf(name, sizeof name, "/frame_%06d.png", frames_written_);
+    std::snprintf(name, sizeof name, "/frame_%06d.png", index);
     path_buffer_.assign(options_.frames_dir);
     path_buffer_.append(name);
-    std::string error;
-    status = write_png(path_buffer_, options_.render.width, options_.render.height, rgb_.data(),
+    status = write_png(path_buffer_, options_.render.width, options_.render.height, rgb.data(),
                        options_.png_compression, &error);
-    if (status != RenderStatus::kOk) {
-      message_ = error;
-    } else {
-      written = true;
-    }
+    written = status == RenderStatus::kOk;
   }
   if (video_.is_open()) {
-    const RenderStatus v = video_.write(rgb_.data());
-    if (v != RenderStatus::kOk) {
-      message_ = video_.message();
-      video_.close();
-      if (status == RenderStatus::kOk) status = v;
-    } else {
+    const RenderStatus v = video_.write(rgb.data());
+    if (v == RenderStatus::kOk) {
       written = true;
+    } else {
+      video_.close();
+      if (status == RenderStatus::kOk) {
+        status = v;
+        error = video_.message();
+      }
     }
   }
   if (written) ++frames_written_;
-  if (!write_pngs_ && !video_.is_open()) active_ = false;
-  return status;
+  if (status != RenderStatus::kOk) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (writer_status_ == RenderStatus::kOk) {
+      writer_status_ = status;
+      writer_message_ = error;
+    }
+  }
+}
+
+const std::vector<std::uint8_t>& FrameWriter::last_image() const {
+  static const std::vector<std::uint8_t> kNone;
+  return produced_ == 0 ? kNone : ring_[(produced_ - 1) % kRing];
 }
 
 int FrameWriter::finish() {
+  if (writer_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    writer_.join();
+    take_writer_status();
+  }
   if (video_.is_open()) {
     if (video_.close() != RenderStatus::kOk) message_ = video_.message();
   }
   renderer_.reset();
   context_.reset();
   active_ = false;
-  return frames_written_;
+  return frames_written_.load();
 }
 
 }  // namespace mobmanip::render

@@ -723,8 +723,9 @@ struct Renderer::Impl {
     return triangles;
   }
 
-  void shadow_pass(const sim::ScenePoses& poses) {
-    // light space: a rotation looking along the sun, the square snapped to whole texels around the focus
+  void shadow_pass(const sim::ScenePoses& poses, const CameraView& view) {
+    // light space: a rotation looking along the sun, the square snapped to whole texels around the focus,
+    // shifted a little along the view so more of what the camera sees in front of the focus is covered
     CameraView light;
     light.eye = Eigen::Vector3d::Zero();
     light.target = -to_light.cast<double>();
@@ -732,9 +733,13 @@ struct Renderer::Impl {
     const Eigen::Matrix4f light_view = view_matrix(light);
     const float radius = static_cast<float>(options.shadow_radius);
     const float texel = 2.0f * radius / static_cast<float>(options.shadow_map_size);
-    Eigen::Vector4f centre = light_view * Eigen::Vector4f(static_cast<float>(poses.focus.x()),
-                                                          static_cast<float>(poses.focus.y()),
-                                                          static_cast<float>(poses.focus.z()), 1.0f);
+    Eigen::Vector3d ahead = view.target - view.eye;
+    ahead.z() = 0.0;
+    const double ahead_norm = ahead.norm();
+    const Eigen::Vector3d middle =
+        ahead_norm > 1e-6 ? Eigen::Vector3d(poses.focus + (0.4 * options.shadow_radius / ahead_norm) * ahead) : poses.focus;
+    Eigen::Vector4f centre = light_view * Eigen::Vector4f(static_cast<float>(middle.x()), static_cast<float>(middle.y()),
+                                                          static_cast<float>(middle.z()), 1.0f);
     centre.x() = std::round(centre.x() / texel) * texel;
     centre.y() = std::round(centre.y() / texel) * texel;
     const float depth = 60.0f;  // m towards and away from the sun
@@ -801,7 +806,7 @@ struct Renderer::Impl {
     if (!context.make_current()) return;
     place_objects(poses);
     choose_terrain_levels(view, poses.focus);
-    if (options.shadows) shadow_pass(poses);
+    if (options.shadows) shadow_pass(poses, view);
 
     const double aspect = static_cast<double>(options.width) / options.height;
     const Eigen::Matrix4f view_proj = projection_matrix(view, aspect) * view_matrix(view);

@@ -152,6 +152,32 @@ TEST(FrameWriter, EncodesAVideoWhenFfmpegIsInstalled) {
   fs::remove_all(dir);
 }
 
+TEST(FrameWriter, WriteErrorsAreReportedAndCounted) {
+  const fs::path dir = fresh_dir("mobmanip_write_error_test");
+  mr::FrameWriter sink(small(dir));
+  ASSERT_EQ(sink.begin(box_scene()), mr::RenderStatus::kOk) << sink.message();
+  fs::remove_all(dir / "frames");  // the PNGs can no longer be written
+  // the error comes back from a later frame() or from finish(), depending on the writer thread's timing
+  for (int i = 0; i < 4; ++i) sink.frame(poses_at(0.1 * i));
+  EXPECT_EQ(sink.finish(), 0);
+  EXPECT_NE(sink.message().find("frame_0000"), std::string::npos) << sink.message();
+  fs::remove_all(dir);
+}
+
+TEST(FrameWriter, FailingFfmpegDoesNotStopThePngs) {
+  if (mr::find_on_path("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path dir = fresh_dir("mobmanip_ffmpeg_fails_test");
+  auto options = small(dir);
+  options.video_path = (dir / "no" / "such" / "dir" / "run.mp4").string();  // ffmpeg cannot open it
+  mr::FrameWriter sink(options);
+  ASSERT_EQ(sink.begin(box_scene()), mr::RenderStatus::kOk) << sink.message();
+  for (int i = 0; i < 6; ++i) sink.frame(poses_at(0.1 * i));
+  EXPECT_EQ(sink.finish(), 6);
+  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000005.png"));
+  EXPECT_NE(sink.message().find("ffmpeg"), std::string::npos) << sink.message();
+  fs::remove_all(dir);
+}
+
 TEST(FrameWriter, NothingRequestedIsANoOp) {
   mr::FrameWriterOptions options;
   mr::FrameWriter sink(options);
