@@ -7,7 +7,7 @@
 #include <string>
 
 #include "mobmanip/render/png_io.hpp"
-#include "mobmanip/render/primitives.hpp"
+#include "test_scenes.hpp"
 
 namespace fs = std::filesystem;
 namespace mr = mobmanip::render;
@@ -15,25 +15,8 @@ namespace ms = mobmanip::sim;
 
 namespace {
 
-ms::SceneDescription box_scene() {
-  ms::SceneDescription scene;
-  scene.meshes.push_back(mr::make_box(Eigen::Vector3f(0.5f, 0.3f, 0.2f)));
-  ms::SceneObject box;
-  box.mesh = 0;
-  box.body = 0;
-  scene.objects.push_back(box);
-  scene.body_names = {"chassis"};
-  return scene;
-}
-
-ms::ScenePoses poses_at(double t) {
-  ms::ScenePoses p;
-  p.time = t;
-  p.bodies.resize(1);
-  p.bodies[0].translation = Eigen::Vector3d(0.5 * t, 0.0, 0.5);
-  p.focus = p.bodies[0].translation;
-  return p;
-}
+using mr::testing::box_scene;
+ms::ScenePoses poses_at(double t) { return mr::testing::box_poses(t); }
 
 mr::FrameWriterOptions small(const fs::path& dir) {
   mr::FrameWriterOptions o;

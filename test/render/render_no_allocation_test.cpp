@@ -9,7 +9,7 @@
 #include <new>
 
 #include "mobmanip/render/frame_writer.hpp"
-#include "mobmanip/render/primitives.hpp"
+#include "test_scenes.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -28,35 +28,8 @@ namespace ms = mobmanip::sim;
 
 namespace {
 
-ms::SceneDescription scene_with_everything() {
-  ms::SceneDescription scene;
-  scene.meshes.push_back(mr::make_box(Eigen::Vector3f(0.5f, 0.3f, 0.2f)));
-  scene.meshes.push_back(mr::make_rock(0.3f, 1));
-  for (int i = 0; i < 4; ++i) {
-    ms::SceneObject o;
-    o.mesh = i % 2;
-    o.body = i == 0 ? 0 : -1;
-    o.local.translation = Eigen::Vector3d(i, 0.5 * i, 0.2);
-    scene.objects.push_back(o);
-  }
-  ms::SceneHeightfield hf;
-  hf.samples_x = hf.samples_y = 33;
-  hf.size_x = hf.size_y = 16.0;
-  hf.heights.assign(33u * 33u, 0.1f);
-  scene.heightfields.push_back(hf);
-  scene.body_names = {"chassis"};
-  return scene;
-}
-
-ms::ScenePoses poses_at(double t) {
-  ms::ScenePoses p;
-  p.time = t;
-  p.bodies.resize(1);
-  p.bodies[0].translation = Eigen::Vector3d(t, 0.0, 0.5);
-  p.focus = p.bodies[0].translation;
-  p.overlay_lines.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(2, 1, 0)});
-  return p;
-}
+ms::SceneDescription scene_with_everything() { return mr::testing::box_scene(true); }
+ms::ScenePoses poses_at(double t) { return mr::testing::box_poses(t, 1.0); }
 
 TEST(NoAllocation, RendererFrame) {
   std::string error;
