@@ -113,6 +113,7 @@ struct Simulation::Impl {
   long step_count = 0;
   double contact_erp = 0.2, contact_cfm = 1e-5;
   std::vector<dContact> contact_buffer;
+  std::vector<int> merge_count;
   int contacts_this_step = 0;
   std::array<bool, kWheelCount> wheel_touch{};
   std::array<Eigen::Vector3d, kWheelCount> wheel_contact_point{};
@@ -620,11 +621,12 @@ struct Simulation::Impl {
     dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
     if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
     const int max_n = world.contact.max_per_pair;
-    const int n = dCollide(o1, o2, max_n, &contact_buffer[0].geom, sizeof(dContact));
+    int n = dCollide(o1, o2, max_n, &contact_buffer[0].geom, sizeof(dContact));
     if (n <= 0) return;
     const std::intptr_t t1 = geom_tag(o1), t2 = geom_tag(o2);
     const bool w1 = t1 >= kTagWheel0 && t1 < kTagWheel0 + kWheelCount, w2 = t2 >= kTagWheel0 && t2 < kTagWheel0 + kWheelCount;
     const int wheel = w1 ? static_cast<int>(t1 - kTagWheel0) : w2 ? static_cast<int>(t2 - kTagWheel0) : -1;
+    if (wheel >= 0 && n > 1) n = merge_wheel_contacts(n);
     Eigen::Vector3d axle = Eigen::Vector3d::Zero();
     if (wheel >= 0) {
       dVector3 a;
@@ -673,6 +675,35 @@ struct Simulation::Impl {
       dJointAttach(j, b1, b2);
     }
     contacts_this_step += n;
+  }
+
+  // A wheel is a point contact in the kinematic model (and a tyre's patch is short): the points ODE
+  // puts on a cylinder's two rim edges are merged into one on the wheel's mid-plane when their normals
+  // agree within ~15 deg (flat ground, a step's tread); points on different faces stay apart (a step's
+  // edge and its tread). The merged point is the mean position at the largest depth.
+  int merge_wheel_contacts(int n) {
+    int out = 0;
+    for (int i = 0; i < n; ++i) {
+      const dContactGeom& c = contact_buffer[static_cast<std::size_t>(i)].geom;
+      const Eigen::Vector3d ni = to_eigen(c.normal);
+      int into = -1;
+      for (int k = 0; k < out && into < 0; ++k)
+        if (to_eigen(contact_buffer[static_cast<std::size_t>(k)].geom.normal).dot(ni) > 0.966) into = k;
+      if (into < 0) {
+        contact_buffer[static_cast<std::size_t>(out)].geom = c;
+        merge_count[static_cast<std::size_t>(out)] = 1;
+        ++out;
+        continue;
+      }
+      dContactGeom& m = contact_buffer[static_cast<std::size_t>(into)].geom;
+      const double w = 1.0 / ++merge_count[static_cast<std::size_t>(into)];
+      for (int a = 0; a < 3; ++a) m.pos[a] += w * (c.pos[a] - m.pos[a]);
+      if (c.depth > m.depth) {
+        m.depth = c.depth;
+        for (int a = 0; a < 3; ++a) m.normal[a] = c.normal[a];
+      }
+    }
+    return out;
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -819,6 +850,10 @@ struct Simulation::Impl {
 Simulation::Simulation(const WorldDescription& world, const RoverModel& model) : impl_(std::make_unique<Impl>()) {
   ode_init_once();
   Impl& m = *impl_;
+  // quickstep reorders its constraint rows with ODE's process-wide random generator: reseed it so that a
+  // run does not depend on what ran before it in the same process (two Simulations stepped in turn in
+  // one process still share it)
+  dRandSetSeed(static_cast<unsigned long>(world.seed));
   m.world = world;
   m.model = model;
   m.apply_model_overrides();
@@ -865,6 +900,7 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
   m.dynamic_space = dHashSpaceCreate(nullptr);
   m.contact_group = dJointGroupCreate(0);
   m.contact_buffer.resize(static_cast<std::size_t>(std::max(1, world.contact.max_per_pair)));
+  m.merge_count.resize(m.contact_buffer.size());
 
   m.build_terrain();
   m.build_rover();

@@ -8,3 +8,11 @@ function(mobmanip_add_sim_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS sim)
 endfunction()
 mobmanip_add_sim_test(model_loader_test)
+
+# simulator: physics validation, arm in physics, worlds, CLI, determinism
+mobmanip_add_sim_test(rover_physics_test)
+mobmanip_add_sim_test(arm_physics_test)
+mobmanip_add_sim_test(world_loader_test)
+mobmanip_add_sim_test(rover_sim_cli_test)
+target_compile_definitions(rover_sim_cli_test PRIVATE ROVER_SIM_EXE="$<TARGET_FILE:rover_sim>")
+add_dependencies(rover_sim_cli_test rover_sim)

@@ -1,0 +1,195 @@
+// Physics validation of the simulated rover against the kinematic models of libmobmanip and against
+// geometry: flat-ground twist (inverse wheel model), ICR circle, rocker differential, stairs, rocks.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mobmanip/icr.hpp"
+#include "mobmanip/rocker_bogie.hpp"
+#include "sim_test_util.hpp"
+
+namespace mobmanip::sim::test {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+// Flat ground: the wheel commands of the inverse model for (vx, omega) give the body that twist.
+class FlatTwist : public ::testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(FlatTwist, MeasuredTwistMatchesInverseWheelModelWithin3Percent) {
+  const auto [vx, omega] = GetParam();
+  const WorldDescription world = world_from_text(rover_line() + "<ground/>");
+  Simulation sim(world, load_rover_model(world.rover.urdf));
+  const RockerBogieModel wheels(sim.model().geometry);
+  const WheelCommand w = wheel_commands_from_twist(wheels, Eigen::Vector3d(vx, 0.0, omega));
+  ASSERT_TRUE(w.ok()) << to_string(w.status);
+  FixedCommand ctl;
+  ctl.command.arm_q = sim.state().arm_q;
+  for (int i = 0; i < kWheelCount; ++i) ctl.command.steer[static_cast<std::size_t>(i)] = w.steering[static_cast<std::size_t>(i)];
+  run_steps(sim, ctl, 1.0, [](const RoverState&) {});  // steer first, wheels still
+  for (int i = 0; i < kWheelCount; ++i) ctl.command.wheel_rate[static_cast<std::size_t>(i)] = w.rate[static_cast<std::size_t>(i)];
+  run_steps(sim, ctl, 1.5, [](const RoverState&) {});  // accelerate to steady state
+  // average the body twist over 2 s: displacement in the body frame at the start, heading change
+  const RoverState s0 = sim.state();
+  const double t0 = s0.time;
+  double forward = 0.0, lateral = 0.0, yaw_change = 0.0, prev_yaw = s0.yaw;
+  Eigen::Vector2d prev = s0.body.translation.head<2>();
+  run_steps(sim, ctl, 2.0, [&](const RoverState& s) {
+    const Eigen::Vector2d d = s.body.translation.head<2>() - prev;
+    const double h = 0.5 * (s.yaw + prev_yaw);
+    forward += std::cos(h) * d.x() + std::sin(h) * d.y();
+    lateral += -std::sin(h) * d.x() + std::cos(h) * d.y();
+    yaw_change += wrap(s.yaw - prev_yaw);
+    prev = s.body.translation.head<2>();
+    prev_yaw = s.yaw;
+  });
+  const double T = sim.state().time - t0;
+  const double vx_meas = forward / T, vy_meas = lateral / T, omega_meas = yaw_change / T;
+  if (vx != 0.0) EXPECT_NEAR(vx_meas, vx, 0.03 * std::fabs(vx)) << "vx";
+  else EXPECT_NEAR(vx_meas, 0.0, 0.005);
+  if (omega != 0.0) EXPECT_NEAR(omega_meas, omega, 0.03 * std::fabs(omega)) << "omega";
+  else EXPECT_NEAR(omega_meas, 0.0, 0.005);
+  EXPECT_NEAR(vy_meas, 0.0, 0.03 * (std::fabs(vx) + 0.5 * std::fabs(omega)));
+  std::printf("twist (%.2f, %.2f): measured vx %.4f m/s, vy %.4f m/s, omega %.4f rad/s\n", vx, omega, vx_meas, vy_meas,
+              omega_meas);
+}
+
+INSTANTIATE_TEST_SUITE_P(Twists, FlatTwist,
+                         ::testing::Values(std::make_pair(0.3, 0.0), std::make_pair(0.25, 0.3),
+                                           std::make_pair(0.3, -0.3), std::make_pair(0.0, 0.5)));
+
+// ICR: driving to a goal point stays on the circle solve_icr plans from the start pose, and arrives.
+TEST(Icr, DriveToGoalStaysOnPlannedCircleAndArrives) {
+  const Eigen::Vector2d goal(2.2, 1.2);
+  const WorldDescription world = world_from_text(
+      rover_line("speed=\"0.25\"") + "<ground/><mission><drive_to position=\"2.2 1.2\" tolerance=\"0.02\"/></mission>");
+  Simulation sim(world, load_rover_model(world.rover.urdf));
+  MissionController ctl;
+  ctl.start(sim.model(), sim.world());
+  const RoverState& s0 = sim.state();
+  const IcrSolution plan = solve_icr(Eigen::Vector3d(s0.body.translation.x(), s0.body.translation.y(), s0.yaw), goal);
+  ASSERT_EQ(plan.status, IcrStatus::Arc);
+  const double R = std::fabs(plan.radius);
+  double worst = 0.0;
+  run_steps(sim, ctl, 25.0, [&](const RoverState& s) {
+    worst = std::max(worst, std::fabs((s.body.translation.head<2>() - plan.centre).norm() - R));
+  });
+  ASSERT_TRUE(ctl.finished());
+  EXPECT_LT(worst, 0.02 * R) << "radius " << R;
+  std::printf("icr: radius %.3f m, largest deviation %.4f m (%.2f %%), arrival error %.4f m\n", R, worst, 100.0 * worst / R,
+              (sim.state().body.translation.head<2>() - goal).norm());
+  EXPECT_LT((sim.state().body.translation.head<2>() - goal).norm(), 0.05);
+  ASSERT_EQ(ctl.goals().size(), 1u);
+  EXPECT_TRUE(ctl.goals()[0].reached);
+}
+
+// The differential: with the left bogie's wheels on a 10 cm block and the rear wheel on the ground, the left
+// rocker turns; the body pitch is the mean of the two rockers' pitch angles (the URDF mimic, -1).
+TEST(Differential, BodyPitchIsMeanRockerPitchWithLeftBogieOnBlock) {
+  const WorldDescription world = world_from_text(
+      rover_line("position=\"0 0 0.12\"") +
+      "<ground/><box position=\"0.25 0.35 0.05\" size=\"0.6 0.3 0.1\"/>");
+  Simulation sim(world, load_rover_model(world.rover.urdf));
+  FixedCommand ctl;
+  ctl.command.arm_q = sim.state().arm_q;
+  const RoverModel& m = sim.model();
+  const int left = m.joints[static_cast<std::size_t>(m.rocker_joints[0])].child_link;
+  const int right = m.joints[static_cast<std::size_t>(m.rocker_joints[1])].child_link;
+  double worst = 0.0;
+  run_steps(sim, ctl, 3.0, [&](const RoverState& s) {
+    if (s.time < 1.0) return;  // dropped onto the block: let it settle
+    const double pl = roll_pitch_yaw(sim.link_pose(left).rotation).y();
+    const double pr = roll_pitch_yaw(sim.link_pose(right).rotation).y();
+    worst = std::max(worst, std::fabs(s.pitch - 0.5 * (pl + pr)));
+  });
+  const RoverState& s = sim.state();
+  // not vacuous: the rockers really turned, oppositely, and the body pitched
+  EXPECT_GT(std::fabs(s.rocker[0]), 3.0 * kDeg);
+  EXPECT_NEAR(s.rocker[0], -s.rocker[1], 0.5 * kDeg);
+  EXPECT_GT(std::fabs(s.pitch), 1.5 * kDeg);
+  EXPECT_LT(worst, 0.5 * kDeg);
+  std::printf("differential: rockers %.3f / %.3f deg, body pitch %.3f deg, largest |pitch - mean| %.4f deg\n",
+              s.rocker[0] / kDeg, s.rocker[1] / kDeg, s.pitch / kDeg, worst / kDeg);
+  EXPECT_TRUE(s.wheel_contact[0] && s.wheel_contact[1] && s.wheel_contact[2]);
+}
+
+// The same while driving the left wheels over the block.
+TEST(Differential, HoldsWhileDrivingOneSideOverABlock) {
+  RunOptions o;
+  o.world_path = temp_file("block.world", "<world name=\"block\" duration=\"16\"><rover urdf=\"" +
+                                              source_path("urdf/rover.urdf") +
+                                              "\"/><ground/><box position=\"1.5 0.35 0.05\" size=\"0.6 0.3 0.1\"/>"
+                                              "<mission><drive_to position=\"3.5 0\" tolerance=\"0.05\"/></mission></world>");
+  const RunSummary s = run_simulation(o);
+  EXPECT_EQ(s.outcome, "completed");
+  EXPECT_GT(s.max_roll_deg, 3.0);  // the block was really under the left wheels
+  EXPECT_LT(s.max_differential_error_deg, 0.5);
+  std::printf("differential while driving: max roll %.2f deg, largest |pitch - mean| %.4f deg\n", s.max_roll_deg,
+              s.max_differential_error_deg);
+}
+
+// runs a shipped world whose mission has one goal; the mission must complete and reach it
+RunSummary run_shipped_world(const std::string& name) {
+  RunOptions o;
+  o.world_path = source_path("worlds/" + name + ".world");
+  const RunSummary s = run_simulation(o);
+  EXPECT_EQ(s.outcome, "completed") << name;
+  EXPECT_EQ(s.goals.size(), 1u) << name;
+  EXPECT_TRUE(!s.goals.empty() && s.goals[0].reached) << name;
+  std::printf("%s: max roll %.2f deg, max pitch %.2f deg, min force angle %.3f rad, rtf %.1f\n", name.c_str(),
+              s.max_roll_deg, s.max_pitch_deg, s.min_stability_margin, s.real_time_factor);
+  return s;
+}
+
+// stairs.world: steps of at least 0.75 wheel diameters are climbed without tipping.
+TEST(Worlds, StairsAreClimbed) {
+  const WorldDescription world = load_world(source_path("worlds/stairs.world"));
+  ASSERT_EQ(world.stairs.size(), 1u);
+  const RoverModel model = load_rover_model(world.rover.urdf);
+  EXPECT_GE(world.stairs[0].rise, 0.75 * 2.0 * model.geometry.wheel_radius[0]);
+  const RunSummary s = run_shipped_world("stairs");
+  // on the landing: the body is as high above it as it stood above the ground at the start
+  const double top = world.stairs[0].steps * world.stairs[0].rise;
+  const RoverState start = Simulation(world, model).state();
+  EXPECT_NEAR(s.final_z - top, start.body.translation.z() - world.rover.clearance, 0.02);
+  EXPECT_GT(s.max_pitch_deg, 5.0);  // it did climb
+  EXPECT_LT(s.max_pitch_deg, world.outcome.tip_angle / kDeg);
+  EXPECT_GT(s.min_stability_margin, 0.0);
+}
+
+// rocks.world (Fig. 11): the rock field is crossed.
+TEST(Worlds, RockFieldIsTraversed) {
+  const RunSummary s = run_shipped_world("rocks");
+  EXPECT_GT(s.final_x, 9.9);
+  EXPECT_GT(s.max_roll_deg + s.max_pitch_deg, 1.0);  // the rocks were felt
+  EXPECT_LT(s.max_differential_error_deg, 0.5);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+// Determinism in one process: a second run of the same world follows the first exactly.
+TEST(Determinism, SameWorldTwiceInOneProcessGivesTheSameState) {
+  WorldDescription world = load_world(source_path("worlds/rocks.world"));
+  const RoverModel model = load_rover_model(world.rover.urdf);
+  auto run = [&]() {
+    Simulation sim(world, model);
+    MissionController ctl;
+    ctl.start(sim.model(), sim.world());
+    run_steps(sim, ctl, 4.0, [](const RoverState&) {});
+    return sim.state();
+  };
+  const RoverState a = run(), b = run();
+  EXPECT_EQ(a.body.translation, b.body.translation);
+  EXPECT_EQ(a.body.rotation, b.body.rotation);
+  EXPECT_EQ(a.arm_q, b.arm_q);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
