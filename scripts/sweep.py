@@ -1,0 +1,809 @@
+#!/usr/bin/env python3
+"""Run rover_sim over a parameter grid, locally in parallel or through GNU parallel / Slurm.
+
+Every grid point and seed is one independent rover_sim process with its own summary JSON (and, with
+--telemetry, its own telemetry CSV) in OUT/runs/<run id>/. The results of all runs are combined into one
+CSV with one row per run; a run that fails (non-zero exit, missing or invalid summary, timeout) is a row
+too, with its exit code and the tail of its stderr. Python 3 standard library only.
+"""
+
+import argparse
+import concurrent.futures
+import csv
+import hashlib
+import itertools
+import json
+import math
+import os
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+MANIFEST = "sweep.json"
+RESULT_FILE = "result.json"
+SUMMARY_FILE = "summary.json"
+TELEMETRY_FILE = "telemetry.csv"
+STDERR_FILE = "stderr.txt"
+STDERR_TAIL_CHARS = 400
+# Keys a grid may vary that are rover_sim options rather than --set keys.
+OPTION_KEYS = ("world", "duration", "dt")
+
+EXAMPLES = """\
+examples:
+  # 2 x 3 grid on the stairs world, 2 seeds, 12 runs on all cores; CSV in out/climb/results.csv
+  scripts/sweep.py --world stairs.world --duration 30 --out out/climb \\
+      --param speed=0.1,0.3 --range step_height=0.10:0.20:0.05 --seeds 1,2
+
+  # the same from a spec file (JSON, or TOML with [params]); --telemetry keeps a CSV per run
+  scripts/sweep.py --spec climb.json --out out/climb --telemetry
+
+  # cluster: write the job list and a Slurm array script, run them, then aggregate
+  scripts/sweep.py --spec climb.json --out out/climb --emit-parallel out/climb/jobs.txt \\
+      --emit-slurm out/climb/sweep.sbatch
+  parallel -j 8 < out/climb/jobs.txt        # or: sbatch out/climb/sweep.sbatch
+  scripts/sweep.py --out out/climb --aggregate
+
+spec file (JSON):
+  {"world": "stairs.world", "duration": 30, "seeds": [1, 2],
+   "params": {"speed": [0.1, 0.3], "step_height": {"start": 0.10, "stop": 0.20, "step": 0.05}},
+   "set": {"friction": 1.0}, "telemetry": false, "timeout": 300}
+spec file (TOML, same keys):
+  world = "stairs.world"
+  seeds = [1, 2]
+  [params]
+  speed = [0.1, 0.3]
+  step_height = "0.10:0.20:0.05"
+
+grid keys: any rover_sim --set key (rover_sim --set help), or world, duration, dt. A range
+start:stop:step includes stop when it lies on the grid. Seeds: a list 1,2,3 or a range 1:5 (inclusive).
+Runs whose summary exists are skipped (resume); --force runs them again.
+exit status: 0 every run succeeded; 1 some runs failed (they are rows of the CSV); 2 bad spec or options.
+"""
+
+
+class SpecError(Exception):
+    """A bad grid spec or option; reported in one line and exit status 2."""
+
+
+# ----------------------------------------------------------------------------------------------- spec
+
+
+def format_number(x):
+    """Shortest decimal text of a grid value computed from a range (0.1 + 2 * 0.05 -> '0.2')."""
+    if isinstance(x, int):
+        return str(x)
+    text = "%.10g" % x
+    return "0" if text == "-0" else text
+
+
+def parse_range(text, where):
+    """'start:stop:step' -> list of value strings; stop is included when it lies on the grid."""
+    parts = text.split(":")
+    if len(parts) != 3:
+        raise SpecError("%s: expected start:stop:step, got '%s'" % (where, text))
+    try:
+        start, stop, step = (float(p) for p in parts)
+    except ValueError:
+        raise SpecError("%s: bad number in '%s'" % (where, text)) from None
+    if not all(math.isfinite(v) for v in (start, stop, step)):
+        raise SpecError("%s: non-finite number in '%s'" % (where, text))
+    if step == 0 or (stop - start) * step < 0:
+        raise SpecError("%s: step %s does not go from %s to %s" % (where, parts[2], parts[0], parts[1]))
+    count = int(math.floor((stop - start) / step + 1e-9)) + 1
+    if count > 100000:
+        raise SpecError("%s: %d values is too many" % (where, count))
+    all_int = all(re.fullmatch(r"[+-]?\d+", p.strip()) for p in parts)
+    if all_int:
+        return [str(int(start) + i * int(step)) for i in range(count)]
+    return [format_number(start + i * step) for i in range(count)]
+
+
+def parse_values(key, value, where):
+    """A list of value strings from a spec value: list, range dict, 'a:b:c' string, scalar, 'a,b' string."""
+    if isinstance(value, list):
+        if not value:
+            raise SpecError("%s: '%s' has an empty list of values" % (where, key))
+        out = []
+        for v in value:
+            if isinstance(v, (dict, list)) or v is None:
+                raise SpecError("%s: '%s': values must be numbers or strings, got %r" % (where, key, v))
+            out.append(scalar_text(v))
+        return out
+    if isinstance(value, dict):
+        unknown = set(value) - {"start", "stop", "step"}
+        if unknown or len(value) != 3:
+            raise SpecError("%s: '%s': a range needs exactly start, stop, step" % (where, key))
+        return parse_range("%s:%s:%s" % (value["start"], value["stop"], value["step"]), "%s: '%s'" % (where, key))
+    if isinstance(value, str):
+        if value.count(":") == 2 and key != "world":
+            return parse_range(value, "%s: '%s'" % (where, key))
+        values = [v.strip() for v in value.split(",")]
+        if any(not v for v in values):
+            raise SpecError("%s: '%s': empty value in '%s'" % (where, key, value))
+        return values
+    if value is None:
+        raise SpecError("%s: '%s' has no value" % (where, key))
+    return [scalar_text(value)]
+
+
+def scalar_text(v):
+    if isinstance(v, bool):
+        raise SpecError("boolean %r is not a rover_sim value" % v)
+    if isinstance(v, float):
+        return format_number(v)
+    return str(v)
+
+
+def parse_seeds(value, where):
+    """Seeds from '1,2,3', '1:5' (inclusive), a list or an int."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        values = [value]
+    elif isinstance(value, list):
+        values = value
+    elif isinstance(value, str):
+        text = value.strip()
+        m = re.fullmatch(r"(\d+):(\d+)", text)
+        if m:
+            lo, hi = int(m.group(1)), int(m.group(2))
+            if hi < lo:
+                raise SpecError("%s: seed range %s is empty" % (where, text))
+            values = list(range(lo, hi + 1))
+        else:
+            values = [v.strip() for v in text.split(",")]
+    else:
+        raise SpecError("%s: seeds must be a list, an integer or 'a:b', got %r" % (where, value))
+    seeds = []
+    for v in values:
+        try:
+            s = int(v)
+        except (TypeError, ValueError):
+            raise SpecError("%s: seed '%s' is not a non-negative integer" % (where, v)) from None
+        if isinstance(v, (float, bool)) or s < 0:
+            raise SpecError("%s: seed '%s' is not a non-negative integer" % (where, v))
+        seeds.append(s)
+    if len(set(seeds)) != len(seeds):
+        raise SpecError("%s: repeated seed in %s" % (where, values))
+    return seeds
+
+
+def load_spec_file(path):
+    """A spec file as a dict: JSON (.json) or TOML (anything else, via tomllib)."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        raise SpecError("%s: cannot read the spec file (%s)" % (path, e.strerror)) from None
+    if path.endswith(".json"):
+        try:
+            spec = json.loads(data.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError) as e:
+            line = getattr(e, "lineno", 1)
+            raise SpecError("%s:%d: invalid JSON (%s)" % (path, line, getattr(e, "msg", e))) from None
+    else:
+        try:
+            import tomllib
+        except ImportError:
+            raise SpecError("%s: TOML specs need Python 3.11 (tomllib); use a .json spec" % path) from None
+        try:
+            spec = tomllib.loads(data.decode("utf-8"))
+        except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+            raise SpecError("%s: invalid TOML (%s)" % (path, e)) from None
+    if not isinstance(spec, dict):
+        raise SpecError("%s: the spec must be an object/table at the top level" % path)
+    allowed = {"world", "duration", "dt", "seeds", "params", "set", "telemetry", "timeout"}
+    unknown = sorted(set(spec) - allowed)
+    if unknown:
+        raise SpecError("%s: unknown spec key '%s' (allowed: %s)" % (path, unknown[0], ", ".join(sorted(allowed))))
+    for k in ("params", "set"):
+        if k in spec and not isinstance(spec[k], dict):
+            raise SpecError("%s: '%s' must be an object/table of key -> values" % (path, k))
+    return spec
+
+
+def split_assignment(text, option):
+    if "=" not in text:
+        raise SpecError("%s '%s': expected KEY=VALUES" % (option, text))
+    key, value = text.split("=", 1)
+    key = key.strip()
+    if not key:
+        raise SpecError("%s '%s': empty key" % (option, text))
+    return key, value.strip()
+
+
+def build_grid(args, set_keys):
+    """The sweep from the spec file and the command line (the command line wins): a dict with world,
+    duration, dt, seeds, params (ordered key -> value strings), fixed sets, telemetry, timeout."""
+    spec = load_spec_file(args.spec) if args.spec else {}
+    where = args.spec or "command line"
+    params = {}
+    for key, value in spec.get("params", {}).items():
+        params[key] = parse_values(key, value, where)
+    for text in args.param:
+        key, value = split_assignment(text, "--param")
+        values = [v.strip() for v in value.split(",")]
+        if any(not v for v in values):
+            raise SpecError("--param %s: empty value in '%s'" % (key, value))
+        params[key] = values
+    for text in args.range:
+        key, value = split_assignment(text, "--range")
+        params[key] = parse_range(value, "--range %s" % key)
+    fixed = {}
+    for key, value in spec.get("set", {}).items():
+        values = parse_values(key, value, where)
+        if len(values) != 1:
+            raise SpecError("%s: 'set' key '%s' takes one value (vary it under 'params')" % (where, key))
+        fixed[key] = values[0]
+    for text in args.set:
+        key, value = split_assignment(text, "--set")
+        fixed[key] = value
+
+    for key in list(params) + list(fixed):
+        if key == "seed" or key == "seeds":
+            raise SpecError("'%s' is not a grid key: give seeds with --seeds or the spec's 'seeds'" % key)
+        if key not in OPTION_KEYS and set_keys is not None and key not in set_keys:
+            raise SpecError("unknown grid key '%s': not a rover_sim --set key (known: %s) nor one of %s"
+                            % (key, ", ".join(sorted(set_keys)), ", ".join(OPTION_KEYS)))
+    both = sorted(set(params) & set(fixed))
+    if both:
+        raise SpecError("key '%s' is both a grid parameter and a fixed --set" % both[0])
+
+    world = args.world if args.world is not None else spec.get("world")
+    if "world" in fixed:
+        world = fixed.pop("world")
+    if world is None and "world" not in params:
+        raise SpecError("no world: give --world, the spec's 'world', or vary 'world' in the grid")
+    duration = args.duration if args.duration is not None else spec.get("duration")
+    if "duration" in fixed:
+        duration = fixed.pop("duration")
+    dt = spec.get("dt")
+    if "dt" in fixed:
+        dt = fixed.pop("dt")
+    for name, v in (("duration", duration), ("dt", dt)):
+        if v is not None:
+            try:
+                ok = float(v) > 0 and math.isfinite(float(v))
+            except (TypeError, ValueError):
+                ok = False
+            if not ok:
+                raise SpecError("%s must be a positive number of seconds, got %r" % (name, v))
+    seeds_value = args.seeds if args.seeds is not None else spec.get("seeds", [1])
+    seeds = parse_seeds(seeds_value, "--seeds" if args.seeds is not None else where)
+    telemetry = args.telemetry or bool(spec.get("telemetry", False))
+    timeout = args.timeout if args.timeout is not None else spec.get("timeout", 600)
+    try:
+        timeout = float(timeout)
+    except (TypeError, ValueError):
+        raise SpecError("timeout must be a number of seconds, got %r" % (timeout,)) from None
+    if not timeout > 0:
+        raise SpecError("timeout must be positive, got %s" % timeout)
+    return {
+        "world": None if world is None else str(world),
+        "duration": None if duration is None else scalar_text(duration),
+        "dt": None if dt is None else scalar_text(dt),
+        "seeds": seeds,
+        "params": params,
+        "fixed": fixed,
+        "telemetry": telemetry,
+        "timeout": timeout,
+    }
+
+
+def resolve_world(world, base_dir):
+    """The absolute path of a world, looked up as rover_sim does: as given (relative to base_dir), then in
+    base_dir/worlds/, then in this repository's worlds/. Runs then work from any directory (cluster nodes)."""
+    repo_worlds = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "worlds")
+    candidates = [world] if os.path.isabs(world) else [
+        os.path.join(base_dir, world), os.path.join(base_dir, "worlds", world), os.path.join(repo_worlds, world)]
+    for candidate in candidates:
+        if os.path.isfile(candidate):
+            return os.path.abspath(candidate)
+    raise SpecError("world '%s' not found (looked in %s)" % (world, ", ".join(candidates)))
+
+
+def slug(text):
+    """A file-name-safe version of a key or value."""
+    return re.sub(r"[^A-Za-z0-9.+-]+", "~", text)[:40]
+
+
+def expand_runs(grid, rover_sim, out_dir, base_dir):
+    """Every run of the grid (parameters in order, then seeds), each with its id and argv."""
+    keys = list(grid["params"])
+    runs = []
+    for combo in itertools.product(*(grid["params"][k] for k in keys)):
+        point = dict(zip(keys, combo))
+        for seed in grid["seeds"]:
+            world = resolve_world(point.get("world", grid["world"]), base_dir)
+            duration = point.get("duration", grid["duration"])
+            dt = point.get("dt", grid["dt"])
+            sets = [(k, v) for k, v in grid["fixed"].items()] + [(k, v) for k, v in point.items() if k not in OPTION_KEYS]
+            identity = json.dumps({"world": world, "duration": duration, "dt": dt, "seed": seed, "set": sets,
+                                   "telemetry": grid["telemetry"]}, sort_keys=True)
+            digest = hashlib.sha1(identity.encode("utf-8")).hexdigest()[:8]
+            label = "_".join("%s=%s" % (slug(k), slug(os.path.splitext(os.path.basename(v))[0] if k == "world" else v))
+                             for k, v in point.items())
+            run_id = "%s%sseed=%d_%s" % (label[:100], "_" if label else "", seed, digest)
+            run_dir = os.path.join(out_dir, "runs", run_id)
+            argv = [rover_sim, "--world", world, "--seed", str(seed), "--quiet",
+                    "--summary", os.path.join(run_dir, SUMMARY_FILE + ".part")]
+            if duration is not None:
+                argv += ["--duration", duration]
+            if dt is not None:
+                argv += ["--dt", dt]
+            if grid["telemetry"]:
+                argv += ["--telemetry", os.path.join(run_dir, TELEMETRY_FILE)]
+            for k, v in sets:
+                argv += ["--set", "%s=%s" % (k, v)]
+            runs.append({"id": run_id, "params": point, "seed": seed, "world": world, "duration": duration,
+                         "argv": argv})
+    return runs
+
+
+def rover_sim_set_keys(rover_sim):
+    """The --set keys rover_sim knows (from `rover_sim --set help`)."""
+    try:
+        proc = subprocess.run([rover_sim, "--set", "help"], capture_output=True, text=True, timeout=30)
+    except OSError as e:
+        raise SpecError("cannot run rover_sim '%s' (%s)" % (rover_sim, e.strerror)) from None
+    except subprocess.TimeoutExpired:
+        raise SpecError("rover_sim '%s' --set help did not answer in 30 s" % rover_sim) from None
+    keys = set()
+    for line in (proc.stdout + proc.stderr).splitlines():
+        m = re.match(r"\s+([A-Za-z_][A-Za-z0-9_.]*)\s{2,}\S", line)
+        if m:
+            keys.add(m.group(1))
+    if not keys:
+        raise SpecError("rover_sim '%s' --set help listed no keys (exit %d)" % (rover_sim, proc.returncode))
+    return keys
+
+
+def find_rover_sim(explicit):
+    """--rover-sim, $ROVER_SIM, rover_sim on PATH, or a build next to the repository."""
+    candidates = [explicit] if explicit else []
+    if os.environ.get("ROVER_SIM"):
+        candidates.append(os.environ["ROVER_SIM"])
+    if not candidates:
+        from shutil import which
+        on_path = which("rover_sim")
+        if on_path:
+            candidates.append(on_path)
+        repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        for build in ("build", "build-release", "out/build"):
+            candidates.append(os.path.join(repo, build, "apps", "rover_sim", "rover_sim"))
+    for c in candidates:
+        if c and os.path.isfile(c) and os.access(c, os.X_OK):
+            return os.path.abspath(c)
+    if explicit or os.environ.get("ROVER_SIM"):
+        raise SpecError("rover_sim '%s' is not an executable file" % candidates[0])
+    raise SpecError("cannot find rover_sim: give --rover-sim PATH or set ROVER_SIM")
+
+
+# ----------------------------------------------------------------------------------------------- runs
+
+
+def write_json_atomic(path, data):
+    tmp = path + ".tmp%d" % os.getpid()
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=1, sort_keys=True)
+        f.write("\n")
+    os.replace(tmp, path)
+
+
+def read_summary(path):
+    """The summary dict, or (None, reason)."""
+    try:
+        with open(path) as f:
+            summary = json.load(f)
+    except FileNotFoundError:
+        return None, "no summary written"
+    except (OSError, ValueError) as e:
+        return None, "invalid summary JSON (%s)" % e
+    if not isinstance(summary, dict) or "outcome" not in summary:
+        return None, "invalid summary (no outcome)"
+    return summary, ""
+
+
+def is_done(out_dir, run):
+    summary, _ = read_summary(os.path.join(out_dir, "runs", run["id"], SUMMARY_FILE))
+    return summary is not None
+
+
+def execute_run(out_dir, run, timeout):
+    """Runs one rover_sim process; writes runs/<id>/{summary.json, stderr.txt, result.json}.
+    The summary is written to summary.json.part and renamed once the process has exited, so a summary
+    that exists is always complete (this is what resume checks)."""
+    run_dir = os.path.join(out_dir, "runs", run["id"])
+    os.makedirs(run_dir, exist_ok=True)
+    part = os.path.join(run_dir, SUMMARY_FILE + ".part")
+    final = os.path.join(run_dir, SUMMARY_FILE)
+    for stale in (part, final):
+        if os.path.exists(stale):
+            os.remove(stale)
+    start = time.monotonic()
+    status, exit_code, stderr = "ok", None, ""
+    try:
+        # its own process group, so that a timeout also ends whatever the process started
+        proc = subprocess.Popen(run["argv"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
+                                start_new_session=True)
+    except OSError as e:
+        status, stderr = "failed", "cannot start rover_sim: %s" % e.strerror
+    else:
+        try:
+            out, err = proc.communicate(timeout=timeout)
+            exit_code = proc.returncode
+        except subprocess.TimeoutExpired:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            out, err = proc.communicate()
+            exit_code = proc.returncode
+            status = "timeout"
+        stderr = (err or b"").decode("utf-8", "replace") + (out or b"").decode("utf-8", "replace")
+    wall = time.monotonic() - start
+    with open(os.path.join(run_dir, STDERR_FILE), "w") as f:
+        f.write(stderr)
+    error = ""
+    if status == "timeout":
+        error = "killed after the %g s timeout" % timeout
+    elif exit_code is not None and exit_code != 0:
+        status = "failed"
+        error = "exit status %d" % exit_code if exit_code > 0 else "killed by signal %d" % -exit_code
+    if os.path.exists(part):
+        summary, reason = read_summary(part)
+        if summary is not None:
+            os.replace(part, final)
+        elif status == "ok":
+            status, error = "failed", reason
+    elif status == "ok":
+        status, error = "failed", "no summary written"
+    result = {"id": run["id"], "status": status, "exit_code": exit_code, "error": error,
+              "run_wall_s": round(wall, 3), "stderr_tail": tail(stderr), "argv": run["argv"]}
+    write_json_atomic(os.path.join(run_dir, RESULT_FILE), result)
+    return result
+
+
+def tail(text):
+    text = text.strip()
+    if len(text) > STDERR_TAIL_CHARS:
+        text = "..." + text[-STDERR_TAIL_CHARS:]
+    return " | ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
+class Progress:
+    """One status line on stderr: done/total, failures, elapsed, ETA (rewritten in place on a terminal,
+    otherwise printed every 10 % or 10 s)."""
+
+    def __init__(self, total, skipped, quiet):
+        self.total, self.done, self.failed, self.skipped = total, skipped, 0, skipped
+        self.start = time.monotonic()
+        self.quiet = quiet
+        self.tty = sys.stderr.isatty()
+        self.last_print = 0.0
+        self.last_decile = -1
+        self.last_text = ""
+        self.lock = threading.Lock()
+
+    def update(self, ok):
+        with self.lock:
+            self.done += 1
+            if not ok:
+                self.failed += 1
+            self.show()
+
+    def line(self):
+        elapsed = time.monotonic() - self.start
+        ran = self.done - self.skipped
+        remaining = self.total - self.done
+        eta = "--:--" if ran == 0 else clock(elapsed / ran * remaining)
+        return "sweep: %d/%d runs done, %d failed, elapsed %s, ETA %s" % (
+            self.done, self.total, self.failed, clock(elapsed), eta)
+
+    def show(self, final=False):
+        if self.quiet:
+            return
+        now = time.monotonic()
+        if self.tty:
+            sys.stderr.write("\r" + self.line() + ("\n" if final else "\033[K"))
+        else:
+            decile = self.done * 10 // max(1, self.total)
+            text = self.line()
+            if text != self.last_text and (final or decile != self.last_decile or now - self.last_print > 10):
+                sys.stderr.write(text + "\n")
+                self.last_decile, self.last_print, self.last_text = decile, now, text
+        sys.stderr.flush()
+
+
+def clock(seconds):
+    seconds = int(round(seconds))
+    h, rest = divmod(seconds, 3600)
+    m, s = divmod(rest, 60)
+    return "%d:%02d:%02d" % (h, m, s) if h else "%d:%02d" % (m, s)
+
+
+def run_local(out_dir, runs, jobs, timeout, force, quiet):
+    """Runs every run not done yet, `jobs` processes at a time; returns (ran, failed, wall seconds)."""
+    todo = [r for r in runs if force or not is_done(out_dir, r)]
+    progress = Progress(len(runs), len(runs) - len(todo), quiet)
+    if not quiet and len(todo) < len(runs):
+        sys.stderr.write("sweep: %d of %d runs already have a summary, skipped (--force reruns them)\n"
+                         % (len(runs) - len(todo), len(runs)))
+    progress.show()
+    failed = 0
+    start = time.monotonic()
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = [pool.submit(execute_run, out_dir, r, timeout) for r in todo]
+        try:
+            for fut in concurrent.futures.as_completed(futures):
+                ok = fut.result()["status"] == "ok"
+                failed += 0 if ok else 1
+                progress.update(ok)
+        except KeyboardInterrupt:
+            for fut in futures:
+                fut.cancel()
+            raise
+    wall = time.monotonic() - start
+    progress.show(final=True)
+    return len(todo), failed, wall
+
+
+# ------------------------------------------------------------------------------------------ aggregate
+
+
+def flatten_summary(summary):
+    """Numeric top-level keys (bools as 0/1), final_pose as final_pose_<axis>, goals as counts and per
+    goal <name>_reached / <name>_error_m."""
+    flat = {}
+    for key, value in summary.items():
+        if isinstance(value, bool):
+            flat[key] = int(value)
+        elif isinstance(value, (int, float)):
+            flat[key] = value
+        elif key == "final_pose" and isinstance(value, dict):
+            for axis, v in value.items():
+                if isinstance(v, (int, float)) and not isinstance(v, bool):
+                    flat["final_pose_" + axis] = v
+        elif key == "goals" and isinstance(value, list):
+            goals = [g for g in value if isinstance(g, dict)]
+            flat["goals_total"] = len(goals)
+            flat["goals_reached"] = sum(1 for g in goals if g.get("reached") is True)
+            for g in goals:
+                name = slug(str(g.get("name", "")))
+                if "reached" in g:
+                    flat["goal_%s_reached" % name] = int(bool(g["reached"]))
+                if isinstance(g.get("error_m"), (int, float)):
+                    flat["goal_%s_error_m" % name] = g["error_m"]
+    return flat
+
+
+def aggregate(out_dir, manifest, csv_path):
+    """Writes one CSV row per run of the manifest (done, failed or never run); returns the rows."""
+    param_keys = list(manifest["params"])
+    rows, summary_keys = [], []
+    for run in manifest["runs"]:
+        run_dir = os.path.join(out_dir, "runs", run["id"])
+        row = {"run_id": run["id"], "world": run["world"], "duration": run["duration"] or "", "seed": run["seed"]}
+        for k in param_keys:
+            if k != "world":
+                row[k] = run["params"].get(k, "")
+        try:
+            with open(os.path.join(run_dir, RESULT_FILE)) as f:
+                result = json.load(f)
+        except (OSError, ValueError):
+            result = None
+        summary, reason = read_summary(os.path.join(run_dir, SUMMARY_FILE))
+        if result is None:
+            row.update(status="ok" if summary else "missing", exit_code="",
+                       error="" if summary else "not run yet (no result in %s)" % run_dir)
+        else:
+            row.update(status=result["status"], exit_code="" if result["exit_code"] is None else result["exit_code"],
+                       error=result["error"], run_wall_s=result["run_wall_s"], stderr_tail=result["stderr_tail"])
+        if summary is not None:
+            row["outcome"] = summary.get("outcome", "")
+            row["world_name"] = summary.get("world", "")
+            for k, v in flatten_summary(summary).items():
+                if k == "seed":
+                    continue
+                if k not in summary_keys:
+                    summary_keys.append(k)
+                row[k] = v
+        else:
+            row["outcome"] = ""
+            if row["status"] == "ok":
+                row.update(status="failed", error=reason)
+        rows.append(row)
+    fixed_front = ["run_id", "status", "exit_code", "outcome", "world", "world_name", "duration", "seed"]
+    columns = fixed_front + [k for k in param_keys if k != "world"]
+    columns += [k for k in summary_keys if k not in columns]
+    columns += ["run_wall_s", "error", "stderr_tail"]
+    os.makedirs(os.path.dirname(os.path.abspath(csv_path)), exist_ok=True)
+    tmp = csv_path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({c: row.get(c, "") for c in columns})
+    os.replace(tmp, csv_path)
+    return rows
+
+
+# --------------------------------------------------------------------------------------- cluster files
+
+
+def run_one_command(out_dir, run_id):
+    """The shell command that runs one run through this script (used by the job list and Slurm)."""
+    return " ".join(shlex.quote(a) for a in
+                    ["python3", os.path.abspath(__file__), "--out", os.path.abspath(out_dir),
+                     "--run-one", run_id])
+
+
+def emit_parallel(path, out_dir, runs):
+    """A GNU parallel job list: one shell command per line (`parallel -j N < FILE`)."""
+    with open(path, "w") as f:
+        for run in runs:
+            f.write(run_one_command(out_dir, run["id"]) + "\n")
+
+
+def emit_slurm(path, out_dir, runs, timeout, per_task, throttle):
+    """A Slurm job-array script: task i runs lines i*per_task+1 .. (i+1)*per_task of the embedded job list."""
+    tasks = (len(runs) + per_task - 1) // per_task
+    minutes = max(1, int(math.ceil(timeout * per_task / 60.0)) + 1)
+    log_dir = os.path.join(os.path.abspath(out_dir), "slurm")
+    os.makedirs(log_dir, exist_ok=True)
+    array = "0-%d" % (tasks - 1) + ("%%%d" % throttle if throttle else "")
+    lines = [
+        "#!/bin/bash",
+        "# Slurm job array written by scripts/sweep.py: %d runs, %d per array task." % (len(runs), per_task),
+        "# Submit with: sbatch %s ; then: %s --out %s --aggregate" % (
+            shlex.quote(os.path.abspath(path)), shlex.quote(os.path.abspath(__file__)),
+            shlex.quote(os.path.abspath(out_dir))),
+        "#SBATCH --job-name=rover_sweep",
+        "#SBATCH --array=%s" % array,
+        "#SBATCH --ntasks=1",
+        "#SBATCH --cpus-per-task=1",
+        "#SBATCH --time=%d:%02d:00" % divmod(minutes, 60),
+        "#SBATCH --output=%s/%%A_%%a.out" % log_dir,
+        "set -u",
+        ': "${SLURM_ARRAY_TASK_ID:?this script is meant for sbatch (a job array)}"',
+        "per_task=%d" % per_task,
+        "first=$(( SLURM_ARRAY_TASK_ID * per_task + 1 ))",
+        "last=$(( first + per_task - 1 ))",
+        "status=0",
+        "while IFS= read -r cmd; do",
+        '  bash -c "$cmd" || status=1',
+        "done < <(sed -n \"${first},${last}p\" <<'SWEEP_JOBS'",
+    ]
+    lines += [run_one_command(out_dir, run["id"]) for run in runs]
+    lines += ["SWEEP_JOBS", ")", "exit $status"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.chmod(path, 0o755)
+
+
+# ------------------------------------------------------------------------------------------------ main
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(
+        prog="sweep.py", description=__doc__.split("\n\n")[0] + "\n\n" + __doc__.split("\n\n", 1)[1],
+        epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    g = p.add_argument_group("grid")
+    g.add_argument("--spec", metavar="FILE", help="grid spec, JSON (.json) or TOML; the options below override it")
+    g.add_argument("--param", action="append", default=[], metavar="KEY=V1,V2,...", help="a grid axis given by its values")
+    g.add_argument("--range", action="append", default=[], metavar="KEY=START:STOP:STEP", help="a grid axis given by a range")
+    g.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a fixed rover_sim --set for every run")
+    g.add_argument("--seeds", metavar="LIST|A:B", help="seeds, e.g. 1,2,3 or 1:10 (default 1)")
+    g.add_argument("--world", metavar="PATH|NAME", help="world file (or vary 'world' with --param)")
+    g.add_argument("--duration", metavar="S", help="simulated seconds of every run (default: the world's)")
+    g.add_argument("--telemetry", action="store_true", help="write a telemetry CSV per run")
+    g.add_argument("--timeout", type=float, metavar="S", help="wall-clock limit per run (default 600 s)")
+    r = p.add_argument_group("running")
+    r.add_argument("--out", metavar="DIR", help="output directory (runs/, sweep.json, results.csv)")
+    r.add_argument("--rover-sim", metavar="PATH", help="the rover_sim executable (default $ROVER_SIM or a build)")
+    r.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, help="parallel runs (default: all cores, %(default)s)")
+    r.add_argument("--force", action="store_true", help="rerun runs that already have a summary")
+    r.add_argument("--csv", metavar="FILE", help="aggregated CSV (default OUT/results.csv)")
+    r.add_argument("--quiet", "-q", action="store_true", help="no progress line")
+    r.add_argument("--dry-run", action="store_true", help="print the rover_sim commands and stop")
+    c = p.add_argument_group("cluster and aggregation (these do not run the sweep locally)")
+    c.add_argument("--emit-parallel", metavar="FILE", help="write a GNU parallel job list (one command per run)")
+    c.add_argument("--emit-slurm", metavar="FILE", help="write a Slurm job-array script")
+    c.add_argument("--slurm-per-task", type=int, default=1, metavar="K", help="runs per Slurm array task (default 1)")
+    c.add_argument("--slurm-throttle", type=int, default=0, metavar="N", help="at most N array tasks at once (%%N)")
+    c.add_argument("--aggregate", action="store_true", help="only combine the summaries in OUT into the CSV")
+    c.add_argument("--run-one", metavar="RUN_ID", help=argparse.SUPPRESS)
+    return p.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        return run_main(args)
+    except SpecError as e:
+        sys.stderr.write("sweep.py: error: %s\n" % e)
+        return 2
+
+
+def load_manifest(out_dir):
+    path = os.path.join(out_dir, MANIFEST)
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except FileNotFoundError:
+        raise SpecError("%s: no sweep manifest here (run the sweep or --emit-* first)" % path) from None
+    except (OSError, ValueError) as e:
+        raise SpecError("%s: cannot read the manifest (%s)" % (path, e)) from None
+
+
+def run_main(args):
+    if not args.out:
+        raise SpecError("--out DIR is required")
+    out_dir = os.path.abspath(args.out)
+    csv_path = os.path.abspath(args.csv) if args.csv else os.path.join(out_dir, "results.csv")
+    grid_given = bool(args.spec or args.param or args.range or args.set or args.world or args.seeds
+                      or args.duration or args.telemetry)
+
+    if args.run_one:
+        manifest = load_manifest(out_dir)
+        run = next((r for r in manifest["runs"] if r["id"] == args.run_one), None)
+        if run is None:
+            raise SpecError("run '%s' is not in %s" % (args.run_one, os.path.join(out_dir, MANIFEST)))
+        if not args.force and is_done(out_dir, run):
+            return 0
+        result = execute_run(out_dir, run, manifest["timeout"])
+        if result["status"] != "ok":
+            sys.stderr.write("sweep.py: run %s %s: %s %s\n" % (run["id"], result["status"], result["error"],
+                                                               result["stderr_tail"]))
+        return 0 if result["status"] == "ok" else 1
+
+    if args.aggregate and not grid_given:
+        manifest = load_manifest(out_dir)
+        rows = aggregate(out_dir, manifest, csv_path)
+        bad = sum(1 for r in rows if r["status"] != "ok")
+        print("sweep: %d rows (%d not ok) -> %s" % (len(rows), bad, csv_path))
+        return 0 if bad == 0 else 1
+
+    if args.jobs < 1:
+        raise SpecError("--jobs must be at least 1")
+    if args.slurm_per_task < 1 or args.slurm_throttle < 0:
+        raise SpecError("--slurm-per-task must be >= 1 and --slurm-throttle >= 0")
+    rover_sim = find_rover_sim(args.rover_sim)
+    grid = build_grid(args, rover_sim_set_keys(rover_sim))
+    runs = expand_runs(grid, rover_sim, out_dir, os.getcwd())
+    if args.dry_run:
+        for run in runs:
+            print(" ".join(shlex.quote(a) for a in run["argv"]))
+        return 0
+    os.makedirs(os.path.join(out_dir, "runs"), exist_ok=True)
+    manifest = {"rover_sim": rover_sim, "params": grid["params"], "fixed": grid["fixed"], "seeds": grid["seeds"],
+                "timeout": grid["timeout"], "runs": runs}
+    write_json_atomic(os.path.join(out_dir, MANIFEST), manifest)
+
+    if args.emit_parallel or args.emit_slurm:
+        if args.emit_parallel:
+            emit_parallel(args.emit_parallel, out_dir, runs)
+            print("sweep: %d jobs -> %s (run: parallel -j N < %s)" % (len(runs), args.emit_parallel, args.emit_parallel))
+        if args.emit_slurm:
+            emit_slurm(args.emit_slurm, out_dir, runs, grid["timeout"], args.slurm_per_task, args.slurm_throttle)
+            print("sweep: Slurm array of %d tasks -> %s (run: sbatch %s)" % (
+                (len(runs) + args.slurm_per_task - 1) // args.slurm_per_task, args.emit_slurm, args.emit_slurm))
+        print("sweep: afterwards: %s --out %s --aggregate" % (os.path.relpath(os.path.abspath(__file__)), args.out))
+        return 0
+
+    ran, failed, wall = run_local(out_dir, runs, args.jobs, grid["timeout"], args.force, args.quiet)
+    rows = aggregate(out_dir, manifest, csv_path)
+    bad = sum(1 for r in rows if r["status"] != "ok")
+    rate = "" if ran == 0 or wall <= 0 else ", %.1f runs/min with --jobs %d" % (ran / wall * 60.0, args.jobs)
+    print("sweep: %d runs (%d ran now in %.1f s%s), %d not ok -> %s" % (len(rows), ran, wall, rate, bad, csv_path))
+    return 0 if bad == 0 else 1
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:
+        sys.stderr.write("\nsweep.py: interrupted; rerun the same command to resume\n")
+        sys.exit(130)

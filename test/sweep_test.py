@@ -1,0 +1,288 @@
+#!/usr/bin/env python3
+"""Tests of scripts/sweep.py against a real rover_sim (and a fake one for failures rover_sim never makes).
+
+usage: python3 test/sweep_test.py PATH/TO/rover_sim   (ctest: sweep_tool)
+"""
+
+import csv
+import json
+import os
+import shutil
+import stat
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+SWEEP = os.path.join(REPO, "scripts", "sweep.py")
+ROVER_SIM = None  # set from argv
+# Columns that measure the machine rather than the simulation.
+TIMING_COLUMNS = {"wall_time_s", "real_time_factor", "mean_step_us", "run_wall_s"}
+SPEEDS = ["0.2", "0.4"]
+RADII = ["0.09", "0.1"]
+DURATION = "1.5"
+
+
+def sweep(*args, cwd=None):
+    """Runs sweep.py; returns (exit status, stdout, stderr)."""
+    proc = subprocess.run([sys.executable, SWEEP, "--rover-sim", ROVER_SIM] + list(args), capture_output=True,
+                          text=True, cwd=cwd or REPO, timeout=600)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def grid_args(out):
+    return ["--world", "flat.world", "--duration", DURATION, "--out", out, "--jobs", "2", "--quiet",
+            "--param", "speed=" + ",".join(SPEEDS), "--param", "wheel_radius=" + ",".join(RADII)]
+
+
+class SweepTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="sweep_test_")
+        cls.out_a = os.path.join(cls.tmp, "a")
+        cls.rc_a, cls.stdout_a, cls.stderr_a = sweep(*grid_args(cls.out_a))
+        cls.rows_a = read_csv(os.path.join(cls.out_a, "results.csv"))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_every_run_is_a_row_with_its_parameters_and_summary(self):
+        self.assertEqual(self.rc_a, 0, self.stderr_a)
+        self.assertEqual(len(self.rows_a), 4)
+        combos = sorted((r["speed"], r["wheel_radius"]) for r in self.rows_a)
+        self.assertEqual(combos, sorted((s, w) for s in SPEEDS for w in RADII))
+        for row in self.rows_a:
+            self.assertEqual(row["status"], "ok")
+            self.assertEqual(row["exit_code"], "0")
+            self.assertEqual(row["seed"], "1")
+            self.assertIn(row["outcome"], {"completed", "tipped_over", "stuck", "timeout"})
+            self.assertEqual(row["world_name"], "flat")
+            # 1.5 s at the world's 1 ms step
+            self.assertAlmostEqual(float(row["sim_time_s"]), 1.5, places=6)
+            self.assertEqual(int(row["steps"]), 1500)
+            # the CSV carries the run's own summary file, final_pose flattened
+            with open(os.path.join(self.out_a, "runs", row["run_id"], "summary.json")) as f:
+                summary = json.load(f)
+            self.assertEqual(float(row["distance_m"]), summary["distance_m"])
+            self.assertEqual(float(row["final_pose_x"]), summary["final_pose"]["x"])
+            self.assertEqual(float(row["final_pose_yaw"]), summary["final_pose"]["yaw"])
+            self.assertEqual(float(row["min_stability_margin"]), summary["min_stability_margin"])
+
+    def test_the_parameters_reach_the_simulator(self):
+        # faster cruise speed -> farther in the same time; at the same speed the wheel size barely matters
+        dist = {(r["speed"], r["wheel_radius"]): float(r["distance_m"]) for r in self.rows_a}
+        for w in RADII:
+            self.assertGreater(dist[("0.4", w)], dist[("0.2", w)] * 1.3)
+        # the body rides higher on bigger wheels (spawned on its wheels): z differs by about 0.01 m
+        z = {(r["speed"], r["wheel_radius"]): float(r["final_pose_z"]) for r in self.rows_a}
+        self.assertAlmostEqual(z[("0.2", "0.1")] - z[("0.2", "0.09")], 0.01, delta=0.004)
+
+    def test_same_grid_twice_gives_identical_rows_except_wall_time(self):
+        out_b = os.path.join(self.tmp, "b")
+        rc, _, err = sweep(*grid_args(out_b))
+        self.assertEqual(rc, 0, err)
+        rows_b = read_csv(os.path.join(out_b, "results.csv"))
+        self.assertEqual(len(rows_b), len(self.rows_a))
+        self.assertEqual(list(rows_b[0].keys()), list(self.rows_a[0].keys()))
+        for ra, rb in zip(self.rows_a, rows_b):
+            for col in ra:
+                if col not in TIMING_COLUMNS:
+                    self.assertEqual(ra[col], rb[col], "column %s of run %s" % (col, ra["run_id"]))
+
+    def test_rerun_skips_runs_that_have_a_summary(self):
+        out = os.path.join(self.tmp, "resume")
+        rc, _, err = sweep(*grid_args(out))
+        self.assertEqual(rc, 0, err)
+        runs = sorted(os.listdir(os.path.join(out, "runs")))
+        mtimes = {r: os.stat(os.path.join(out, "runs", r, "summary.json")).st_mtime_ns for r in runs}
+        os.remove(os.path.join(out, "runs", runs[0], "summary.json"))
+        rc, stdout, err = sweep(*grid_args(out))
+        self.assertEqual(rc, 0, err)
+        self.assertIn("1 ran now", stdout)
+        for r in runs[1:]:
+            self.assertEqual(os.stat(os.path.join(out, "runs", r, "summary.json")).st_mtime_ns, mtimes[r])
+        self.assertTrue(os.path.isfile(os.path.join(out, "runs", runs[0], "summary.json")))
+        self.assertEqual(len(read_csv(os.path.join(out, "results.csv"))), 4)
+
+    def test_invalid_set_value_is_a_failed_row_with_exit_code_2(self):
+        out = os.path.join(self.tmp, "fail")
+        rc, _, err = sweep("--world", "flat.world", "--duration", "0.5", "--out", out, "--quiet",
+                           "--param", "friction=1.0,-3")
+        self.assertEqual(rc, 1, "a sweep with a failed run exits 1: " + err)
+        rows = {r["friction"]: r for r in read_csv(os.path.join(out, "results.csv"))}
+        self.assertEqual(set(rows), {"1.0", "-3"})
+        self.assertEqual(rows["1.0"]["status"], "ok")
+        self.assertEqual(rows["-3"]["status"], "failed")
+        self.assertEqual(rows["-3"]["exit_code"], "2")
+        self.assertEqual(rows["-3"]["outcome"], "")
+        self.assertIn("friction", rows["-3"]["stderr_tail"])
+        self.assertIn("-3", rows["-3"]["stderr_tail"])
+
+    def test_emitted_parallel_and_slurm_files_have_one_valid_command_per_run(self):
+        out = os.path.join(self.tmp, "cluster")
+        jobs, sbatch = os.path.join(self.tmp, "jobs.txt"), os.path.join(self.tmp, "sweep.sbatch")
+        rc, _, err = sweep(*grid_args(out), "--emit-parallel", jobs, "--emit-slurm", sbatch)
+        self.assertEqual(rc, 0, err)
+        self.assertFalse(os.path.exists(os.path.join(out, "results.csv")), "emitting must not run the sweep")
+        with open(os.path.join(out, "sweep.json")) as f:
+            manifest_ids = [r["id"] for r in json.load(f)["runs"]]
+        self.assertEqual(len(manifest_ids), 4)
+        with open(jobs) as f:
+            lines = [line for line in f.read().splitlines() if line.strip()]
+        self.assertEqual(len(lines), 4)
+        for run_id in manifest_ids:
+            self.assertEqual(sum(run_id in line for line in lines), 1)
+        with open(sbatch) as f:
+            script = f.read()
+        self.assertIn("#SBATCH --array=0-3", script)
+        self.assertIn("$SLURM_ARRAY_TASK_ID", script.replace("${SLURM_ARRAY_TASK_ID", "$SLURM_ARRAY_TASK_ID"))
+        for line in lines:
+            self.assertEqual(script.count(line), 1)
+        for path in (jobs, sbatch):
+            check = subprocess.run(["bash", "-n", path], capture_output=True, text=True)
+            self.assertEqual(check.returncode, 0, check.stderr)
+
+        # the Slurm script run as array task 2 runs exactly the third run, from any directory
+        env = dict(os.environ, SLURM_ARRAY_TASK_ID="2", PATH=os.path.dirname(sys.executable) + os.pathsep
+                   + os.environ.get("PATH", ""))
+        task = subprocess.run(["bash", sbatch], capture_output=True, text=True, cwd=self.tmp, env=env, timeout=300)
+        self.assertEqual(task.returncode, 0, task.stderr)
+        done = [i for i in manifest_ids if os.path.isfile(os.path.join(out, "runs", i, "summary.json"))]
+        self.assertEqual(done, [manifest_ids[2]])
+        # the job list, line by line, runs the rest; then --aggregate makes the same rows as a local sweep
+        for line in lines:
+            job = subprocess.run(["bash", "-c", line], capture_output=True, text=True, cwd=self.tmp, env=env, timeout=300)
+            self.assertEqual(job.returncode, 0, job.stderr)
+        rc, _, err = sweep("--out", out, "--aggregate")
+        self.assertEqual(rc, 0, err)
+        rows = read_csv(os.path.join(out, "results.csv"))
+        for ra, rb in zip(self.rows_a, rows):
+            for col in ("run_id", "status", "outcome", "distance_m", "final_pose_x"):
+                self.assertEqual(ra[col], rb[col])
+
+    def test_aggregate_before_the_cluster_ran_lists_every_run_as_missing(self):
+        out = os.path.join(self.tmp, "pending")
+        rc, _, err = sweep(*grid_args(out), "--emit-parallel", os.path.join(self.tmp, "pending.txt"))
+        self.assertEqual(rc, 0, err)
+        rc, _, err = sweep("--out", out, "--aggregate")
+        self.assertEqual(rc, 1)
+        rows = read_csv(os.path.join(out, "results.csv"))
+        self.assertEqual([r["status"] for r in rows], ["missing"] * 4)
+
+    def test_range_and_seeds_expand_inclusively(self):
+        rc, stdout, err = sweep("--world", "flat.world", "--out", os.path.join(self.tmp, "dry"), "--dry-run",
+                                "--range", "wheel_radius=0.08:0.12:0.02", "--seeds", "3:4")
+        self.assertEqual(rc, 0, err)
+        cmds = stdout.splitlines()
+        self.assertEqual(len(cmds), 6)
+        radii = sorted({c.split("wheel_radius=")[1].split()[0] for c in cmds})
+        self.assertEqual(radii, ["0.08", "0.1", "0.12"])
+        self.assertEqual(sorted(c.split("--seed ")[1].split()[0] for c in cmds), ["3", "3", "3", "4", "4", "4"])
+
+    def test_spec_file_json_and_toml_give_the_same_runs(self):
+        js = os.path.join(self.tmp, "spec.json")
+        tm = os.path.join(self.tmp, "spec.toml")
+        with open(js, "w") as f:
+            json.dump({"world": "flat.world", "duration": 2, "seeds": [1, 2],
+                       "params": {"speed": [0.1, 0.2], "step_height": {"start": 0.1, "stop": 0.2, "step": 0.05}}}, f)
+        with open(tm, "w") as f:
+            f.write('world = "flat.world"\nduration = 2\nseeds = [1, 2]\n[params]\nspeed = [0.1, 0.2]\n'
+                    'step_height = "0.1:0.2:0.05"\n')
+        outs = []
+        for spec in (js, tm):
+            rc, stdout, err = sweep("--spec", spec, "--out", os.path.join(self.tmp, "spec"), "--dry-run")
+            self.assertEqual(rc, 0, err)
+            outs.append(stdout.splitlines())
+        self.assertEqual(len(outs[0]), 2 * 3 * 2)
+        self.assertEqual(outs[0], outs[1])
+
+    def test_bad_specs_exit_2_with_a_message(self):
+        bad_json = os.path.join(self.tmp, "bad.json")
+        with open(bad_json, "w") as f:
+            f.write('{"world": "flat.world",\n "params": {"speed": [0.1,]}}\n')
+        cases = [
+            (["--param", "sped=0.1,0.2"], "unknown grid key 'sped'"),
+            (["--range", "speed=0.1:0.5"], "start:stop:step"),
+            (["--range", "speed=0.5:0.1:0.1"], "does not go"),
+            (["--param", "speed=0.1,,0.2"], "empty value"),
+            (["--seeds", "1,x"], "seed 'x'"),
+            (["--world", "no_such.world"], "not found"),
+            (["--spec", bad_json], "bad.json:2: invalid JSON"),
+            (["--param", "seed=1,2"], "--seeds"),
+        ]
+        for extra, message in cases:
+            args = ["--out", os.path.join(self.tmp, "bad"), "--dry-run"] + extra
+            if "--world" not in extra and "--spec" not in extra:
+                args += ["--world", "flat.world"]
+            rc, _, err = sweep(*args)
+            self.assertEqual(rc, 2, "%s: %s" % (extra, err))
+            self.assertIn(message, err, extra)
+
+
+class FailureModesTest(unittest.TestCase):
+    """Failures the real rover_sim does not make on demand, from a fake rover_sim."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="sweep_fake_")
+        self.fake = os.path.join(self.tmp, "fake_rover_sim")
+        with open(self.fake, "w") as f:
+            f.write("""#!/bin/bash
+# prints the --set keys like rover_sim; then behaves as the 'mode' --set value says
+if [ "$1 $2" = "--set help" ]; then printf '  mode                 what to do\\n'; exit 0; fi
+summary=""; mode=""
+while [ $# -gt 0 ]; do
+  case "$1" in --summary) summary="$2"; shift ;; --set) mode="${2#mode=}"; shift ;; esac; shift
+done
+case "$mode" in
+  sleep) sleep 30 ;;
+  nosummary) echo "finished without a summary" >&2 ;;
+  badjson) echo '{"outcome": "completed", ' > "$summary" ;;
+  crash) echo '{"outcome": "diverged", "distance_m": 1.5}' > "$summary"; echo "NaN in body 3" >&2; exit 1 ;;
+  *) echo '{"outcome": "completed", "distance_m": 2.0, "final_pose": {"x": 2.0}}' > "$summary" ;;
+esac
+""")
+        os.chmod(self.fake, os.stat(self.fake).st_mode | stat.S_IXUSR)
+        self.world = os.path.join(REPO, "worlds", "flat.world")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_timeout_missing_and_invalid_summary_and_crash_are_rows(self):
+        out = os.path.join(self.tmp, "out")
+        proc = subprocess.run([sys.executable, SWEEP, "--rover-sim", self.fake, "--world", self.world, "--out", out,
+                               "--quiet", "--timeout", "1", "--param", "mode=ok,sleep,nosummary,badjson,crash"],
+                              capture_output=True, text=True, timeout=120)
+        self.assertEqual(proc.returncode, 1, proc.stderr)
+        rows = {r["mode"]: r for r in read_csv(os.path.join(out, "results.csv"))}
+        self.assertEqual(rows["ok"]["status"], "ok")
+        self.assertEqual(float(rows["ok"]["final_pose_x"]), 2.0)
+        self.assertEqual(rows["sleep"]["status"], "timeout")
+        self.assertLess(float(rows["sleep"]["run_wall_s"]), 10.0)
+        self.assertEqual(rows["nosummary"]["status"], "failed")
+        self.assertEqual(rows["nosummary"]["exit_code"], "0")
+        self.assertIn("no summary", rows["nosummary"]["error"])
+        self.assertIn("finished without a summary", rows["nosummary"]["stderr_tail"])
+        self.assertEqual(rows["badjson"]["status"], "failed")
+        self.assertIn("invalid summary", rows["badjson"]["error"])
+        # exit 1 with a summary: the row keeps both the failure and what the summary says
+        self.assertEqual(rows["crash"]["status"], "failed")
+        self.assertEqual(rows["crash"]["exit_code"], "1")
+        self.assertEqual(rows["crash"]["outcome"], "diverged")
+        self.assertEqual(float(rows["crash"]["distance_m"]), 1.5)
+        self.assertIn("NaN in body 3", rows["crash"]["stderr_tail"])
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2 or not os.access(sys.argv[1], os.X_OK):
+        sys.stderr.write("usage: sweep_test.py PATH/TO/rover_sim\n")
+        sys.exit(2)
+    ROVER_SIM = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)
