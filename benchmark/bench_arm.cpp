@@ -82,13 +82,19 @@ void run_ik(benchmark::State& state, mobmanip::IkTask task) {
   state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(n);
 }
 
-void BM_IkPosition(benchmark::State& state) { run_ik(state, mobmanip::IkTask::Position); }
+void BM_IkPosition(benchmark::State& state) {
+  run_ik(state, mobmanip::IkTask::Position);
+}
 BENCHMARK(BM_IkPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
-void BM_IkPositionAxis(benchmark::State& state) { run_ik(state, mobmanip::IkTask::PositionAxis); }
+void BM_IkPositionAxis(benchmark::State& state) {
+  run_ik(state, mobmanip::IkTask::PositionAxis);
+}
 BENCHMARK(BM_IkPositionAxis)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
-void BM_IkPose(benchmark::State& state) { run_ik(state, mobmanip::IkTask::Pose); }
+void BM_IkPose(benchmark::State& state) {
+  run_ik(state, mobmanip::IkTask::Pose);
+}
 BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkAnalytic(benchmark::State& state) {

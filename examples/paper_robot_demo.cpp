@@ -32,8 +32,9 @@ int main() {
     IkOptions o;
     o.task = task;
     const auto r = solve_ik(arm, tool, PaperArm::JointVector::Zero(), o);
-    const char* name = task == IkTask::Position ? "position (3D)" : task == IkTask::PositionAxis ? "position+axis (5D)"
-                                                                                                : "pose (6D)";
+    const char* name = task == IkTask::Position       ? "position (3D)"
+                       : task == IkTask::PositionAxis ? "position+axis (5D)"
+                                                      : "pose (6D)";
     std::printf("IK   %-18s from q = 0: %s, %d iterations, %d attempts, error %.1e m / %.1e rad\n", name,
                 to_string(r.status), r.iterations, r.attempts, r.position_error, r.orientation_error);
     ok &= check(r.ok(), "iterative IK");
@@ -64,8 +65,8 @@ int main() {
   std::printf("Wheels twist (vx %.2f m/s, vy %.2f, omega %.2f rad/s): %s\n", twist[0], twist[1], twist[2],
               to_string(cmd.status));
   for (int i = 0; i < kWheelCount; ++i) {
-    std::printf("       wheel %d: gamma %7.3f rad, phi_dot %7.3f rad/s\n", i + 1, cmd.steering[static_cast<std::size_t>(i)],
-                cmd.rate[static_cast<std::size_t>(i)]);
+    std::printf("       wheel %d: gamma %7.3f rad, phi_dot %7.3f rad/s\n", i + 1,
+                cmd.steering[static_cast<std::size_t>(i)], cmd.rate[static_cast<std::size_t>(i)]);
   }
   const auto odo = twist_from_wheels(wheels, cmd);
   std::printf("       forward model (eq. 10, least squares): (%.4f, %.4f, %.4f), slip rms %.1e m/s\n", odo.twist[0],

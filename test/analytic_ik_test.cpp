@@ -9,10 +9,10 @@
 
 namespace {
 
+using Eigen::Vector3d;
 using mobmanip::AnalyticIkStatus;
 using mobmanip::Frame;
 using mobmanip::PaperArm;
-using Eigen::Vector3d;
 using Q = PaperArm::JointVector;
 
 // The pitch of the tool axis as solve_position_pitch defines it, measured from a pose.

@@ -7,10 +7,10 @@
 
 namespace {
 
+using Eigen::Vector3d;
 using mobmanip::CartesianLineOptions;
 using mobmanip::CartesianLineStatus;
 using mobmanip::PaperArm;
-using Eigen::Vector3d;
 using Q = PaperArm::JointVector;
 
 Q start_configuration() {
@@ -19,7 +19,9 @@ Q start_configuration() {
   return q;
 }
 
-Q max_velocity() { return Q::Constant(1.0); }
+Q max_velocity() {
+  return Q::Constant(1.0);
+}
 
 TEST(CartesianLine, Fig12MoveAlongYStaysOnTheLine) {
   const PaperArm arm;

@@ -9,11 +9,11 @@
 
 namespace {
 
+using Eigen::Matrix4d;
+using Eigen::Vector3d;
 using mobmanip::DhChain;
 using mobmanip::DhJoint;
 using mobmanip::Frame;
-using Eigen::Matrix4d;
-using Eigen::Vector3d;
 using Q5 = DhChain<5>::JointVector;
 
 const mobmanip::PaperArmParameters kP{};

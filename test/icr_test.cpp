@@ -10,6 +10,8 @@
 
 namespace {
 
+using Eigen::Vector2d;
+using Eigen::Vector3d;
 using mobmanip::IcrSolution;
 using mobmanip::IcrStatus;
 using mobmanip::kWheelCount;
@@ -17,8 +19,6 @@ using mobmanip::RockerBogieGeometry;
 using mobmanip::RockerBogieModel;
 using mobmanip::WheelCommand;
 using mobmanip::WheelStatus;
-using Eigen::Vector2d;
-using Eigen::Vector3d;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -84,8 +84,7 @@ TEST(Icr, StraightAheadBesideBehindAndAtGoal) {
 
   s = mobmanip::solve_icr(Vector3d(0.5, 0.5, 1.0), Vector2d(0.5, 0.5));
   EXPECT_EQ(s.status, IcrStatus::AtGoal);
-  EXPECT_EQ(mobmanip::icr_steering(RockerBogieModel(RockerBogieGeometry{}), s, 0.5).status,
-            WheelStatus::InvalidInput);
+  EXPECT_EQ(mobmanip::icr_steering(RockerBogieModel(RockerBogieGeometry{}), s, 0.5).status, WheelStatus::InvalidInput);
 
   EXPECT_EQ(mobmanip::solve_icr(Vector3d(0, std::nan(""), 0), Vector2d(1, 1)).status, IcrStatus::InvalidInput);
   EXPECT_STREQ(mobmanip::to_string(IcrStatus::GoalBehind), "goal_behind");
@@ -126,7 +125,7 @@ TEST(Icr, PrintedEq11PutsTheCentreOnTheHeadingLine) {
   // centre p1 + t heading, equidistant: |goal - p1|^2 = 2 t heading.(goal - p1)
   const double t = (goal - p1).squaredNorm() / (2 * heading.dot(goal - p1));
   const Vector2d printed_centre = p1 + t * heading;
-  EXPECT_NEAR((printed_centre - goal).norm(), std::fabs(t), 1e-12);  // solves the printed system...
+  EXPECT_NEAR((printed_centre - goal).norm(), std::fabs(t), 1e-12);               // solves the printed system...
   EXPECT_NEAR(std::fabs(heading.dot(p1 - printed_centre)), std::fabs(t), 1e-12);  // ...radius along heading:
   // that circle crosses the heading at right angles; the corrected one is tangent to it
   const IcrSolution s = mobmanip::solve_icr(pose, goal);

@@ -8,13 +8,13 @@
 
 namespace {
 
+using Eigen::Vector3d;
 using mobmanip::Frame;
 using mobmanip::IkMethod;
 using mobmanip::IkOptions;
 using mobmanip::IkStatus;
 using mobmanip::IkTask;
 using mobmanip::PaperArm;
-using Eigen::Vector3d;
 using Q = PaperArm::JointVector;
 
 struct Case {
@@ -54,8 +54,12 @@ void round_trip(const Model& model, const Case& c, int n, std::uint64_t seed) {
   EXPECT_GE(static_cast<double>(ok) / n, c.min_success);
 }
 
-TEST_P(IkRoundTrip, PaperArmClosedFormModel) { round_trip(PaperArm(), GetParam(), 3000, 41); }
-TEST_P(IkRoundTrip, GeneralDhChainModel) { round_trip(PaperArm().chain(), GetParam(), 1000, 42); }
+TEST_P(IkRoundTrip, PaperArmClosedFormModel) {
+  round_trip(PaperArm(), GetParam(), 3000, 41);
+}
+TEST_P(IkRoundTrip, GeneralDhChainModel) {
+  round_trip(PaperArm().chain(), GetParam(), 1000, 42);
+}
 
 INSTANTIATE_TEST_SUITE_P(Tasks, IkRoundTrip,
                          ::testing::Values(Case{IkTask::Position, IkMethod::LevenbergMarquardt, 1.0},

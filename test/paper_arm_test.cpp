@@ -7,9 +7,9 @@
 
 namespace {
 
+using Eigen::Vector3d;
 using mobmanip::Frame;
 using mobmanip::PaperArm;
-using Eigen::Vector3d;
 
 TEST(PaperArm, ClosedFormFkEqualsDhChain) {
   const PaperArm arm;

@@ -24,18 +24,22 @@ __attribute__((noinline)) void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+__attribute__((noinline)) void operator delete(void* p) noexcept {
+  std::free(p);
+}
+__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
+using Eigen::Vector2d;
+using Eigen::Vector3d;
 using mobmanip::kWheelCount;
 using mobmanip::RockerBogieGeometry;
 using mobmanip::RockerBogieModel;
 using mobmanip::WheelCommand;
 using mobmanip::WheelStatus;
-using Eigen::Vector2d;
-using Eigen::Vector3d;
 
 constexpr double kPi = 3.14159265358979323846;
 

@@ -10,10 +10,10 @@
 
 namespace {
 
+using Eigen::Vector3d;
 using mobmanip::MassPoint;
 using mobmanip::StabilityResult;
 using mobmanip::StabilityStatus;
-using Eigen::Vector3d;
 
 constexpr double kG = 9.81;
 
@@ -25,7 +25,9 @@ std::array<Vector3d, 6> flat_contacts() {
   return p;
 }
 
-bool right_side(const mobmanip::StabilityEdge& e) { return e.from >= 3 && e.to >= 3; }  // wheels 4, 5, 6
+bool right_side(const mobmanip::StabilityEdge& e) {
+  return e.from >= 3 && e.to >= 3;
+}  // wheels 4, 5, 6
 
 TEST(Stability, FlatGroundSymmetricComKnownValue) {
   const double h = 0.5, m = 50.0;
@@ -98,7 +100,7 @@ TEST(Stability, AccelerationTiltsTheNetForce) {
   const double m = 50.0, h = 0.5, acc = 2.0;
   // accelerating forward: the inertial force -m acc x at the COM loads the rear edge
   const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), MassPoint{m, Vector3d(0, 0, h)},
-                                                             Vector3d(0, 0, -kG), Vector3d(-m * acc, 0, 0));
+                                                            Vector3d(0, 0, -kG), Vector3d(-m * acc, 0, 0));
   ASSERT_EQ(r.status, StabilityStatus::Ok);
   for (int i = 0; i < r.edge_count; ++i)
     if (r.edges[i].axis.y() < -0.5) {
@@ -111,12 +113,12 @@ TEST(Stability, MomentThatBalancesGravityAboutAnAxisIsTheBoundary) {
   // gravity's moment about the right edge is m g 0.35 (restoring); an equal moment about +x cancels it
   const Vector3d tau(m * kG * 0.35, 0, 0);
   const StabilityResult r = mobmanip::force_angle_stability(flat_contacts(), MassPoint{m, Vector3d(0, 0, h)},
-                                                             Vector3d(0, 0, -kG), Vector3d::Zero(), tau);
+                                                            Vector3d(0, 0, -kG), Vector3d::Zero(), tau);
   ASSERT_EQ(r.status, StabilityStatus::Ok);
   EXPECT_TRUE(right_side(r.edges[r.weakest_edge]));
   EXPECT_NEAR(r.edges[r.weakest_edge].force_angle, 0.0, 1e-14);
-  const StabilityResult more = mobmanip::force_angle_stability(
-      flat_contacts(), MassPoint{m, Vector3d(0, 0, h)}, Vector3d(0, 0, -kG), Vector3d::Zero(), 1.1 * tau);
+  const StabilityResult more = mobmanip::force_angle_stability(flat_contacts(), MassPoint{m, Vector3d(0, 0, h)},
+                                                               Vector3d(0, 0, -kG), Vector3d::Zero(), 1.1 * tau);
   EXPECT_TRUE(more.tipping());
 }
 
@@ -141,8 +143,9 @@ TEST(Stability, DegenerateAndInvalidInputs) {
             StabilityStatus::InvalidInput);
   EXPECT_EQ(mobmanip::force_angle_stability(flat_contacts(), MassPoint{1.0, Vector3d(0, std::nan(""), 1)}).status,
             StabilityStatus::InvalidInput);
-  EXPECT_EQ(mobmanip::force_angle_stability(flat_contacts(), MassPoint{1.0, Vector3d(0, 0, 1)}, Vector3d::Zero()).status,
-            StabilityStatus::ZeroForce);
+  EXPECT_EQ(
+      mobmanip::force_angle_stability(flat_contacts(), MassPoint{1.0, Vector3d(0, 0, 1)}, Vector3d::Zero()).status,
+      StabilityStatus::ZeroForce);
   EXPECT_STREQ(mobmanip::to_string(StabilityStatus::DegenerateSupport), "degenerate_support");
 }
 

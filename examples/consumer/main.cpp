@@ -1,7 +1,6 @@
 // Downstream check: FK then IK on the installed library; exits non-zero if the round trip fails.
-#include <mobmanip/mobmanip.hpp>
-
 #include <cstdio>
+#include <mobmanip/mobmanip.hpp>
 
 int main() {
   const mobmanip::PaperArm arm;

@@ -46,10 +46,10 @@ struct AnalyticIkBranch {
 /// All closed-form solutions within the joint limits (at most 4), and a status.
 struct AnalyticIkSolutions {
   AnalyticIkStatus status = AnalyticIkStatus::InvalidInput;
-  int count = 0;                                    ///< solutions within limits, stored first in `q`
-  std::array<PaperArm::JointVector, 4> q{};         ///< rad
+  int count = 0;                             ///< solutions within limits, stored first in `q`
+  std::array<PaperArm::JointVector, 4> q{};  ///< rad
   std::array<AnalyticIkBranch, 4> branch{};
-  int geometric_count = 0;                          ///< solutions ignoring the limits
+  int geometric_count = 0;  ///< solutions ignoring the limits
   bool ok() const { return status == AnalyticIkStatus::Ok; }
 };
 
@@ -83,8 +83,8 @@ inline bool fit_in_limits(double& x, double lo, double hi) {
 /// \brief Solves the planar part for one q1 and adds the (up to two) solutions to `out`.
 /// \param[in] r, h Target in the arm plane (m): radial from the base axis along (cos q1, sin q1), height
 ///            above the shoulder. \param[in] psi, s_psi, c_psi The tool axis' plane angle and its sine and cosine.
-inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double s_psi,
-                            double c_psi, double q5, bool back, AnalyticIkSolutions& out) {
+inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double s_psi, double c_psi,
+                            double q5, bool back, AnalyticIkSolutions& out) {
   const PaperArmParameters& p = arm.parameters();
   // phi = q2 + q3 + q4 = psi - pi/2: sin phi = -cos psi, cos phi = sin psi
   const double sp = -c_psi, cp = s_psi;
@@ -118,7 +118,7 @@ inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, 
 }
 
 inline void finish_status(AnalyticIkSolutions& out) {
-  out.status = out.count > 0            ? AnalyticIkStatus::Ok
+  out.status = out.count > 0             ? AnalyticIkStatus::Ok
                : out.geometric_count > 0 ? AnalyticIkStatus::OutOfLimits
                                          : AnalyticIkStatus::Unreachable;
 }

@@ -53,11 +53,11 @@ struct CartesianLineOptions {
 /// One time sample of a planned line.
 template <int N>
 struct CartesianLineSample {
-  double time = 0.0;                                       ///< s from the start
+  double time = 0.0;                                                     ///< s from the start
   Eigen::Matrix<double, N, 1> q = Eigen::Matrix<double, N, 1>::Zero();   ///< joint positions (rad or m)
   Eigen::Matrix<double, N, 1> qd = Eigen::Matrix<double, N, 1>::Zero();  ///< joint velocities over the next interval
-  Eigen::Vector3d commanded = Eigen::Vector3d::Zero();     ///< the point on the line at `time` (m)
-  Eigen::Vector3d actual = Eigen::Vector3d::Zero();        ///< FK of q (m)
+  Eigen::Vector3d commanded = Eigen::Vector3d::Zero();                   ///< the point on the line at `time` (m)
+  Eigen::Vector3d actual = Eigen::Vector3d::Zero();                      ///< FK of q (m)
 };
 
 /// A planned straight-line motion.
@@ -65,9 +65,9 @@ template <int N>
 struct CartesianLine {
   CartesianLineStatus status = CartesianLineStatus::InvalidInput;
   std::vector<CartesianLineSample<N>> samples;  ///< at options.dt, first at t = 0, last at `duration`
-  double duration = 0.0;       ///< s
-  double max_deviation = 0.0;  ///< m, largest distance of `actual` from the segment
-  double failed_at = 1.0;      ///< fraction of the segment where planning stopped (1 when Ok)
+  double duration = 0.0;                        ///< s
+  double max_deviation = 0.0;                   ///< m, largest distance of `actual` from the segment
+  double failed_at = 1.0;                       ///< fraction of the segment where planning stopped (1 when Ok)
   bool ok() const { return status == CartesianLineStatus::Ok; }
 };
 
@@ -98,8 +98,8 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
                        std::isfinite(options.spacing + options.dt + options.max_tool_speed +
                                      options.max_tool_acceleration + options.max_joint_jump);
   if (!opts_ok || !q_start.allFinite() || !goal.allFinite() || !max_velocity.allFinite() ||
-      !(max_velocity.array() > 0.0).all() ||
-      (q_start.array() < model.lower_limits().array()).any() || (q_start.array() > model.upper_limits().array()).any()) {
+      !(max_velocity.array() > 0.0).all() || (q_start.array() < model.lower_limits().array()).any() ||
+      (q_start.array() > model.upper_limits().array()).any()) {
     return out;
   }
   const Frame start = model.tool_pose(q_start);

@@ -32,8 +32,8 @@ struct DhJoint {
   double d = 0.0;      ///< m; the offset added to q for a prismatic joint, the fixed length otherwise
   double a = 0.0;      ///< m; link length along x_i
   double alpha = 0.0;  ///< rad; link twist about x_i
-  double lower = -std::numeric_limits<double>::infinity();  ///< joint lower limit (rad or m)
-  double upper = std::numeric_limits<double>::infinity();   ///< joint upper limit (rad or m)
+  double lower = -std::numeric_limits<double>::infinity();        ///< joint lower limit (rad or m)
+  double upper = std::numeric_limits<double>::infinity();         ///< joint upper limit (rad or m)
   double max_velocity = std::numeric_limits<double>::infinity();  ///< rad/s or m/s
 };
 
@@ -185,7 +185,7 @@ class DhChain {
     }
     const double ca = cos_alpha_[i], sa = sin_alpha_[i];
     const Eigen::Vector3d x0 = f.rotation.col(0), y0 = f.rotation.col(1), z0 = f.rotation.col(2);
-    const Eigen::Vector3d x1 = ct * x0 + st * y0;    // Rz(theta) then x stays under Rx(alpha)
+    const Eigen::Vector3d x1 = ct * x0 + st * y0;  // Rz(theta) then x stays under Rx(alpha)
     const Eigen::Vector3d yr = ct * y0 - st * x0;
     f.translation += d * z0 + j.a * x1;
     f.rotation.col(0) = x1;

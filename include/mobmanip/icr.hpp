@@ -24,12 +24,12 @@ namespace mobmanip {
 
 /// How an ICR solve ended.
 enum class IcrStatus {
-  Arc,             ///< goal ahead (dx > 0) off the heading line: turn |psi| < pi
-  Straight,        ///< goal ahead on the heading line: infinite radius, zero curvature, zero steering
-  GoalBehind,      ///< goal beside or behind (dx <= 0): the forward arc turns |psi| >= pi (still valid)
-  BehindOnLine,    ///< goal behind on the heading line: no forward arc; reverse straight (reverse_arc_length)
-  AtGoal,          ///< goal within the tolerance of the current position: nothing to do
-  InvalidInput,    ///< NaN / inf in the pose or goal, or a negative tolerance
+  Arc,           ///< goal ahead (dx > 0) off the heading line: turn |psi| < pi
+  Straight,      ///< goal ahead on the heading line: infinite radius, zero curvature, zero steering
+  GoalBehind,    ///< goal beside or behind (dx <= 0): the forward arc turns |psi| >= pi (still valid)
+  BehindOnLine,  ///< goal behind on the heading line: no forward arc; reverse straight (reverse_arc_length)
+  AtGoal,        ///< goal within the tolerance of the current position: nothing to do
+  InvalidInput,  ///< NaN / inf in the pose or goal, or a negative tolerance
 };
 
 /// Human-readable name of an ICR status.
@@ -51,17 +51,19 @@ struct IcrSolution {
   /// m, world-frame centre (h, k); NaN when there is no finite centre (Straight, BehindOnLine, AtGoal).
   Eigen::Vector2d centre = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double radius = std::numeric_limits<double>::infinity();  ///< m, signed (> 0 left); +inf when straight
-  double curvature = 0.0;   ///< 1/m, signed, 1 / radius (0 when straight)
+  double curvature = 0.0;                                   ///< 1/m, signed, 1 / radius (0 when straight)
   double turn_angle = 0.0;  ///< rad, heading change driving forward from pose to goal, in (-2 pi, 2 pi)
   double arc_length = 0.0;  ///< m, >= 0, path length driving forward; +inf for BehindOnLine
   /// m, >= 0, path length driving backwards along the same circle (2 pi |R| - arc_length; |dx| on the line).
   double reverse_arc_length = std::numeric_limits<double>::infinity();
-  bool ok() const { return status == IcrStatus::Arc || status == IcrStatus::Straight || status == IcrStatus::GoalBehind; }
+  bool ok() const {
+    return status == IcrStatus::Arc || status == IcrStatus::Straight || status == IcrStatus::GoalBehind;
+  }
 };
 
 /// Options of solve_icr.
 struct IcrOptions {
-  double goal_tolerance = 1e-9;      ///< m: closer goals are AtGoal
+  double goal_tolerance = 1e-9;       ///< m: closer goals are AtGoal
   double straight_tolerance = 1e-12;  ///< |dy| / distance below which the goal counts as on the heading line
 };
 

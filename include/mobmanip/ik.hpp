@@ -39,8 +39,8 @@ enum class IkTask {
 
 /// Which iteration.
 enum class IkMethod {
-  NewtonRaphson,        ///< q -= J^+ e (SVD pseudo-inverse), joint limits by clamping, no damping
-  LevenbergMarquardt,   ///< adaptive damped least squares, clamped to limits, with a step limit
+  NewtonRaphson,       ///< q -= J^+ e (SVD pseudo-inverse), joint limits by clamping, no damping
+  LevenbergMarquardt,  ///< adaptive damped least squares, clamped to limits, with a step limit
 };
 
 /// How an IK call ended.
@@ -70,9 +70,10 @@ inline const char* to_string(IkStatus s) {
 struct IkOptions {
   IkTask task = IkTask::Pose;
   IkMethod method = IkMethod::LevenbergMarquardt;
-  double tolerance = 1e-6;       ///< m for position, rad for orientation; each active part must be below
-  int max_iterations = 30;       ///< per attempt; an attempt also ends early when progress stalls (the first from the seed, then random restarts)
-  int max_attempts = 200;        ///< 1 = no restarts
+  double tolerance = 1e-6;  ///< m for position, rad for orientation; each active part must be below
+  int max_iterations = 30;  ///< per attempt; an attempt also ends early when progress stalls (the first from the seed,
+                            ///< then random restarts)
+  int max_attempts = 200;   ///< 1 = no restarts
   int restart_candidates = 8;    ///< random configurations screened (by cost) for each restart
   double initial_damping = 0.1;  ///< Levenberg-Marquardt lambda at the start of an attempt (relative to diag)
   double time_budget_s = 0.0;    ///< wall-clock budget of the call; 0 = none
@@ -80,7 +81,7 @@ struct IkOptions {
   bool enforce_limits = true;    ///< clamp every iterate to the joint limits
   /// Task weights: rows x y z (position) then rx ry rz (orientation); rows a task does not use are ignored.
   Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
-  std::uint64_t seed = 0x5eed;   ///< restarts are drawn from this; same seed, same answer
+  std::uint64_t seed = 0x5eed;  ///< restarts are drawn from this; same seed, same answer
 };
 
 /// Outcome of an IK call for a model of N joints.
@@ -88,10 +89,10 @@ template <int N>
 struct IkResult {
   IkStatus status = IkStatus::InvalidInput;
   Eigen::Matrix<double, N, 1> q = Eigen::Matrix<double, N, 1>::Zero();  ///< best joint values found
-  int iterations = 0;             ///< total over all attempts
-  int attempts = 0;               ///< 1 + restarts used
-  double position_error = 0.0;    ///< m, |p_target - p(q)| over the weighted (active) rows
-  double orientation_error = 0.0; ///< rad, rotation (or direction) error over the active rows; 0 for Position
+  int iterations = 0;                                                   ///< total over all attempts
+  int attempts = 0;                                                     ///< 1 + restarts used
+  double position_error = 0.0;     ///< m, |p_target - p(q)| over the weighted (active) rows
+  double orientation_error = 0.0;  ///< rad, rotation (or direction) error over the active rows; 0 for Position
   bool ok() const { return status == IkStatus::Converged; }
 };
 
@@ -99,9 +100,8 @@ namespace detail {
 
 /// Task error e (6) and its Jacobian rows Jt (6 x N) for one task; inactive rows are zero.
 template <int N>
-inline void task_error(IkTask task, const Frame& target, const Frame& pose,
-                       const Eigen::Matrix<double, 6, N>& J, Eigen::Matrix<double, 6, 1>& e,
-                       Eigen::Matrix<double, 6, N>& Jt) {
+inline void task_error(IkTask task, const Frame& target, const Frame& pose, const Eigen::Matrix<double, 6, N>& J,
+                       Eigen::Matrix<double, 6, 1>& e, Eigen::Matrix<double, 6, N>& Jt) {
   e.template head<3>() = target.translation - pose.translation;
   Jt.template topRows<3>() = J.template topRows<3>();
   switch (task) {
@@ -124,7 +124,9 @@ inline void task_error(IkTask task, const Frame& target, const Frame& pose,
   }
 }
 
-inline bool all_finite(const Frame& f) { return f.rotation.allFinite() && f.translation.allFinite(); }
+inline bool all_finite(const Frame& f) {
+  return f.rotation.allFinite() && f.translation.allFinite();
+}
 
 }  // namespace detail
 
@@ -137,8 +139,8 @@ inline bool all_finite(const Frame& f) { return f.rotation.allFinite() && f.tran
 /// \param[in] options Task, method, tolerance, budgets, weights and seed.
 /// \return Status, best q, iterations, attempts and final errors. Never throws, never allocates.
 template <class Model>
-IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
-                               const Eigen::Matrix<double, Model::kDof, 1>& q0, const IkOptions& options = {}) {
+IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Eigen::Matrix<double, Model::kDof, 1>& q0,
+                               const IkOptions& options = {}) {
   constexpr int N = Model::kDof;
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat6N = Eigen::Matrix<double, 6, N>;
@@ -200,10 +202,10 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target,
   };
   auto converged = [&]() {
     const Eigen::Matrix<double, 6, 1>& e = cur->e;
-    const bool pos_ok = !use_position || e.template head<3>().cwiseProduct(active.template head<3>()).norm() <=
-                                             options.tolerance;
-    const bool rot_ok = !use_orientation || e.template tail<3>().cwiseProduct(active.template tail<3>()).norm() <=
-                                                options.tolerance;
+    const bool pos_ok =
+        !use_position || e.template head<3>().cwiseProduct(active.template head<3>()).norm() <= options.tolerance;
+    const bool rot_ok =
+        !use_orientation || e.template tail<3>().cwiseProduct(active.template tail<3>()).norm() <= options.tolerance;
     return pos_ok && rot_ok;
   };
   auto record = [&](const Vec& q) {

@@ -26,13 +26,13 @@ namespace mobmanip {
 
 /// Link lengths and limits of the paper's arm. Defaults: the project's reference arm (DESIGN.md).
 struct PaperArmParameters {
-  double l1 = 0.15;  ///< m, shoulder height above the base (d1)
-  double l2 = 0.35;  ///< m, upper arm (a2)
-  double l3 = 0.30;  ///< m, forearm (a3)
-  double l4 = 0.08;  ///< m, wrist offset along x4 (a4)
-  double l5 = 0.12;  ///< m, tool length along z5 (d5)
-  std::array<double, 5> lower{{-2.6, -2.6, -2.6, -2.6, -2.6}};  ///< rad
-  std::array<double, 5> upper{{2.6, 2.6, 2.6, 2.6, 2.6}};       ///< rad
+  double l1 = 0.15;                                               ///< m, shoulder height above the base (d1)
+  double l2 = 0.35;                                               ///< m, upper arm (a2)
+  double l3 = 0.30;                                               ///< m, forearm (a3)
+  double l4 = 0.08;                                               ///< m, wrist offset along x4 (a4)
+  double l5 = 0.12;                                               ///< m, tool length along z5 (d5)
+  std::array<double, 5> lower{{-2.6, -2.6, -2.6, -2.6, -2.6}};    ///< rad
+  std::array<double, 5> upper{{2.6, 2.6, 2.6, 2.6, 2.6}};         ///< rad
   std::array<double, 5> max_velocity{{1.5, 1.5, 1.5, 2.0, 2.0}};  ///< rad/s
 };
 

@@ -141,8 +141,7 @@ class RockerBogieModel {
 inline Eigen::Vector3d body_twist_from_world(const Eigen::Vector3d& xi_dot_world, double theta) {
   double s, c;
   detail::sincos(theta, s, c);
-  return {c * xi_dot_world.x() + s * xi_dot_world.y(), -s * xi_dot_world.x() + c * xi_dot_world.y(),
-          xi_dot_world.z()};
+  return {c * xi_dot_world.x() + s * xi_dot_world.y(), -s * xi_dot_world.x() + c * xi_dot_world.y(), xi_dot_world.z()};
 }
 
 /// \brief World-frame rate (x_dot, y_dot, theta_dot) from a body twist: R(theta)^T twist (eq. 9 inverted).
@@ -243,8 +242,7 @@ inline WheelCommand wheel_commands_from_world_twist(const RockerBogieModel& mode
 /// \param[in] steering gamma_i (rad), Table 2 order; the fixed wheels' entries are used as given (normally 0).
 /// \param[in] rate phi_dot_i (rad/s).
 /// \return Body twist (vx, vy, omega), the per-wheel slip (m/s) and its RMS. Never allocates.
-inline WheelOdometry twist_from_wheels(const RockerBogieModel& model,
-                                       const std::array<double, kWheelCount>& steering,
+inline WheelOdometry twist_from_wheels(const RockerBogieModel& model, const std::array<double, kWheelCount>& steering,
                                        const std::array<double, kWheelCount>& rate) {
   const RockerBogieGeometry& g = model.geometry();
   std::array<Eigen::Vector2d, kWheelCount> dir;

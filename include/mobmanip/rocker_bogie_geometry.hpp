@@ -20,7 +20,7 @@ struct RockerBogieGeometry {
   double a = 0.40;  ///< m, reference point to the front axle along x (Table 2)
   double c = 0.40;  ///< m, reference point to the rear axle along x (Table 2)
   double b = 0.70;  ///< m, track: distance between left and right wheel centres (Table 2)
-  std::array<double, kWheelCount> wheel_radius{{0.1, 0.1, 0.1, 0.1, 0.1, 0.1}};  ///< m
+  std::array<double, kWheelCount> wheel_radius{{0.1, 0.1, 0.1, 0.1, 0.1, 0.1}};     ///< m
   std::array<bool, kWheelCount> steerable{{true, false, true, true, false, true}};  ///< wheels 1, 3, 4, 6
   double steer_min = -1.2;  ///< rad, lower steering limit of each steerable wheel
   double steer_max = 1.2;   ///< rad, upper steering limit of each steerable wheel

@@ -11,8 +11,8 @@ namespace mobmanip {
 /// \brief Rotation vector (axis * angle, rad) of R, i.e. log(R) in SO(3); angle in [0, pi].
 inline Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
   const Eigen::Vector3d v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(t) axis
-  const double s2 = v.norm();                                                          // 2 sin t
-  const double c2 = R.trace() - 1.0;                                                   // 2 cos t
+  const double s2 = v.norm();                                                        // 2 sin t
+  const double c2 = R.trace() - 1.0;                                                 // 2 cos t
   const double angle = std::atan2(s2, c2);
   if (angle < 1e-6) return 0.5 * v;  // sin t / t = 1 - t^2/6: below 1e-12 relative here
   if (angle < 3.0) return (angle / s2) * v;

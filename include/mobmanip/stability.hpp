@@ -33,7 +33,7 @@ inline constexpr int kMaxContacts = 16;
 
 /// One rigid part of the robot for the combined centre of mass.
 struct MassPoint {
-  double mass = 0.0;                                 ///< kg, >= 0
+  double mass = 0.0;                                   ///< kg, >= 0
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, world frame, the part's own centre of mass
 };
 
@@ -72,23 +72,23 @@ inline const char* to_string(StabilityStatus s) {
 
 /// One tip-over axis of the support polygon.
 struct StabilityEdge {
-  int from = -1;  ///< index into the contact list of the edge's first point
-  int to = -1;    ///< index of its second point (counter-clockwise next)
+  int from = -1;                                     ///< index into the contact list of the edge's first point
+  int to = -1;                                       ///< index of its second point (counter-clockwise next)
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();    ///< a_i, unit
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< l_i, m, from the COM to the axis
-  double force_angle = 0.0;  ///< rad, theta_i, < 0 when the force line passes outside this edge
-  double distance = 0.0;     ///< m, |d_i|
-  double measure = 0.0;      ///< beta_i = theta_i |d_i| |f_i|, N m rad
+  double force_angle = 0.0;                          ///< rad, theta_i, < 0 when the force line passes outside this edge
+  double distance = 0.0;                             ///< m, |d_i|
+  double measure = 0.0;                              ///< beta_i = theta_i |d_i| |f_i|, N m rad
 };
 
 /// Result of a force-angle evaluation.
 struct StabilityResult {
   StabilityStatus status = StabilityStatus::InvalidInput;
-  int edge_count = 0;                              ///< number of hull vertices = number of edges
+  int edge_count = 0;                               ///< number of hull vertices = number of edges
   std::array<StabilityEdge, kMaxContacts> edges{};  ///< edges[0..edge_count), counter-clockwise
-  double min_measure = 0.0;      ///< beta = min_i beta_i; < 0: tipping over
-  double min_force_angle = 0.0;  ///< rad, min_i theta_i
-  int weakest_edge = -1;         ///< index into edges of the minimum beta_i
+  double min_measure = 0.0;                         ///< beta = min_i beta_i; < 0: tipping over
+  double min_force_angle = 0.0;                     ///< rad, min_i theta_i
+  int weakest_edge = -1;                            ///< index into edges of the minimum beta_i
   bool ok() const { return status == StabilityStatus::Ok; }
   bool tipping() const { return ok() && min_measure < 0.0; }
 };
@@ -108,8 +108,8 @@ inline int convex_hull_xy(const Eigen::Vector3d* p, int count, std::array<int, k
   for (int i = 1; i < count; ++i) {  // insertion sort by (x, y): count is small
     const int key = order[i];
     int j = i - 1;
-    while (j >= 0 && (p[order[j]].x() > p[key].x() ||
-                      (p[order[j]].x() == p[key].x() && p[order[j]].y() > p[key].y()))) {
+    while (j >= 0 &&
+           (p[order[j]].x() > p[key].x() || (p[order[j]].x() == p[key].x() && p[order[j]].y() > p[key].y()))) {
       order[j + 1] = order[j];
       --j;
     }
@@ -149,8 +149,8 @@ inline StabilityResult force_angle_stability(const Eigen::Vector3d* contacts, in
                                              const Eigen::Vector3d& extra_force = Eigen::Vector3d::Zero(),
                                              const Eigen::Vector3d& extra_moment = Eigen::Vector3d::Zero()) {
   StabilityResult out;
-  if (count < 0 || count > kMaxContacts || !(com.mass > 0.0) || !std::isfinite(com.mass) ||
-      !com.position.allFinite() || !gravity.allFinite() || !extra_force.allFinite() || !extra_moment.allFinite())
+  if (count < 0 || count > kMaxContacts || !(com.mass > 0.0) || !std::isfinite(com.mass) || !com.position.allFinite() ||
+      !gravity.allFinite() || !extra_force.allFinite() || !extra_moment.allFinite())
     return out;
   for (int i = 0; i < count; ++i)
     if (!contacts[i].allFinite()) return out;
