@@ -23,6 +23,9 @@ include(GNUInstallDirs)
 include(cmake/MobmanipWarnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if(MOBMANIP_BUILD_TESTS)
+  enable_testing()  # before any add_subdirectory, so that examples/ and benchmark/ can register tests
+endif()
 
 # ---- the kinematics library: header-centric, Eigen only --------------------------------------------
 add_library(mobmanip INTERFACE)
@@ -43,7 +46,6 @@ if(MOBMANIP_BUILD_EXAMPLES)
 endif()
 
 if(MOBMANIP_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()
 
