@@ -87,7 +87,9 @@ void main() {
   float visible = (u_shadows != 0 && lambert > 0.0) ? sun_visibility(v_world, n) : 1.0;
   vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * n.z);
   vec3 colour = albedo * (ambient + u_sun * (lambert * visible));
-  float haze = 1.0 - exp(-length(v_world - u_eye) / u_haze_distance);
+  vec3 to_eye = v_world - u_eye;
+  float d2 = dot(to_eye, to_eye);
+  float haze = d2 / (d2 + u_haze_distance * u_haze_distance);  // clear nearby, 1/2 at the haze distance
   colour = mix(colour, u_haze, haze);
   frag_colour = vec4(sqrt(colour), 1.0);  // gamma 2
 }
@@ -113,9 +115,10 @@ void main() {
 }
 )";
 
-// Edge anti-aliasing on the finished image: where the local luma contrast is high, blend along the edge
-// direction (perpendicular to the luma gradient) with bilinear taps, keeping the result inside the
-// neighbourhood's luma range so that texture detail is not smeared.
+// Edge anti-aliasing on the finished image: where the local luma contrast (centre and its four
+// neighbours, fetched unfiltered) is high, blend along the edge direction (perpendicular to the luma
+// gradient) with bilinear taps, keeping the result inside the neighbourhood's luma range so that texture
+// detail is not smeared. Most pixels leave after the five cheap fetches.
 constexpr const char* kEdgeFilterFragment = R"(#version 330 core
 in vec2 v_ndc;
 uniform sampler2D u_image;
@@ -123,26 +126,28 @@ uniform vec2 u_texel;  // 1 / size
 out vec4 frag_colour;
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 void main() {
-  vec2 uv = v_ndc * 0.5 + 0.5;
-  vec3 centre = texture(u_image, uv).rgb;
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  ivec2 last = textureSize(u_image, 0) - 1;
+  vec3 centre = texelFetch(u_image, p, 0).rgb;
   float lc = luma(centre);
-  float nw = luma(texture(u_image, uv + vec2(-0.5, 0.5) * u_texel).rgb);
-  float ne = luma(texture(u_image, uv + vec2(0.5, 0.5) * u_texel).rgb);
-  float sw = luma(texture(u_image, uv + vec2(-0.5, -0.5) * u_texel).rgb);
-  float se = luma(texture(u_image, uv + vec2(0.5, -0.5) * u_texel).rgb);
-  float lo = min(lc, min(min(nw, ne), min(sw, se)));
-  float hi = max(lc, max(max(nw, ne), max(sw, se)));
-  if (hi - lo < max(0.04, 0.15 * hi)) {
+  float n = luma(texelFetch(u_image, min(p + ivec2(0, 1), last), 0).rgb);
+  float s = luma(texelFetch(u_image, max(p - ivec2(0, 1), ivec2(0)), 0).rgb);
+  float e = luma(texelFetch(u_image, min(p + ivec2(1, 0), last), 0).rgb);
+  float w = luma(texelFetch(u_image, max(p - ivec2(1, 0), ivec2(0)), 0).rgb);
+  float lo = min(lc, min(min(n, s), min(e, w)));
+  float hi = max(lc, max(max(n, s), max(e, w)));
+  if (hi - lo < max(0.05, 0.15 * hi)) {
     frag_colour = vec4(centre, 1.0);
     return;
   }
-  vec2 along = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
-  float shortest = min(abs(along.x), abs(along.y)) + max(0.03 * (nw + ne + sw + se), 0.01);
+  vec2 uv = (vec2(p) + 0.5) * u_texel;
+  vec2 along = vec2(s - n, e - w);  // perpendicular to the gradient (e - w, n - s)
+  float shortest = min(abs(along.x), abs(along.y)) + max(0.03 * (n + s + e + w), 0.01);
   along = clamp(along / shortest, vec2(-6.0), vec2(6.0)) * u_texel;
   vec3 inner = 0.5 * (texture(u_image, uv - along / 6.0).rgb + texture(u_image, uv + along / 6.0).rgb);
   vec3 outer = 0.5 * inner + 0.25 * (texture(u_image, uv - along * 0.5).rgb + texture(u_image, uv + along * 0.5).rgb);
-  float lo_outer = luma(outer);
-  frag_colour = vec4((lo_outer < lo || lo_outer > hi) ? inner : outer, 1.0);
+  float l_outer = luma(outer);
+  frag_colour = vec4((l_outer < lo || l_outer > hi) ? inner : outer, 1.0);
 }
 )";
 
@@ -158,10 +163,16 @@ void main() {
   vec4 far_point = u_inverse_view_proj * vec4(v_ndc, 1.0, 1.0);
   vec3 dir = normalize(far_point.xyz / far_point.w - u_eye);
   float up = clamp(dir.z, 0.0, 1.0);
-  vec3 colour = mix(u_horizon, u_zenith, pow(up, 0.6));
+  vec3 colour = mix(u_horizon, u_zenith, sqrt(up));
   if (dir.z < 0.0) colour = u_horizon * (1.0 + 0.4 * dir.z);
   float sun = max(dot(dir, u_to_light), 0.0);
-  colour += vec3(1.0, 0.95, 0.8) * (0.25 * pow(sun, 24.0) + 0.6 * pow(sun, 900.0));
+  // sun glow and disc by repeated squaring (sun^32 + sun^512), cheaper than pow on llvmpipe
+  float s2 = sun * sun, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8, s32 = s16 * s16;
+  float s512 = s32 * s32;
+  s512 *= s512;
+  s512 *= s512;
+  s512 *= s512;
+  colour += vec3(1.0, 0.95, 0.8) * (0.25 * s32 + 0.6 * s512);
   frag_colour = vec4(min(colour, vec3(1.0)), 1.0);
 }
 )";

@@ -41,7 +41,7 @@ class RendererTest : public ::testing::Test {
     poses_.bodies.resize(1);
     poses_.bodies[0].translation = kBoxCentre;
     poses_.focus = kBoxCentre;
-    view_.eye = Eigen::Vector3d(4.0, -4.0, 3.0);
+    view_.eye = Eigen::Vector3d(4.0, -4.0, 2.2);
     view_.target = Eigen::Vector3d(0.0, 0.0, 0.3);
   }
 
@@ -145,8 +145,12 @@ TEST_F(RendererTest, SilhouetteIsWhereTheProjectionPutsIt) {
 TEST_F(RendererTest, SkyAboveGroundBelow) {
   const auto rgb = render(small_options());
   ASSERT_FALSE(rgb.empty());
-  const Rgb sky = pixel(rgb, kWidth / 2, 2);
-  EXPECT_GT(sky.b, sky.r + 20) << "the top of the image is blue sky";
+  // a direction 5 deg above the horizon, straight ahead
+  Eigen::Vector3d ahead = view_.target - view_.eye;
+  ahead.z() = 0.0;
+  const Eigen::Vector3d up_sky = view_.eye + 100.0 * ahead.normalized() + Eigen::Vector3d(0, 0, 100.0 * std::tan(0.087));
+  const Rgb sky = at(rgb, up_sky);
+  EXPECT_GT(sky.b, sky.r + 20) << "blue sky above the horizon";
   // ground far from the box and its shadow: grey, not sky blue
   const Rgb ground = at(rgb, Eigen::Vector3d(1.5, -2.5, 0.0));
   EXPECT_LT(std::abs(ground.r - ground.b), 40);
@@ -207,7 +211,7 @@ TEST_F(RendererTest, MultisampledImageAgrees) {
   const auto rgb = render(options);
   ASSERT_FALSE(rgb.empty());
   EXPECT_TRUE(is_box_red(at(rgb, kBoxCentre + Eigen::Vector3d(0.0, 0.0, kBoxHalf.z()))));
-  const Rgb sky = pixel(rgb, kWidth / 2, 2);
+  const Rgb sky = pixel(rgb, kWidth / 2, 2);  // the top row looks above the horizon
   EXPECT_GT(sky.b, sky.r + 20);
   const Rgb lit = at(rgb, kBoxCentre + Eigen::Vector3d(kBoxHalf.x(), 0.0, 0.0));
   const Rgb dark = at(rgb, kBoxCentre + Eigen::Vector3d(0.0, -kBoxHalf.y(), 0.0));

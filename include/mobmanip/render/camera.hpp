@@ -51,10 +51,11 @@ bool parse_camera_mode(const std::string& name, CameraMode* mode);
 struct CameraOptions {
   CameraMode mode = CameraMode::kChase;
   double fov_y_deg = 50.0;
-  double distance = 4.5;        ///< chase / side: horizontal distance from the focus
-  double height = 2.0;          ///< chase / side: eye height above the focus
-  double top_height = 14.0;     ///< top: eye height above the focus
-  double look_ahead = 0.8;      ///< chase: target this far ahead of the focus along the heading
+  // defaults frame a rover about 1 m long
+  double distance = 3.2;        ///< chase / side: horizontal distance from the focus
+  double height = 1.4;          ///< chase: eye height above the focus (side: half of it)
+  double top_height = 8.0;      ///< top: eye height above the focus
+  double look_ahead = 0.6;      ///< chase: target this far ahead of the focus along the heading
   double smoothing_time = 0.4;  ///< time constant of the exponential follow (0 = rigid)
   Eigen::Vector3d fixed_eye{-5.0, -5.0, 3.0};    ///< fixed: eye (world)
   Eigen::Vector3d fixed_target{0.0, 0.0, 0.3};   ///< fixed: target (world)

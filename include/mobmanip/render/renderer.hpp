@@ -51,7 +51,7 @@ struct RenderOptions {
   Eigen::Vector3f ground_rgb{0.62f, 0.60f, 0.56f};
   Eigen::Vector3f overlay_rgb{1.0f, 0.35f, 0.1f};
   double overlay_width_px = 3.0; ///< px, width of overlay polylines
-  double haze_distance = 120.0;  ///< m, distance at which the haze reaches 63 %
+  double haze_distance = 100.0;  ///< m, distance d at which the haze reaches 50 % (haze = d^2 / (d^2 + this^2))
 };
 
 /// What the last frame drew (for tests, benchmarks and tuning).
