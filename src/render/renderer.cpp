@@ -79,7 +79,8 @@ void main() {
   }
   vec3 albedo = u_albedo.rgb;
   if (u_grid != 0) {
-    float fade = clamp(1.0 - length(v_world - u_eye) / 80.0, 0.0, 1.0);
+    // fades with distance, and away on steep faces (the grid is a plan-view xy grid)
+    float fade = clamp(1.0 - length(v_world - u_eye) / 80.0, 0.0, 1.0) * smoothstep(0.5, 0.8, n.z);
     float g = max(0.30 * grid_line(v_world.xy, 1.0, 1.0), 0.55 * grid_line(v_world.xy, 10.0, 1.6));
     albedo *= 1.0 - g * fade;
   }
@@ -860,7 +861,6 @@ struct Renderer::Impl {
     gl.CullFace(GL_BACK);
     if (mesh_vao != 0) {
       gl.BindVertexArray(mesh_vao);
-      gl.Uniform1i(su.grid, 0);
       for (std::size_t i = 0; i < objects.size(); ++i) {
         if (!object_valid[i]) continue;
         if (!object_in(f, i)) {
@@ -868,6 +868,7 @@ struct Renderer::Impl {
           continue;
         }
         set_albedo(objects[i].rgba);
+        gl.Uniform1i(su.grid, objects[i].grid_lines && options.ground_grid ? 1 : 0);
         draw_mesh(i, su.model);
         ++stats.objects_drawn;
         stats.triangles += meshes[static_cast<std::size_t>(objects[i].mesh)].index_count / 3;

@@ -262,6 +262,25 @@ TEST_F(RendererTest, DistantTerrainUsesCoarserLevels) {
   EXPECT_GT(stats_.terrain_tiles_culled, 0) << "tiles behind the eye are culled";
 }
 
+TEST_F(RendererTest, GridLinesOnObjectsThatAskForThem) {
+  // a 3 x 3 m slab (a stair tread) seen from above: the x = 1 m grid line crosses its top
+  scene_.meshes[0] = mr::make_box(Eigen::Vector3f(1.5f, 1.5f, 0.25f));
+  scene_.objects[0].body = -1;
+  scene_.objects[0].local.translation = Eigen::Vector3d(0.5, 0.5, 0.25);
+  scene_.objects[0].rgba = Eigen::Vector4f(0.8f, 0.8f, 0.8f, 1.0f);
+  view_.eye = Eigen::Vector3d(0.5, 0.5, 6.0);
+  view_.target = Eigen::Vector3d(0.5, 0.5, 0.0);
+  view_.up = Eigen::Vector3d::UnitY();
+  auto options = small_options();
+  options.shadows = false;
+  const Eigen::Vector3d on_line(1.0, 0.3, 0.5), between(0.5, 0.3, 0.5);
+  auto rgb = render(options);
+  EXPECT_NEAR(at(rgb, on_line).sum(), at(rgb, between).sum(), 6) << "no grid by default";
+  scene_.objects[0].grid_lines = true;
+  rgb = render(options);
+  EXPECT_LT(at(rgb, on_line).sum() + 20, at(rgb, between).sum());
+}
+
 TEST_F(RendererTest, BadMeshIndexIsRejected) {
   std::string error;
   auto renderer = mr::Renderer::create(*context_, small_options(), &error);

@@ -29,6 +29,7 @@ struct SceneObject {
   Frame local;                   ///< the mesh frame in the body frame (or in the world when static)
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
   bool cast_shadow = true;
+  bool grid_lines = false;       ///< draw the ground's 1 m grid on it too (stairs, ramps: steps read better)
 };
 
 /// Which diagonal cuts each grid cell (ix..ix+1, iy..iy+1) of a SceneHeightfield into two triangles.
