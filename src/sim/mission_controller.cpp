@@ -31,7 +31,7 @@ double min_jerk_rate(double tau) {
 }
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
-constexpr double kApproachHeight = 0.08;  // m, reach: the tool comes down onto the target from this high
+constexpr double kApproachHeight = 0.08;  // m, reach: the tool comes onto the target along its axis from this far
 
 }  // namespace
 
@@ -61,7 +61,8 @@ struct MissionController::Impl {
   bool line_in_world = false;
   bool tool_down = false;                                      // reach: IK with the tool axis pointing down
   bool direct = false;                                         // reach: without the approach from above
-  Eigen::Vector3d down_in_arm = -Eigen::Vector3d::UnitZ();     // world -z in the arm frame (this step)
+  Eigen::Vector3d axis_in_arm = -Eigen::Vector3d::UnitZ();     // reach: the tool axis in the arm frame (this step)
+  Eigen::Vector3d reach_axis_world = -Eigen::Vector3d::UnitZ();  // reach: the tool axis chosen, world frame
   double line_max_dev = 0.0;
   Eigen::Vector3d tool_target = Eigen::Vector3d::Constant(kNaN);
   std::vector<GoalReport> reports;
@@ -77,7 +78,7 @@ struct MissionController::Impl {
     return b.rotation * arm_point + b.translation;
   }
   // position IK in the arm frame; seeded, optionally with restarts; with tool_down (reach), the tool axis
-  // also points straight down in the world (5D: position and axis)
+  // also points along axis_in_arm (5D: position and axis)
   bool arm_ik(const Eigen::Vector3d& target_arm, const Vec5& seed, Vec5& q, bool restarts) const {
     IkOptions o;
     o.task = tool_down ? IkTask::PositionAxis : IkTask::Position;
@@ -85,7 +86,7 @@ struct MissionController::Impl {
     o.max_iterations = 50;
     o.max_attempts = restarts ? 40 : 1;
     o.max_step = 0.3;
-    const Frame target = tool_down ? position_axis_target(target_arm, down_in_arm) : position_target(target_arm);
+    const Frame target = tool_down ? position_axis_target(target_arm, axis_in_arm) : position_target(target_arm);
     const auto r = solve_ik(model.arm, target, seed, o);
     q = r.q;
     return r.ok();
@@ -369,30 +370,49 @@ struct MissionController::Impl {
     }
   }
 
-  // the horizontal distance from the arm base at which the target can be reached with the tool pointing
-  // down, assuming the body stands level at its current height facing the target: the first of a few
-  // candidates (nearest the middle of the arm's reach first) for which the IK converges
+  // A reach solution for the target p (arm frame), `down` being the world's down in the arm frame: the
+  // tool axis tilted from straight down towards p's horizontal direction by the first of a few angles
+  // for which both p and the approach point kApproachHeight back along the axis have an IK solution
+  // (the approach seeded from the target's, so that the two are on one branch).
+  bool solve_reach(const Eigen::Vector3d& p, const Eigen::Vector3d& down, const Vec5& seed, Vec5& q_target,
+                   Vec5& q_approach, Eigen::Vector3d& axis) {
+    Eigen::Vector3d radial = p - p.dot(down) * down;
+    radial = radial.norm() > 1e-6 ? radial.normalized() : down.unitOrthogonal();
+    tool_down = true;
+    for (double tilt_deg : {0.0, 15.0, 30.0, 45.0, 60.0}) {
+      const double tilt = tilt_deg * kPiD / 180.0;
+      axis = std::cos(tilt) * down + std::sin(tilt) * radial;
+      axis_in_arm = axis;
+      if (arm_ik(p, seed, q_target, true) && arm_ik(p - kApproachHeight * axis, q_target, q_approach, false)) return true;
+    }
+    return false;
+  }
+
+  // the horizontal distance from the arm base at which the target can be reached, assuming the body stands
+  // level at its current height facing the target, no nearer than keeps the front wheels 0.15 m short of
+  // the point (room for the object under it): the middle of the first run of distances that work, since
+  // the base arrives only within a few cm and degrees
   double standoff_distance(const RoverState& s, const Eigen::Vector3d& target) {
     const double height = target.z() - (s.body.translation.z() + model.arm_base.translation.z());
     const double span = model.arm.joint(1).a + model.arm.joint(2).a;
-    const Eigen::Vector3d saved = down_in_arm;
-    down_in_arm = -Eigen::Vector3d::UnitZ();
-    double best = 0.6 * span;
-    for (double f : {0.6, 0.5, 0.7, 0.4, 0.8, 0.3, 0.9}) {
-      Vec5 q;
-      if (arm_ik(Eigen::Vector3d(f * span, 0.0, height), Vec5::Zero(), q, true)) {
-        best = f * span;
-        break;
-      }
+    const double nearest = std::max(0.3 * span, model.geometry.a + model.geometry.wheel_radius[0] + 0.15 -
+                                                    model.arm_base.translation.x());
+    double first = -1.0, last = -1.0;
+    for (double d = nearest; d <= 0.95 * span; d += 0.02) {
+      Vec5 q, q_above;
+      Eigen::Vector3d axis;
+      const bool ok = solve_reach(Eigen::Vector3d(d, 0.0, height), -Eigen::Vector3d::UnitZ(), Vec5::Zero(), q, q_above, axis);
+      if (ok && first < 0.0) first = d;
+      if (ok) last = d;
+      if (!ok && first >= 0.0) break;
     }
-    down_in_arm = saved;
-    return best;
+    return first < 0.0 ? std::max(nearest, 0.6 * span) : 0.5 * (first + last);
   }
 
   void reach_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
     if (sub_drive) {
       hold_arm(c);
-      if (drive_step(s, sub_goal, world.rover.speed, 0.03, c)) {
+      if (drive_step(s, sub_goal, world.rover.speed, 0.015, c)) {
         sub_drive = false;
         sub_turn = true;
         phase = Phase::Start;
@@ -409,20 +429,20 @@ struct MissionController::Impl {
       return;
     }
     stop_wheels(c);
-    tool_down = !direct;
-    down_in_arm = -arm_base_world(s).rotation.transpose().col(2);
-    const Eigen::Vector3d approach = t.point + Eigen::Vector3d(0.0, 0.0, kApproachHeight);
+    const Frame arm_world = arm_base_world(s);
     if (phase == Phase::Start) {
       tool_target = t.point;
       if (s.linear_velocity.norm() > 0.02 && phase_time < 2.0) return;  // let the base settle
       Vec5 q_target, q_approach;
-      // reachable: the target itself and the approach point above it, from the same IK branch
-      if (arm_ik(to_arm(s, t.point), q_cmd, q_target, true) && arm_ik(to_arm(s, approach), q_target, q_approach, false)) {
+      Eigen::Vector3d axis;
+      const Eigen::Vector3d down = -arm_world.rotation.transpose().col(2);
+      if (solve_reach(to_arm(s, t.point), down, q_cmd, q_target, q_approach, axis)) {
+        reach_axis_world = arm_world.rotation * axis;
         begin_joint_move(q_cmd, q_approach);
         phase = Phase::Align;
         phase_time = 0.0;
       } else if (repositions < 2) {
-        // stand-off: the arm base at a comfortable horizontal reach from the target, facing it
+        // stand-off: the arm base at a reachable horizontal distance from the target, facing it
         ++repositions;
         const Eigen::Vector2d here = s.body.translation.head<2>(), target = t.point.head<2>();
         Eigen::Vector2d dir = target - here;
@@ -433,7 +453,7 @@ struct MissionController::Impl {
         sub_drive = true;
         phase = Phase::Start;
       } else {
-        // last resort: any tool orientation, straight to the target
+        // last resort: any tool orientation, a joint move straight to the target
         tool_down = false;
         Vec5 q;
         if (arm_ik(to_arm(s, t.point), q_cmd, q, true)) {
@@ -449,6 +469,8 @@ struct MissionController::Impl {
       return;
     }
     tool_down = !direct;
+    axis_in_arm = arm_world.rotation.transpose() * reach_axis_world;
+    const Eigen::Vector3d approach = t.point - kApproachHeight * reach_axis_world;
     if (phase == Phase::Align && direct) {
       if (joint_move_step(c) && phase_time > move_time + 0.3) {
         phase = Phase::Settle;
@@ -456,7 +478,7 @@ struct MissionController::Impl {
       }
       return;
     }
-    if (phase == Phase::Align) {  // joint move to the approach point above the target
+    if (phase == Phase::Align) {  // joint move to the approach point
       tool_target = approach;
       if (joint_move_step(c) && phase_time > move_time + 0.3) {
         begin_line(approach, t.point, true, t.speed);
@@ -465,7 +487,7 @@ struct MissionController::Impl {
       }
       return;
     }
-    if (phase == Phase::Move) {  // straight down onto the target
+    if (phase == Phase::Move) {  // along the tool axis onto the target
       if (line_step(s, c)) {
         phase = Phase::Settle;
         phase_time = 0.0;

@@ -2,7 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <fstream>
+#include <sstream>
 
 #include "mobmanip/sim/error.hpp"
 #include "sim_test_util.hpp"
@@ -124,6 +125,25 @@ TEST(WorldLoader, FindsWorldsByName) {
   EXPECT_EQ(find_world_file(source_path("worlds/flat.world"), ""), source_path("worlds/flat.world"));
   EXPECT_EQ(find_world_file("flat.world", source_path("worlds")), source_path("worlds") + "/flat.world");
   EXPECT_EQ(find_world_file("no_such.world", source_path("worlds")), "");
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+// The example at the end of docs/world-format.md is a valid world.
+TEST(WorldLoader, DocumentationExampleParses) {
+  std::ifstream in(source_path("docs/world-format.md"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const auto begin = doc.find("```xml\n"), end = doc.rfind("```");
+  ASSERT_NE(begin, std::string::npos);
+  const WorldDescription w = parse_world(doc.substr(begin + 7, end - begin - 7), source_path("worlds/example.world"));
+  EXPECT_EQ(w.mission.size(), 3u);
+  EXPECT_EQ(w.stairs.size(), 1u);
 }
 
 }  // namespace
