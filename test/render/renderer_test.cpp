@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "mobmanip/render/primitives.hpp"
 
@@ -279,6 +280,37 @@ TEST_F(RendererTest, GridLinesOnObjectsThatAskForThem) {
   scene_.objects[0].grid_lines = true;
   rgb = render(options);
   EXPECT_LT(at(rgb, on_line).sum() + 20, at(rgb, between).sum());
+}
+
+// A tilted red box seen against the sky: without anti-aliasing every pixel is box or sky; the edge filter
+// and MSAA both leave blended pixels along the slanted silhouette.
+TEST_F(RendererTest, AntiAliasingBlendsSilhouetteEdges) {
+  scene_.ground_plane = false;
+  poses_.bodies[0].rotation = Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  view_.eye = Eigen::Vector3d(3.0, -1.0, 0.2);
+  view_.target = kBoxCentre;
+  auto blended = [&](const mr::RenderOptions& options) {
+    const auto rgb = render(options);
+    int count = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const Rgb c = pixel(rgb, x, y);
+        if (c.g > 110 && c.g < 150 && c.r > c.g) ++count;  // between the box (g < 80) and the sky (g > 180)
+      }
+    }
+    return count;
+  };
+  auto options = small_options();
+  options.edge_antialiasing = false;
+  const int none = blended(options);
+  options.edge_antialiasing = true;
+  const int filtered = blended(options);
+  options.msaa_samples = 4;
+  const int multisampled = blended(options);
+  std::printf("blended pixels: none %d, edge filter %d, msaa %d\n", none, filtered, multisampled);
+  EXPECT_LE(none, 2);
+  EXPECT_GT(filtered, none + 8) << "none " << none << " edge filter " << filtered;
+  EXPECT_GT(multisampled, none + 8) << "none " << none << " msaa " << multisampled;
 }
 
 TEST_F(RendererTest, BadMeshIndexIsRejected) {
