@@ -118,3 +118,36 @@ TEST(RoverSimCli, SameWorldSeedAndOptionsGiveByteIdenticalTelemetry) {
 
 }  // namespace
 }  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+// SIGINT ends the run cleanly: exit 0, the summary says interrupted, the telemetry is complete rows.
+TEST(RoverSimCli, SigintEndsTheRunCleanly) {
+  const std::string summary = temp_file("int.json", ""), telemetry = temp_file("int.csv", "");
+  const std::string cmd = "sh -c '" + std::string(ROVER_SIM_EXE) + " --quiet --world " + source_path("worlds/terrain.world") +
+                          " --duration 100000 --summary " + summary + " --telemetry " + telemetry +
+                          " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 0);
+  const std::string json = read_file(summary);
+  EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
+  const std::string csv = read_file(telemetry);
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 5);
+}
+
+// A simulation that blows up ends as diverged with exit status 1, and its outputs are written.
+TEST(RoverSimCli, DivergenceExits1WithASummary) {
+  const std::string world = temp_file("boom.world", "<world duration=\"5\"><physics gravity=\"0 0 -1e7\"/><rover urdf=\"" +
+                                                        source_path("urdf/rover.urdf") + "\"/><ground/></world>");
+  const std::string summary = temp_file("boom.json", "");
+  const Result r = run_cli("--quiet --world " + world + " --summary " + summary);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(read_file(summary).find("\"outcome\": \"diverged\""), std::string::npos) << read_file(summary);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
