@@ -309,6 +309,7 @@ struct Renderer::Impl {
   GLuint overlay_vao = 0, overlay_vbo = 0;
   std::size_t overlay_capacity = 0;  // vertices
   std::vector<Eigen::Vector3f> overlay_vertices;
+  std::vector<std::size_t> overlay_ends;  // per overlay line: one past its last vertex in overlay_vertices
   std::vector<MeshRange> meshes;
   std::vector<sim::SceneObject> objects;
   std::vector<GpuTerrain> terrains;
@@ -786,6 +787,7 @@ struct Renderer::Impl {
   // Camera-facing ribbons, width in pixels, one quad per segment (a little longer to close the joints).
   void build_overlay(const sim::ScenePoses& poses, const CameraView& view) {
     overlay_vertices.clear();
+    overlay_ends.clear();
     const float world_per_pixel_at_1m =
         static_cast<float>(2.0 * std::tan(0.5 * view.fov_y) / options.height);
     const Eigen::Vector3f eye = view.eye.cast<float>();
@@ -805,6 +807,7 @@ struct Renderer::Impl {
         const Eigen::Vector3f p0 = a + ea - sa, p1 = a + ea + sa, p2 = b + eb - sb, p3 = b + eb + sb;
         overlay_vertices.insert(overlay_vertices.end(), {p0, p2, p1, p1, p2, p3});
       }
+      overlay_ends.push_back(overlay_vertices.size());
     }
   }
 
@@ -910,10 +913,14 @@ struct Renderer::Impl {
                        overlay_vertices.data());
       gl.UseProgram(overlay_program);
       gl.UniformMatrix4fv(ou.view_proj, 1, GL_FALSE, view_proj.data());
-      const Eigen::Vector3f& c = options.overlay_rgb;
-      gl.Uniform3f(ou.colour, c.x(), c.y(), c.z());
       gl.DepthFunc(GL_LEQUAL);
-      gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay_vertices.size()));
+      std::size_t begin = 0;
+      for (std::size_t line = 0; line < overlay_ends.size(); ++line) {
+        const Eigen::Vector3f& c = line < poses.overlay_rgb.size() ? poses.overlay_rgb[line] : options.overlay_rgb;
+        gl.Uniform3f(ou.colour, c.x(), c.y(), c.z());
+        gl.DrawArrays(GL_TRIANGLES, static_cast<GLint>(begin), static_cast<GLsizei>(overlay_ends[line] - begin));
+        begin = overlay_ends[line];
+      }
     }
 
     // sky last: a full-screen triangle on the far plane, shaded only where the depth is still clear

@@ -204,6 +204,15 @@ TEST_F(RendererTest, OverlayLineIsDrawn) {
   const Rgb c = pixel(rgb, static_cast<int>(p.x()), static_cast<int>(p.y()));
   EXPECT_GT(c.r, 200);
   EXPECT_LT(c.b, 80);
+
+  // a second line in its own colour (the arm's target line, say)
+  poses_.overlay_lines.push_back({Eigen::Vector3d(1.0, -2.5, 0.0), Eigen::Vector3d(2.5, -2.5, 0.0)});
+  poses_.overlay_rgb = {options.overlay_rgb, Eigen::Vector3f(0.1f, 0.8f, 1.0f)};
+  const auto two = render(options);
+  ASSERT_TRUE(mr::project_to_pixel(view_, kWidth, kHeight, Eigen::Vector3d(1.75, -2.5, 0.0), &p));
+  const Rgb cyan = pixel(two, static_cast<int>(p.x()), static_cast<int>(p.y()));
+  EXPECT_GT(cyan.b, 200);
+  EXPECT_LT(cyan.r, 80);
 }
 
 TEST_F(RendererTest, MultisampledImageAgrees) {

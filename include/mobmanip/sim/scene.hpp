@@ -71,6 +71,7 @@ struct ScenePoses {
   double time = 0.0;                                   ///< s
   std::vector<Frame> bodies;                           ///< same order as SceneDescription::body_names
   std::vector<std::vector<Eigen::Vector3d>> overlay_lines;  ///< e.g. the planned ICR arc, the arm's target line
+  std::vector<Eigen::Vector3f> overlay_rgb;  ///< colour of each overlay line (0..1); missing: the renderer's default
   Eigen::Vector3d focus = Eigen::Vector3d::Zero();     ///< what chase / side / top cameras look at (rover body)
   double focus_yaw = 0.0;                              ///< rad, heading of the focus (for the chase camera)
 };
