@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <random>
 
-#include "mobmanip/render/renderer.hpp"
 #include "mobmanip/render/heightfield_mesh.hpp"
 #include "mobmanip/render/primitives.hpp"
+#include "mobmanip/render/renderer.hpp"
 
 namespace {
 
@@ -43,7 +43,8 @@ RocksScene make_rocks_scene() {
   hf.size_x = hf.size_y = 64.0;  // 0.25 m cells
   for (int iy = 0; iy < 257; ++iy) {
     for (int ix = 0; ix < 257; ++ix) {
-      hf.heights.push_back(terrain_height(-32.0f + 0.25f * static_cast<float>(ix), -32.0f + 0.25f * static_cast<float>(iy)));
+      hf.heights.push_back(
+          terrain_height(-32.0f + 0.25f * static_cast<float>(ix), -32.0f + 0.25f * static_cast<float>(iy)));
     }
   }
   s.heightfields.push_back(hf);
@@ -75,7 +76,8 @@ RocksScene make_rocks_scene() {
   };
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d wheel_axis = Eigen::AngleAxisd(1.5707963, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Vector4f body_rgb(0.85f, 0.82f, 0.75f, 1.0f), dark(0.18f, 0.18f, 0.2f, 1.0f), metal(0.6f, 0.6f, 0.62f, 1.0f);
+  const Eigen::Vector4f body_rgb(0.85f, 0.82f, 0.75f, 1.0f), dark(0.18f, 0.18f, 0.2f, 1.0f),
+      metal(0.6f, 0.6f, 0.62f, 1.0f);
   add(mr::make_box(Eigen::Vector3f(0.45f, 0.3f, 0.12f)), Eigen::Vector3d(0, 0, 0.0), I, body_rgb);
   add(mr::make_cylinder(0.03f, 0.5f, 12), Eigen::Vector3d(0.3, 0.15, 0.37), I, metal);
   add(mr::make_box(Eigen::Vector3f(0.2f, 0.03f, 0.03f)), Eigen::Vector3d(0.25, -0.1, 0.2), I, metal);

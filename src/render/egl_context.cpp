@@ -30,9 +30,7 @@ class EglContext final : public GlContext {
     return eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
   }
 
-  GlProc get_proc_address(const char* name) const override {
-    return reinterpret_cast<GlProc>(eglGetProcAddress(name));
-  }
+  GlProc get_proc_address(const char* name) const override { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); }
 
   std::string description() const override {
     auto get_string = reinterpret_cast<GetStringFn>(eglGetProcAddress("glGetString"));
@@ -55,12 +53,13 @@ std::unique_ptr<GlContext> create_egl_context(const GlContextOptions& options, s
     if (error != nullptr) *error = why;
     return nullptr;
   };
-  const unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                               : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads =
+      options.threads > 0 ? static_cast<unsigned>(options.threads) : std::max(1u, std::thread::hardware_concurrency());
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
 
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (client_extensions == nullptr || std::string(client_extensions).find("EGL_MESA_platform_surfaceless") == std::string::npos) {
+  if (client_extensions == nullptr ||
+      std::string(client_extensions).find("EGL_MESA_platform_surfaceless") == std::string::npos) {
     return fail("EGL: EGL_MESA_platform_surfaceless is not available");
   }
   auto get_platform_display =
@@ -75,17 +74,26 @@ std::unique_ptr<GlContext> create_egl_context(const GlContextOptions& options, s
     eglTerminate(display);
     return fail("EGL: desktop OpenGL is not supported");
   }
-  const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                      EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+  const EGLint config_attributes[] = {EGL_SURFACE_TYPE,
+                                      EGL_PBUFFER_BIT,
+                                      EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_BIT,
+                                      EGL_RED_SIZE,
+                                      8,
+                                      EGL_GREEN_SIZE,
+                                      8,
+                                      EGL_BLUE_SIZE,
+                                      8,
+                                      EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(display, config_attributes, &config, 1, &count) != EGL_TRUE || count < 1) {
     eglTerminate(display);
     return fail("EGL: no RGB8 OpenGL config");
   }
-  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                       EGL_NONE};
+  const EGLint context_attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attributes);
   if (context == EGL_NO_CONTEXT) {
     eglTerminate(display);

@@ -9,10 +9,11 @@
 
 namespace mobmanip::render {
 
-FrameWriter::FrameWriter(FrameWriterOptions options)
-    : options_(std::move(options)), camera_(options_.camera) {}
+FrameWriter::FrameWriter(FrameWriterOptions options) : options_(std::move(options)), camera_(options_.camera) {}
 
-FrameWriter::~FrameWriter() { finish(); }
+FrameWriter::~FrameWriter() {
+  finish();
+}
 
 RenderStatus FrameWriter::begin(const sim::SceneDescription& scene) {
   finish();
@@ -74,7 +75,8 @@ RenderStatus FrameWriter::begin(const sim::SceneDescription& scene) {
     context_.reset();
     return status;
   }
-  for (auto& image : ring_) image.assign(static_cast<std::size_t>(ro.width) * static_cast<std::size_t>(ro.height) * 3u, 0);
+  for (auto& image : ring_)
+    image.assign(static_cast<std::size_t>(ro.width) * static_cast<std::size_t>(ro.height) * 3u, 0);
   writer_ = std::thread([this] { writer_loop(); });
   active_ = true;
   return status;

@@ -14,8 +14,8 @@ float spacing_y(const sim::SceneHeightfield& hf) {
   return static_cast<float>(hf.size_y / (hf.samples_y - 1));
 }
 float height(const sim::SceneHeightfield& hf, int ix, int iy) {
-  return hf.heights[static_cast<std::size_t>(iy) * static_cast<std::size_t>(hf.samples_x) +
-                    static_cast<std::size_t>(ix)];
+  return hf
+      .heights[static_cast<std::size_t>(iy) * static_cast<std::size_t>(hf.samples_x) + static_cast<std::size_t>(ix)];
 }
 
 // The sample indices kept along one axis of a tile at a level: a, a + step, ..., always ending at b.
@@ -26,8 +26,8 @@ void level_samples(int a, int b, int step, std::vector<int>* out) {
 }
 
 // Two counter-clockwise triangles of the cell with corners a (x0, y0), b (x1, y0), c (x0, y1), d (x1, y1).
-void push_cell(sim::HeightfieldDiagonal diagonal, std::uint32_t a, std::uint32_t b, std::uint32_t c,
-               std::uint32_t d, std::vector<std::uint32_t>* indices) {
+void push_cell(sim::HeightfieldDiagonal diagonal, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+               std::vector<std::uint32_t>* indices) {
   if (diagonal == sim::HeightfieldDiagonal::kOde) {
     indices->insert(indices->end(), {a, b, c, d, c, b});  // cut b-c, as ODE
   } else {

@@ -18,7 +18,10 @@ using GetStringFn = const GLubyte* (*)(GLenum);
 class OsMesaContext final : public GlContext {
  public:
   OsMesaContext(OSMesaContext context, int width, int height, bool core)
-      : context_(context), width_(width), height_(height), core_(core),
+      : context_(context),
+        width_(width),
+        height_(height),
+        core_(core),
         buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u) {}
   ~OsMesaContext() override { OSMesaDestroyContext(context_); }
 
@@ -63,16 +66,26 @@ std::unique_ptr<GlContext> create_osmesa_context(const GlContextOptions& options
   };
   if (options.width <= 0 || options.height <= 0) return fail("OSMesa: context size must be positive");
   // llvmpipe reads LP_NUM_THREADS when its screen is created; an explicit user setting wins
-  const unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                               : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads =
+      options.threads > 0 ? static_cast<unsigned>(options.threads) : std::max(1u, std::thread::hardware_concurrency());
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
 
   OSMesaContext context = nullptr;
   bool core = false;
 #if (OSMESA_MAJOR_VERSION * 100 + OSMESA_MINOR_VERSION) >= 1102
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                            OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   context = OSMesaCreateContextAttribs(attributes, nullptr);
   core = context != nullptr;
 #endif

@@ -32,8 +32,8 @@ struct File {
 
 }  // namespace
 
-RenderStatus write_png(const std::string& path, int width, int height, const std::uint8_t* rgb,
-                       int compression, std::string* error) {
+RenderStatus write_png(const std::string& path, int width, int height, const std::uint8_t* rgb, int compression,
+                       std::string* error) {
   if (width <= 0 || height <= 0 || rgb == nullptr) {
     if (error != nullptr) *error = path + ": empty image";
     return RenderStatus::kBadInput;

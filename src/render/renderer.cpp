@@ -212,7 +212,7 @@ struct GpuTerrain {
   GLuint normal_texture = 0;
   Eigen::Vector4f normals_uv = Eigen::Vector4f::Zero();  // world xy -> texel-centred uv
   Eigen::Vector4f rgba;
-  std::vector<int> level;  // per tile, this frame
+  std::vector<int> level;                    // per tile, this frame
   std::vector<std::pair<float, int>> order;  // (distance from the eye, tile), nearest first, this frame
 };
 
@@ -264,7 +264,9 @@ Eigen::Matrix4f to_matrix(const Frame& f) {
 }
 
 // Display colour to the shader's linear space (gamma 2, undone by a sqrt in the shader).
-Eigen::Vector3f to_linear(const Eigen::Vector3f& c) { return c.cwiseProduct(c); }
+Eigen::Vector3f to_linear(const Eigen::Vector3f& c) {
+  return c.cwiseProduct(c);
+}
 
 }  // namespace
 
@@ -280,8 +282,8 @@ struct Renderer::Impl {
   // programs and their uniforms
   GLuint scene_program = 0, shadow_program = 0, sky_program = 0, overlay_program = 0, edge_program = 0;
   struct {
-    GLint model, view_proj, albedo, grid, normal_map, normals, normals_uv, to_light, sun, sky_ambient, ground_ambient, eye, haze,
-        haze_distance, shadows, shadow_map, light_view_proj, shadow_texel, normal_offset;
+    GLint model, view_proj, albedo, grid, normal_map, normals, normals_uv, to_light, sun, sky_ambient, ground_ambient,
+        eye, haze, haze_distance, shadows, shadow_map, light_view_proj, shadow_texel, normal_offset;
   } su{};
   struct {
     GLint model, light_view_proj;
@@ -315,7 +317,6 @@ struct Renderer::Impl {
   std::vector<GpuTerrain> terrains;
   bool ground_plane = true;
   Eigen::Vector3f to_light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
-  bool uploaded = false;
 
   // this frame
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
@@ -418,16 +419,13 @@ struct Renderer::Impl {
     edge_program = overlay_program ? link(kFullScreenVertex, kEdgeFilterFragment, "edge filter") : 0;
     if (edge_program == 0) return false;
     auto u = [&](GLuint p, const char* n) { return gl.GetUniformLocation(p, n); };
-    su = {u(scene_program, "u_model"),          u(scene_program, "u_view_proj"),
-          u(scene_program, "u_albedo"),         u(scene_program, "u_grid"),
-          u(scene_program, "u_normal_map"),     u(scene_program, "u_normals"),
-          u(scene_program, "u_normals_uv"),
-          u(scene_program, "u_to_light"),       u(scene_program, "u_sun"),
-          u(scene_program, "u_sky_ambient"),    u(scene_program, "u_ground_ambient"),
-          u(scene_program, "u_eye"),            u(scene_program, "u_haze"),
-          u(scene_program, "u_haze_distance"),  u(scene_program, "u_shadows"),
-          u(scene_program, "u_shadow_map"),     u(scene_program, "u_light_view_proj"),
-          u(scene_program, "u_shadow_texel"),   u(scene_program, "u_normal_offset")};
+    su = {u(scene_program, "u_model"),        u(scene_program, "u_view_proj"),       u(scene_program, "u_albedo"),
+          u(scene_program, "u_grid"),         u(scene_program, "u_normal_map"),      u(scene_program, "u_normals"),
+          u(scene_program, "u_normals_uv"),   u(scene_program, "u_to_light"),        u(scene_program, "u_sun"),
+          u(scene_program, "u_sky_ambient"),  u(scene_program, "u_ground_ambient"),  u(scene_program, "u_eye"),
+          u(scene_program, "u_haze"),         u(scene_program, "u_haze_distance"),   u(scene_program, "u_shadows"),
+          u(scene_program, "u_shadow_map"),   u(scene_program, "u_light_view_proj"), u(scene_program, "u_shadow_texel"),
+          u(scene_program, "u_normal_offset")};
     shu = {u(shadow_program, "u_model"), u(shadow_program, "u_light_view_proj")};
     sky = {u(sky_program, "u_inverse_view_proj"), u(sky_program, "u_eye"), u(sky_program, "u_zenith"),
            u(sky_program, "u_horizon"), u(sky_program, "u_to_light")};
@@ -458,8 +456,8 @@ struct Renderer::Impl {
     }
     gl.GenRenderbuffers(1, &draw_depth);
     gl.BindRenderbuffer(GL_RENDERBUFFER, draw_depth);
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT24,
-                                      options.width, options.height);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT24, options.width,
+                                      options.height);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       return fail("GL: the colour framebuffer is incomplete");
@@ -498,8 +496,8 @@ struct Renderer::Impl {
     // fixed helpers: an empty VAO (sky), the ground quad, the overlay stream
     gl.GenVertexArrays(1, &empty_vao);
     const float s = 1.0f;
-    const Vertex quad[4] = {{{-s, -s, 0}, {0, 0, 1}}, {{s, -s, 0}, {0, 0, 1}}, {{-s, s, 0}, {0, 0, 1}},
-                            {{s, s, 0}, {0, 0, 1}}};
+    const Vertex quad[4] = {
+        {{-s, -s, 0}, {0, 0, 1}}, {{s, -s, 0}, {0, 0, 1}}, {{-s, s, 0}, {0, 0, 1}}, {{s, s, 0}, {0, 0, 1}}};
     ground_vao = make_vertex_array(&ground_vbo, quad, sizeof quad, true);
     overlay_vao = make_vertex_array(&overlay_vbo, nullptr, 0, false);
     return true;
@@ -512,8 +510,10 @@ struct Renderer::Impl {
     gl.BindVertexArray(vao);
     gl.GenBuffers(1, vbo);
     gl.BindBuffer(GL_ARRAY_BUFFER, *vbo);
-    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, with_normals ? GL_STATIC_DRAW : GL_STREAM_DRAW);
-    const GLsizei stride = with_normals ? static_cast<GLsizei>(sizeof(Vertex)) : static_cast<GLsizei>(3 * sizeof(float));
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data,
+                  with_normals ? GL_STATIC_DRAW : GL_STREAM_DRAW);
+    const GLsizei stride =
+        with_normals ? static_cast<GLsizei>(sizeof(Vertex)) : static_cast<GLsizei>(3 * sizeof(float));
     gl.EnableVertexAttribArray(0);
     gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
     if (with_normals) {
@@ -555,9 +555,9 @@ struct Renderer::Impl {
       const bool indices_ok = std::all_of(mesh.indices.begin(), mesh.indices.end(),
                                           [&](std::uint32_t k) { return k < mesh.vertices.size(); });
       if (!normals_ok || !indices_ok || mesh.indices.size() % 3 != 0) {
-        message = "render: mesh " + std::to_string(i) + " has " + std::to_string(mesh.vertices.size()) +
-                  " vertices, " + std::to_string(mesh.normals.size()) + " normals and " +
-                  std::to_string(mesh.indices.size()) + " indices (some out of range or not triangles)";
+        message = "render: mesh " + std::to_string(i) + " has " + std::to_string(mesh.vertices.size()) + " vertices, " +
+                  std::to_string(mesh.normals.size()) + " normals and " + std::to_string(mesh.indices.size()) +
+                  " indices (some out of range or not triangles)";
         return RenderStatus::kBadInput;
       }
     }
@@ -622,7 +622,8 @@ struct Renderer::Impl {
       }
       gl.GenTextures(1, &t.normal_texture);
       gl.BindTexture(GL_TEXTURE_2D, t.normal_texture);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, hf.samples_x, hf.samples_y, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, hf.samples_x, hf.samples_y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    texels.data());
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -643,7 +644,6 @@ struct Renderer::Impl {
     ground_plane = scene.ground_plane;
     const Eigen::Vector3f travel = scene.sun_direction.cast<float>();
     to_light = travel.norm() > 0.0f ? Eigen::Vector3f(-travel.normalized()) : Eigen::Vector3f::UnitZ();
-    uploaded = true;
     return RenderStatus::kOk;
   }
 
@@ -726,8 +726,9 @@ struct Renderer::Impl {
           continue;
         }
         const auto level = static_cast<std::size_t>(t.level[k]);
-        gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tile.count[level]), GL_UNSIGNED_INT,
-                        reinterpret_cast<const void*>(static_cast<std::size_t>(tile.first[level]) * sizeof(std::uint32_t)));
+        gl.DrawElements(
+            GL_TRIANGLES, static_cast<GLsizei>(tile.count[level]), GL_UNSIGNED_INT,
+            reinterpret_cast<const void*>(static_cast<std::size_t>(tile.first[level]) * sizeof(std::uint32_t)));
         triangles += tile.count[level] / 3;
         if (colour_pass) ++stats.terrain_tiles_drawn;
       }
@@ -750,14 +751,16 @@ struct Renderer::Impl {
     ahead.z() = 0.0;
     const double ahead_norm = ahead.norm();
     const Eigen::Vector3d middle =
-        ahead_norm > 1e-6 ? Eigen::Vector3d(poses.focus + (0.4 * options.shadow_radius / ahead_norm) * ahead) : poses.focus;
-    Eigen::Vector4f centre = light_view * Eigen::Vector4f(static_cast<float>(middle.x()), static_cast<float>(middle.y()),
-                                                          static_cast<float>(middle.z()), 1.0f);
+        ahead_norm > 1e-6 ? Eigen::Vector3d(poses.focus + (0.4 * options.shadow_radius / ahead_norm) * ahead)
+                          : poses.focus;
+    Eigen::Vector4f centre =
+        light_view * Eigen::Vector4f(static_cast<float>(middle.x()), static_cast<float>(middle.y()),
+                                     static_cast<float>(middle.z()), 1.0f);
     centre.x() = std::round(centre.x() / texel) * texel;
     centre.y() = std::round(centre.y() / texel) * texel;
     const float depth = 60.0f;  // m towards and away from the sun
-    light_view_proj = orthographic(centre.x() - radius, centre.x() + radius, centre.y() - radius,
-                                   centre.y() + radius, -centre.z() - depth, -centre.z() + depth) *
+    light_view_proj = orthographic(centre.x() - radius, centre.x() + radius, centre.y() - radius, centre.y() + radius,
+                                   -centre.z() - depth, -centre.z() + depth) *
                       light_view;
     const Frustum f = frustum_planes(light_view_proj);
 
@@ -788,8 +791,7 @@ struct Renderer::Impl {
   void build_overlay(const sim::ScenePoses& poses, const CameraView& view) {
     overlay_vertices.clear();
     overlay_ends.clear();
-    const float world_per_pixel_at_1m =
-        static_cast<float>(2.0 * std::tan(0.5 * view.fov_y) / options.height);
+    const float world_per_pixel_at_1m = static_cast<float>(2.0 * std::tan(0.5 * view.fov_y) / options.height);
     const Eigen::Vector3f eye = view.eye.cast<float>();
     const Eigen::Vector3f lift(0.0f, 0.0f, 0.01f);
     for (const auto& line : poses.overlay_lines) {
@@ -905,11 +907,10 @@ struct Renderer::Impl {
       gl.BindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
       if (overlay_vertices.size() > overlay_capacity) {
         overlay_capacity = overlay_vertices.size() * 2;
-        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(overlay_capacity * sizeof(Eigen::Vector3f)),
-                      nullptr, GL_STREAM_DRAW);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(overlay_capacity * sizeof(Eigen::Vector3f)), nullptr,
+                      GL_STREAM_DRAW);
       }
-      gl.BufferSubData(GL_ARRAY_BUFFER, 0,
-                       static_cast<GLsizeiptr>(overlay_vertices.size() * sizeof(Eigen::Vector3f)),
+      gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(overlay_vertices.size() * sizeof(Eigen::Vector3f)),
                        overlay_vertices.data());
       gl.UseProgram(overlay_program);
       gl.UniformMatrix4fv(ou.view_proj, 1, GL_FALSE, view_proj.data());
@@ -955,8 +956,8 @@ struct Renderer::Impl {
     } else {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo);
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-      gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,
-                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height, GL_COLOR_BUFFER_BIT,
+                         GL_NEAREST);
     }
   }
 
@@ -980,11 +981,23 @@ std::unique_ptr<Renderer> Renderer::create(GlContext& context, const RenderOptio
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
 
-RenderStatus Renderer::upload(const sim::SceneDescription& scene) { return impl_->upload(scene); }
-void Renderer::render(const sim::ScenePoses& poses, const CameraView& view) { impl_->render(poses, view); }
-void Renderer::read_rgb(std::uint8_t* rgb) { impl_->read_rgb(rgb); }
-const RenderOptions& Renderer::options() const { return impl_->options; }
-const RenderStats& Renderer::stats() const { return impl_->stats; }
-const std::string& Renderer::message() const { return impl_->message; }
+RenderStatus Renderer::upload(const sim::SceneDescription& scene) {
+  return impl_->upload(scene);
+}
+void Renderer::render(const sim::ScenePoses& poses, const CameraView& view) {
+  impl_->render(poses, view);
+}
+void Renderer::read_rgb(std::uint8_t* rgb) {
+  impl_->read_rgb(rgb);
+}
+const RenderOptions& Renderer::options() const {
+  return impl_->options;
+}
+const RenderStats& Renderer::stats() const {
+  return impl_->stats;
+}
+const std::string& Renderer::message() const {
+  return impl_->message;
+}
 
 }  // namespace mobmanip::render

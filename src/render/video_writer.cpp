@@ -64,7 +64,9 @@ std::string find_on_path(const std::string& program) {
   return {};
 }
 
-VideoWriter::~VideoWriter() { close(); }
+VideoWriter::~VideoWriter() {
+  close();
+}
 
 RenderStatus VideoWriter::open(const std::string& path, int width, int height, double fps) {
   close();
@@ -100,8 +102,8 @@ RenderStatus VideoWriter::write(const std::uint8_t* rgb) {
   const std::size_t bytes = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3u;
   if (!write_all_no_sigpipe(pipe_, rgb, bytes)) {
     failed_ = true;
-    message_ = "ffmpeg stopped reading frames for " + path_ + " (broken pipe after " + std::to_string(frames_) +
-               " frames)";
+    message_ =
+        "ffmpeg stopped reading frames for " + path_ + " (broken pipe after " + std::to_string(frames_) + " frames)";
     return RenderStatus::kVideoPipeFailed;
   }
   ++frames_;

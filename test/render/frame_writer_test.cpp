@@ -16,7 +16,9 @@ namespace ms = mobmanip::sim;
 namespace {
 
 using mr::testing::box_scene;
-ms::ScenePoses poses_at(double t) { return mr::testing::box_poses(t); }
+ms::ScenePoses poses_at(double t) {
+  return mr::testing::box_poses(t);
+}
 
 mr::FrameWriterOptions small(const fs::path& dir) {
   mr::FrameWriterOptions o;

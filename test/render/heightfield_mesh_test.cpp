@@ -31,7 +31,9 @@ double ode_height(const ms::SceneHeightfield& hf, double u, double v) {
   const int x = std::min(static_cast<int>(std::floor(u)), hf.samples_x - 2);
   const int z = std::min(static_cast<int>(std::floor(v)), hf.samples_y - 2);
   const double du = u - x, dv = v - z;
-  auto H = [&](int i, int j) { return static_cast<double>(hf.heights[static_cast<std::size_t>(j * hf.samples_x + i)]); };
+  auto H = [&](int i, int j) {
+    return static_cast<double>(hf.heights[static_cast<std::size_t>(j * hf.samples_x + i)]);
+  };
   if (du + dv < 1.0) return H(x, z) + (H(x + 1, z) - H(x, z)) * du + (H(x, z + 1) - H(x, z)) * dv;
   return H(x + 1, z + 1) + (H(x + 1, z) - H(x + 1, z + 1)) * (1.0 - dv) + (H(x, z + 1) - H(x + 1, z + 1)) * (1.0 - du);
 }

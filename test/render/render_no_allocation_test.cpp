@@ -20,16 +20,24 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace mr = mobmanip::render;
 namespace ms = mobmanip::sim;
 
 namespace {
 
-ms::SceneDescription scene_with_everything() { return mr::testing::box_scene(true); }
-ms::ScenePoses poses_at(double t) { return mr::testing::box_poses(t, 1.0); }
+ms::SceneDescription scene_with_everything() {
+  return mr::testing::box_scene(true);
+}
+ms::ScenePoses poses_at(double t) {
+  return mr::testing::box_poses(t, 1.0);
+}
 
 TEST(NoAllocation, RendererFrame) {
   std::string error;

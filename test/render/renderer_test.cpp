@@ -149,7 +149,8 @@ TEST_F(RendererTest, SkyAboveGroundBelow) {
   // a direction 5 deg above the horizon, straight ahead
   Eigen::Vector3d ahead = view_.target - view_.eye;
   ahead.z() = 0.0;
-  const Eigen::Vector3d up_sky = view_.eye + 100.0 * ahead.normalized() + Eigen::Vector3d(0, 0, 100.0 * std::tan(0.087));
+  const Eigen::Vector3d up_sky =
+      view_.eye + 100.0 * ahead.normalized() + Eigen::Vector3d(0, 0, 100.0 * std::tan(0.087));
   const Rgb sky = at(rgb, up_sky);
   EXPECT_GT(sky.b, sky.r + 20) << "blue sky above the horizon";
   // ground far from the box and its shadow: grey, not sky blue

@@ -17,12 +17,12 @@ namespace mobmanip::render {
 
 /// One camera placement.
 struct CameraView {
-  Eigen::Vector3d eye{-4.0, -4.0, 3.0};   ///< m, world
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< m, world
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();     ///< world; must not be parallel to target - eye
+  Eigen::Vector3d eye{-4.0, -4.0, 3.0};                  ///< m, world
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();      ///< m, world
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();         ///< world; must not be parallel to target - eye
   double fov_y = 50.0 * 3.14159265358979323846 / 180.0;  ///< rad, vertical field of view
-  double near_clip = 0.05;  ///< m
-  double far_clip = 400.0;  ///< m
+  double near_clip = 0.05;                               ///< m
+  double far_clip = 400.0;                               ///< m
 };
 
 /// World -> camera transform of a view.
@@ -52,13 +52,13 @@ struct CameraOptions {
   CameraMode mode = CameraMode::kChase;
   double fov_y_deg = 50.0;
   // defaults frame a rover about 1 m long
-  double distance = 3.2;        ///< chase / side: horizontal distance from the focus
-  double height = 1.4;          ///< chase: eye height above the focus (side: half of it)
-  double top_height = 8.0;      ///< top: eye height above the focus
-  double look_ahead = 0.6;      ///< chase: target this far ahead of the focus along the heading
-  double smoothing_time = 0.4;  ///< time constant of the exponential follow (0 = rigid)
-  Eigen::Vector3d fixed_eye{-5.0, -5.0, 3.0};    ///< fixed: eye (world)
-  Eigen::Vector3d fixed_target{0.0, 0.0, 0.3};   ///< fixed: target (world)
+  double distance = 3.2;                        ///< chase / side: horizontal distance from the focus
+  double height = 1.4;                          ///< chase: eye height above the focus (side: half of it)
+  double top_height = 8.0;                      ///< top: eye height above the focus
+  double look_ahead = 0.6;                      ///< chase: target this far ahead of the focus along the heading
+  double smoothing_time = 0.4;                  ///< time constant of the exponential follow (0 = rigid)
+  Eigen::Vector3d fixed_eye{-5.0, -5.0, 3.0};   ///< fixed: eye (world)
+  Eigen::Vector3d fixed_target{0.0, 0.0, 0.3};  ///< fixed: target (world)
   double near_clip = 0.05;
   double far_clip = 400.0;
 };

@@ -26,7 +26,7 @@ struct FrameWriterOptions {
   double fps = 30.0;        ///< frames per simulated second (frame_due) and the video's frame rate
   int png_compression = 1;  ///< zlib level 0..9
   CameraOptions camera;
-  RenderOptions render;     ///< including width and height (px)
+  RenderOptions render;  ///< including width and height (px)
 };
 
 /// \brief Renders a run to frames and video; the only class rover_sim needs.

@@ -57,7 +57,7 @@ enum class GlBackend {
 /// Options for creating an off-screen context.
 struct GlContextOptions {
   GlBackend backend = GlBackend::kAuto;
-  int width = 640;    ///< size of the backend's own buffer (px); the renderer uses its own FBOs
+  int width = 640;  ///< size of the backend's own buffer (px); the renderer uses its own FBOs
   int height = 480;
   /// llvmpipe rasterizer threads (sets LP_NUM_THREADS before the first context when it is unset);
   /// 0 = one per hardware thread.

@@ -34,8 +34,8 @@ struct TerrainMesh {
   std::vector<Eigen::Vector3f> normals;    ///< unit, smooth (central differences of the samples)
   std::vector<std::uint32_t> indices;      ///< triangles, counter-clockwise from above
   std::vector<TerrainTile> tiles;
-  int levels = 1;                          ///< levels of detail per tile (0 = full resolution)
-  float cell_size = 0.0f;                  ///< m, the larger of the two sample spacings
+  int levels = 1;          ///< levels of detail per tile (0 = full resolution)
+  float cell_size = 0.0f;  ///< m, the larger of the two sample spacings
 };
 
 /// World position of sample (ix, iy).

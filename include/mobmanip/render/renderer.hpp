@@ -30,28 +30,28 @@ namespace mobmanip::render {
 
 /// Image and quality options.
 struct RenderOptions {
-  int width = 640;               ///< px
-  int height = 480;              ///< px
+  int width = 640;   ///< px
+  int height = 480;  ///< px
   /// Multisample anti-aliasing samples (1 = off). 4 gives the best edges but costs about 4x the
   /// rasterisation time on llvmpipe; the default uses the edge filter instead.
   int msaa_samples = 1;
   /// Post-process edge anti-aliasing (luma-edge-directed blend) when msaa_samples is 1.
   bool edge_antialiasing = true;
   bool shadows = true;
-  int shadow_map_size = 1024;    ///< texels per side
+  int shadow_map_size = 1024;          ///< texels per side
   bool terrain_casts_shadows = false;  ///< heightfields in the shadow pass (self-shadowing relief)
-  double shadow_radius = 10.0;   ///< m, half-width of the square around the focus that receives shadows
-  bool terrain_lod = true;       ///< coarser terrain tiles far from the eye
-  double terrain_lod_pixels = 16.0;  ///< px, the largest projected cell size a coarse level may have
-  double terrain_exact_radius = 4.0; ///< m, tiles this close to the focus (horizontally) stay at full resolution
-  int terrain_tile_cells = 16;   ///< cells per terrain tile side
-  bool ground_grid = true;       ///< 1 m grid lines on the ground plane and the heightfields
+  double shadow_radius = 10.0;         ///< m, half-width of the square around the focus that receives shadows
+  bool terrain_lod = true;             ///< coarser terrain tiles far from the eye
+  double terrain_lod_pixels = 16.0;    ///< px, the largest projected cell size a coarse level may have
+  double terrain_exact_radius = 4.0;   ///< m, tiles this close to the focus (horizontally) stay at full resolution
+  int terrain_tile_cells = 16;         ///< cells per terrain tile side
+  bool ground_grid = true;             ///< 1 m grid lines on the ground plane and the heightfields
   Eigen::Vector3f sky_zenith{0.22f, 0.42f, 0.78f};
   Eigen::Vector3f sky_horizon{0.78f, 0.85f, 0.93f};
   Eigen::Vector3f ground_rgb{0.62f, 0.60f, 0.56f};
   Eigen::Vector3f overlay_rgb{1.0f, 0.35f, 0.1f};
-  double overlay_width_px = 3.0; ///< px, width of overlay polylines
-  double haze_distance = 100.0;  ///< m, distance d at which the haze reaches 50 % (haze = d^2 / (d^2 + this^2))
+  double overlay_width_px = 3.0;  ///< px, width of overlay polylines
+  double haze_distance = 100.0;   ///< m, distance d at which the haze reaches 50 % (haze = d^2 / (d^2 + this^2))
 };
 
 /// What the last frame drew (for tests, benchmarks and tuning).

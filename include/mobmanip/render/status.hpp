@@ -7,13 +7,13 @@ namespace mobmanip::render {
 /// What happened; every non-kOk value comes with a message naming the file, command or GL call.
 enum class RenderStatus {
   kOk,
-  kContextFailed,     ///< no GL context (OSMesa missing, or too old for GL 3.3)
-  kGlError,           ///< a shader did not compile or a framebuffer is incomplete
-  kBadInput,          ///< an invalid option or scene (zero size, index out of range)
-  kIoError,           ///< a directory or PNG file could not be created, written or read
-  kFfmpegNotFound,    ///< no `ffmpeg` on PATH: the video is skipped, PNG frames are still written
-  kVideoPipeFailed,   ///< ffmpeg started but failed (broken pipe or non-zero exit)
-  kNotStarted,        ///< frame() before a successful begin()
+  kContextFailed,    ///< no GL context (OSMesa missing, or too old for GL 3.3)
+  kGlError,          ///< a shader did not compile or a framebuffer is incomplete
+  kBadInput,         ///< an invalid option or scene (zero size, index out of range)
+  kIoError,          ///< a directory or PNG file could not be created, written or read
+  kFfmpegNotFound,   ///< no `ffmpeg` on PATH: the video is skipped, PNG frames are still written
+  kVideoPipeFailed,  ///< ffmpeg started but failed (broken pipe or non-zero exit)
+  kNotStarted,       ///< frame() before a successful begin()
 };
 
 /// The name of a status, e.g. "ffmpeg_not_found".
