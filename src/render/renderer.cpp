@@ -37,6 +37,7 @@ uniform int u_grid;             // 1: draw the 1 m / 10 m grid
 uniform int u_normal_map;       // 1: shading normal from u_normals (terrain), else the vertex normal
 uniform sampler2D u_normals;    // terrain normals, n * 0.5 + 0.5, one texel per sample
 uniform vec4 u_normals_uv;      // uv = world.xy * u_normals_uv.xy + u_normals_uv.zw
+uniform float u_relief;         // slope exaggeration of the terrain normals (1 = true slopes)
 uniform vec3 u_to_light;        // unit, towards the sun
 uniform vec3 u_sun;             // linear radiance
 uniform vec3 u_sky_ambient;
@@ -72,7 +73,8 @@ float sun_visibility(vec3 p, vec3 n) {
 void main() {
   vec3 n;
   if (u_normal_map != 0) {
-    n = normalize(texture(u_normals, v_world.xy * u_normals_uv.xy + u_normals_uv.zw).xyz * 2.0 - 1.0);
+    n = texture(u_normals, v_world.xy * u_normals_uv.xy + u_normals_uv.zw).xyz * 2.0 - 1.0;
+    n = normalize(vec3(n.xy * u_relief, n.z));  // slopes exaggerated for shading only, so relief reads
   } else {
     n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
@@ -282,8 +284,8 @@ struct Renderer::Impl {
   // programs and their uniforms
   GLuint scene_program = 0, shadow_program = 0, sky_program = 0, overlay_program = 0, edge_program = 0;
   struct {
-    GLint model, view_proj, albedo, grid, normal_map, normals, normals_uv, to_light, sun, sky_ambient, ground_ambient,
-        eye, haze, haze_distance, shadows, shadow_map, light_view_proj, shadow_texel, normal_offset;
+    GLint model, view_proj, albedo, grid, normal_map, normals, normals_uv, relief, to_light, sun, sky_ambient,
+        ground_ambient, eye, haze, haze_distance, shadows, shadow_map, light_view_proj, shadow_texel, normal_offset;
   } su{};
   struct {
     GLint model, light_view_proj;
@@ -419,13 +421,13 @@ struct Renderer::Impl {
     edge_program = overlay_program ? link(kFullScreenVertex, kEdgeFilterFragment, "edge filter") : 0;
     if (edge_program == 0) return false;
     auto u = [&](GLuint p, const char* n) { return gl.GetUniformLocation(p, n); };
-    su = {u(scene_program, "u_model"),        u(scene_program, "u_view_proj"),       u(scene_program, "u_albedo"),
-          u(scene_program, "u_grid"),         u(scene_program, "u_normal_map"),      u(scene_program, "u_normals"),
-          u(scene_program, "u_normals_uv"),   u(scene_program, "u_to_light"),        u(scene_program, "u_sun"),
-          u(scene_program, "u_sky_ambient"),  u(scene_program, "u_ground_ambient"),  u(scene_program, "u_eye"),
-          u(scene_program, "u_haze"),         u(scene_program, "u_haze_distance"),   u(scene_program, "u_shadows"),
-          u(scene_program, "u_shadow_map"),   u(scene_program, "u_light_view_proj"), u(scene_program, "u_shadow_texel"),
-          u(scene_program, "u_normal_offset")};
+    su = {u(scene_program, "u_model"),        u(scene_program, "u_view_proj"),    u(scene_program, "u_albedo"),
+          u(scene_program, "u_grid"),         u(scene_program, "u_normal_map"),   u(scene_program, "u_normals"),
+          u(scene_program, "u_normals_uv"),   u(scene_program, "u_relief"),       u(scene_program, "u_to_light"),
+          u(scene_program, "u_sun"),          u(scene_program, "u_sky_ambient"),  u(scene_program, "u_ground_ambient"),
+          u(scene_program, "u_eye"),          u(scene_program, "u_haze"),         u(scene_program, "u_haze_distance"),
+          u(scene_program, "u_shadows"),      u(scene_program, "u_shadow_map"),   u(scene_program, "u_light_view_proj"),
+          u(scene_program, "u_shadow_texel"), u(scene_program, "u_normal_offset")};
     shu = {u(shadow_program, "u_model"), u(shadow_program, "u_light_view_proj")};
     sky = {u(sky_program, "u_inverse_view_proj"), u(sky_program, "u_eye"), u(sky_program, "u_zenith"),
            u(sky_program, "u_horizon"), u(sky_program, "u_to_light")};
@@ -855,6 +857,7 @@ struct Renderer::Impl {
     gl.Uniform1i(su.shadows, options.shadows ? 1 : 0);
     gl.Uniform1i(su.shadow_map, 0);
     gl.Uniform1i(su.normals, 1);
+    gl.Uniform1f(su.relief, static_cast<float>(options.terrain_relief));
     gl.Uniform1i(su.normal_map, 0);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, shadow_texture);

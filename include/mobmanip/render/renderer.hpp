@@ -45,7 +45,10 @@ struct RenderOptions {
   double terrain_lod_pixels = 16.0;    ///< px, the largest projected cell size a coarse level may have
   double terrain_exact_radius = 4.0;   ///< m, tiles this close to the focus (horizontally) stay at full resolution
   int terrain_tile_cells = 16;         ///< cells per terrain tile side
-  bool ground_grid = true;             ///< 1 m grid lines on the ground plane and the heightfields
+  /// Slope exaggeration in the terrain's shading (not its geometry): under a high sun, gentle relief
+  /// otherwise shades almost flat. 1 = physically true slopes.
+  double terrain_relief = 1.5;
+  bool ground_grid = true;  ///< 1 m grid lines on the ground plane and the heightfields
   Eigen::Vector3f sky_zenith{0.22f, 0.42f, 0.78f};
   Eigen::Vector3f sky_horizon{0.78f, 0.85f, 0.93f};
   Eigen::Vector3f ground_rgb{0.62f, 0.60f, 0.56f};
