@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <system_error>
 
 #include "mobmanip/render/png_io.hpp"
@@ -29,6 +30,11 @@ RenderStatus FrameWriter::begin(const sim::SceneDescription& scene) {
   const RenderOptions& ro = options_.render;
   if (ro.width <= 0 || ro.height <= 0 || !(options_.fps > 0.0)) {
     message_ = "render: width, height and fps must be positive";
+    return RenderStatus::kBadInput;
+  }
+  if (want_video && (ro.width % 2 != 0 || ro.height % 2 != 0)) {
+    message_ = "video " + options_.video_path + ": width and height must be even (yuv420p), not " +
+               std::to_string(ro.width) + " x " + std::to_string(ro.height);
     return RenderStatus::kBadInput;
   }
 

@@ -163,6 +163,18 @@ TEST(FrameWriter, FailingFfmpegDoesNotStopThePngs) {
   fs::remove_all(dir);
 }
 
+TEST(FrameWriter, OddSizeVideoIsBadInput) {
+  mr::FrameWriterOptions options;
+  options.video_path = "/tmp/mobmanip_odd.mp4";
+  options.render.width = 63;
+  options.render.height = 48;
+  mr::FrameWriter sink(options);
+  const mr::RenderStatus s = sink.begin(box_scene());
+  EXPECT_EQ(s, mr::RenderStatus::kBadInput);
+  EXPECT_TRUE(mr::is_fatal(s));
+  EXPECT_NE(sink.message().find("even"), std::string::npos) << sink.message();
+}
+
 TEST(FrameWriter, NothingRequestedIsANoOp) {
   mr::FrameWriterOptions options;
   mr::FrameWriter sink(options);
