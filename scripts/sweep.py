@@ -319,7 +319,7 @@ def expand_runs(grid, rover_sim, out_dir, base_dir):
             world = resolve_world(point.get("world", grid["world"]), base_dir)
             duration = point.get("duration", grid["duration"])
             dt = point.get("dt", grid["dt"])
-            sets = [(k, v) for k, v in grid["fixed"].items()] + [(k, v) for k, v in point.items() if k not in OPTION_KEYS]
+            sets = list(grid["fixed"].items()) + [(k, v) for k, v in point.items() if k not in OPTION_KEYS]
             identity = json.dumps({"world": world, "duration": duration, "dt": dt, "seed": seed, "set": sets,
                                    "telemetry": grid["telemetry"]}, sort_keys=True)
             digest = hashlib.sha1(identity.encode("utf-8")).hexdigest()[:8]
@@ -692,9 +692,12 @@ def parse_args(argv):
         epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     g = p.add_argument_group("grid")
     g.add_argument("--spec", metavar="FILE", help="grid spec, JSON (.json) or TOML; the options below override it")
-    g.add_argument("--param", action="append", default=[], metavar="KEY=V1,V2,...", help="a grid axis given by its values")
-    g.add_argument("--range", action="append", default=[], metavar="KEY=START:STOP:STEP", help="a grid axis given by a range")
-    g.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a fixed rover_sim --set for every run")
+    g.add_argument("--param", action="append", default=[], metavar="KEY=V1,V2,...",
+                   help="a grid axis given by its values")
+    g.add_argument("--range", action="append", default=[], metavar="KEY=START:STOP:STEP",
+                   help="a grid axis given by a range")
+    g.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a fixed rover_sim --set for every run")
     g.add_argument("--seeds", metavar="LIST|A:B", help="seeds, e.g. 1,2,3 or 1:10 (default 1)")
     g.add_argument("--world", metavar="PATH|NAME", help="world file (or vary 'world' with --param)")
     g.add_argument("--duration", metavar="S", help="simulated seconds of every run (default: the world's)")
@@ -703,7 +706,8 @@ def parse_args(argv):
     r = p.add_argument_group("running")
     r.add_argument("--out", metavar="DIR", help="output directory (runs/, sweep.json, results.csv)")
     r.add_argument("--rover-sim", metavar="PATH", help="the rover_sim executable (default $ROVER_SIM or a build)")
-    r.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, help="parallel runs (default: all cores, %(default)s)")
+    r.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1,
+                   help="parallel runs (default: all cores, %(default)s)")
     r.add_argument("--force", action="store_true", help="rerun runs that already have a summary")
     r.add_argument("--csv", metavar="FILE", help="aggregated CSV (default OUT/results.csv)")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress line")
@@ -785,7 +789,8 @@ def run_main(args):
     if args.emit_parallel or args.emit_slurm:
         if args.emit_parallel:
             emit_parallel(args.emit_parallel, out_dir, runs)
-            print("sweep: %d jobs -> %s (run: parallel -j N < %s)" % (len(runs), args.emit_parallel, args.emit_parallel))
+            print("sweep: %d jobs -> %s (run: parallel -j N < %s)"
+                  % (len(runs), args.emit_parallel, args.emit_parallel))
         if args.emit_slurm:
             emit_slurm(args.emit_slurm, out_dir, runs, grid["timeout"], args.slurm_per_task, args.slurm_throttle)
             print("sweep: Slurm array of %d tasks -> %s (run: sbatch %s)" % (

@@ -159,7 +159,8 @@ class SweepTest(unittest.TestCase):
         self.assertEqual(done, [manifest_ids[2]])
         # the job list, line by line, runs the rest; then --aggregate makes the same rows as a local sweep
         for line in lines:
-            job = subprocess.run(["bash", "-c", line], capture_output=True, text=True, cwd=self.tmp, env=env, timeout=300)
+            job = subprocess.run(["bash", "-c", line], capture_output=True, text=True, cwd=self.tmp, env=env,
+                                 timeout=300)
             self.assertEqual(job.returncode, 0, job.stderr)
         rc, _, err = sweep("--out", out, "--aggregate")
         self.assertEqual(rc, 0, err)

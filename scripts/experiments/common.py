@@ -1,0 +1,125 @@
+"""Shared helpers of the experiment scripts: find rover_sim, run scripts/sweep.py, derive world files,
+read results and telemetry, and load matplotlib (installed from PyPI when missing)."""
+
+import csv
+import math
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SWEEP = os.path.join(REPO, "scripts", "sweep.py")
+IMG_DIR = os.path.join(REPO, "docs", "img")
+
+
+def rover_sim():
+    """$ROVER_SIM, else the usual build directories of this repository."""
+    candidates = [os.environ.get("ROVER_SIM", "")]
+    candidates += [os.path.join(REPO, b, "apps", "rover_sim", "rover_sim") for b in ("build", "build-release")]
+    for c in candidates:
+        if c and os.access(c, os.X_OK):
+            return os.path.abspath(c)
+    sys.exit("set ROVER_SIM to the rover_sim executable (e.g. build/apps/rover_sim/rover_sim)")
+
+
+def out_dir(name):
+    """out/experiments/<name> (or $EXPERIMENT_OUT/<name>)."""
+    base = os.environ.get("EXPERIMENT_OUT", os.path.join(REPO, "out", "experiments"))
+    path = os.path.join(base, name)
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def run_sweep(out, args, jobs=None, allow_failures=False):
+    """Runs sweep.py with `args` into `out`; returns the rows of its CSV. Exits on a bad spec."""
+    cmd = [sys.executable, SWEEP, "--rover-sim", rover_sim(), "--out", out] + list(args)
+    if jobs:
+        cmd += ["--jobs", str(jobs)]
+    print("+ " + " ".join(cmd[1:]), flush=True)
+    rc = subprocess.call(cmd)
+    if rc == 2 or (rc != 0 and not allow_failures):
+        sys.exit("sweep failed with exit status %d" % rc)
+    return read_csv(os.path.join(out, "results.csv"))
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def read_telemetry(path):
+    """Telemetry CSV as a dict of column -> list of floats (empty cells become NaN)."""
+    cols = {}
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        for name in reader.fieldnames:
+            cols[name] = []
+        for row in reader:
+            for name in reader.fieldnames:
+                v = row[name]
+                cols[name].append(float(v) if v not in ("", None) else math.nan)
+    return cols
+
+
+def derive_world(base, path, edits=None, mission=None, extra=None, name=None):
+    """Writes a copy of world file `base` to `path`. `edits` maps a top-level tag (rover, physics, stairs,
+    ...) to attributes to set on its first element (created when missing); `mission`, a list of
+    (tag, attributes), replaces the mission; `extra` adds top-level elements. The URDF path is made
+    absolute so that the copy works from any directory."""
+    tree = ET.parse(base)
+    root = tree.getroot()
+    base_dir = os.path.dirname(os.path.abspath(base))
+    if name:
+        root.set("name", name)
+    r = root.find("rover")
+    r.set("urdf", os.path.normpath(os.path.join(base_dir, r.get("urdf"))))
+    for tag, attrs in (edits or {}).items():
+        e = root.find(tag)
+        if e is None:
+            e = ET.SubElement(root, tag)
+        for k, v in attrs.items():
+            e.set(k, str(v))
+    for tag, attrs in extra or []:
+        ET.SubElement(root, tag, {k: str(v) for k, v in attrs.items()})
+    if mission is not None:
+        old = root.find("mission")
+        if old is not None:
+            root.remove(old)
+        m = ET.SubElement(root, "mission")
+        for tag, attrs in mission:
+            ET.SubElement(m, tag, {k: str(v) for k, v in attrs.items()})
+    ET.indent(tree)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    tree.write(path, xml_declaration=True, encoding="unicode")
+    return path
+
+
+def pyplot():
+    """matplotlib.pyplot with the Agg backend; pip-installs matplotlib when it is missing."""
+    try:
+        import matplotlib
+    except ImportError:
+        subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", "matplotlib"])
+        import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plt.rcParams.update({"figure.dpi": 110, "font.size": 10, "axes.grid": True, "grid.alpha": 0.3})
+    return plt
+
+
+def save(fig, name, title=None):
+    """Writes docs/img/<name>; with `title`, as the figure's title above a tight layout."""
+    if title:
+        fig.suptitle(title)
+        fig.tight_layout()
+    os.makedirs(IMG_DIR, exist_ok=True)
+    path = os.path.join(IMG_DIR, name)
+    fig.savefig(path, bbox_inches="tight")
+    print("wrote " + os.path.relpath(path, REPO))
+    return path
+
+
+def num(row, key):
+    v = row.get(key, "")
+    return float(v) if v not in ("", None) else math.nan
