@@ -1,5 +1,6 @@
 // One run: world + rover + controller, the step loop, outcome detection, telemetry CSV and summary JSON.
 
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -149,7 +150,8 @@ std::string summary_json(const RunSummary& s) {
   o << (s.goals.empty() ? "],\n" : "\n  ],\n");
   o << "  \"frames_written\": " << s.frames_written << ",\n";
   o << "  \"telemetry_rows\": " << s.telemetry_rows << ",\n";
-  o << "  \"mean_step_us\": " << json_number(s.mean_step_us, "%.3f") << "\n";
+  o << "  \"mean_step_us\": " << json_number(s.mean_step_us, "%.3f") << ",\n";
+  o << "  \"mean_contacts\": " << json_number(s.mean_contacts, "%.3f") << "\n";
   o << "}\n";
   return o.str();
 }
@@ -190,6 +192,13 @@ RunSummary run_simulation(const RunOptions& opt) {
   ScenePoses poses;
   if (opt.frame_sink) opt.frame_sink->begin(sim.scene());
 
+  // CPU time of this thread too: on a shared machine the wall clock also counts other processes' time
+  auto thread_cpu = []() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  const double cpu_start = thread_cpu();
   const bool tty = opt.progress && isatty(fileno(stderr));
   const auto wall_start = Clock::now();
   auto last_progress = wall_start;
@@ -202,10 +211,13 @@ RunSummary run_simulation(const RunOptions& opt) {
   const int rocker_l = sim.model().rocker_joints[0] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[0])].child_link : -1;
   const int rocker_r = sim.model().rocker_joints[1] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[1])].child_link : -1;
 
+  double margin = std::numeric_limits<double>::quiet_NaN();
   auto record = [&](long step) {
     const RoverState& s = sim.state();
-    const double margin = stability_margin(s, total_mass, gravity);
-    if (std::isfinite(margin)) sum.min_stability_margin = std::min(sum.min_stability_margin, margin);
+    if (step % control_every == 0 || step % telemetry_every == 0) {  // at the control and telemetry rates
+      margin = stability_margin(s, total_mass, gravity);
+      if (std::isfinite(margin)) sum.min_stability_margin = std::min(sum.min_stability_margin, margin);
+    }
     if (telemetry.get() && step % telemetry_every == 0) {
       write_row(telemetry.get(), s, controller.tool_target(), margin);
       ++sum.telemetry_rows;
@@ -302,7 +314,16 @@ RunSummary run_simulation(const RunOptions& opt) {
   sum.sim_time_s = s.time;
   sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;
+  sum.cpu_time_s = thread_cpu() - cpu_start;
+  sum.cpu_real_time_factor = sum.cpu_time_s > 0.0 ? sum.sim_time_s / sum.cpu_time_s : 0.0;
   sum.mean_step_us = sum.steps > 0 ? 1e6 * step_wall / static_cast<double>(sum.steps) : 0.0;
+  if (sum.steps > 0) {
+    const StepTiming& t = sim.timing();
+    const double n = static_cast<double>(sum.steps);
+    sum.mean_collide_us = 1e6 * t.collide_s / n;
+    sum.mean_solve_us = 1e6 * t.solve_s / n;
+    sum.mean_contacts = static_cast<double>(t.contacts) / n;
+  }
   if (!std::isfinite(sum.min_stability_margin)) sum.min_stability_margin = std::numeric_limits<double>::quiet_NaN();
   sum.final_x = s.body.translation.x();
   sum.final_y = s.body.translation.y();

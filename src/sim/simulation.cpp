@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -13,6 +14,7 @@
 #include <mutex>
 
 #include "mobmanip/sim/error.hpp"
+#include "static_grid.hpp"
 #include "terrain.hpp"
 
 namespace mobmanip::sim {
@@ -23,8 +25,16 @@ constexpr double kPiD = 3.14159265358979323846;
 // what a geom is, stored in its user data as (tag + 1)
 enum GeomTag : std::intptr_t { kTagWheel0 = 0, kTagRover = 16, kTagStatic = 32, kTagDynamic = 48 };
 
-void* tag_ptr(std::intptr_t tag) { return reinterpret_cast<void*>(tag + 1); }
-std::intptr_t geom_tag(dGeomID g) { return reinterpret_cast<std::intptr_t>(dGeomGetData(g)) - 1; }
+// The user data of a geom packs its tag (low 8 bits, + 1) and the radius of a sphere about its origin
+// that bounds it (micrometres, the bits above; 0 = unbounded: planes, heightfields). The broad phase
+// tests bounding boxes; the spheres reject most of the pairs whose boxes overlap only by their corners
+// before the (costly, for convex rocks: libccd) narrow phase runs.
+void* tag_ptr(std::intptr_t tag, double bound_radius = 0.0) {
+  const auto r = static_cast<std::intptr_t>(std::llround(bound_radius * 1e6));
+  return reinterpret_cast<void*>((r << 8) | (tag + 1));
+}
+std::intptr_t geom_tag(dGeomID g) { return (reinterpret_cast<std::intptr_t>(dGeomGetData(g)) & 0xff) - 1; }
+double geom_bound(dGeomID g) { return static_cast<double>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)) >> 8) * 1e-6; }
 
 void ode_init_once() {
   static std::once_flag flag;
@@ -75,6 +85,7 @@ struct Simulation::Impl {
     int root_link = -1;
     Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the root link frame
     double mass = 0.0;
+    bool wheel = false;
   };
   std::vector<Body> bodies;
   std::vector<int> link_body;      // body of each link
@@ -90,6 +101,8 @@ struct Simulation::Impl {
 
   // static and dynamic obstacles
   std::vector<dGeomID> static_geoms;
+  detail::StaticGrid grid;  // broad phase against the static geoms (physics space "grid")
+  bool use_grid = true;
   struct DynamicObstacle {
     dBodyID body;
     dGeomID geom;
@@ -109,6 +122,7 @@ struct Simulation::Impl {
 
   RoverCommand command;
   RoverState state;
+  StepTiming timing;
   SceneDescription scene;
   long step_count = 0;
   double contact_erp = 0.2, contact_cfm = 1e-5;
@@ -180,43 +194,43 @@ struct Simulation::Impl {
     }
     for (const auto& spec : world.heightfields) {
       grids.push_back(detail::make_height_grid(spec, spawn, world.path));
-      const detail::HeightGrid& grid = grids.back();
+      const detail::HeightGrid& hg = grids.back();
       // ODE's heightfield: local x = width (world x), local z = depth, heights along local y. A rotation
       // of +90 deg about x maps local y to world z and local z to world -y, so ODE row j is world row ny-1-j.
-      std::vector<double>& h = ode_heights.emplace_back(grid.heights.size());
-      for (int j = 0; j < grid.ny; ++j)
-        for (int i = 0; i < grid.nx; ++i)
-          h[static_cast<std::size_t>(j * grid.nx + i)] = grid.heights[static_cast<std::size_t>((grid.ny - 1 - j) * grid.nx + i)];
+      std::vector<double>& h = ode_heights.emplace_back(hg.heights.size());
+      for (int j = 0; j < hg.ny; ++j)
+        for (int i = 0; i < hg.nx; ++i)
+          h[static_cast<std::size_t>(j * hg.nx + i)] = hg.heights[static_cast<std::size_t>((hg.ny - 1 - j) * hg.nx + i)];
       dHeightfieldDataID d = dGeomHeightfieldDataCreate();
       hf_data.push_back(d);
-      const double thickness = std::max(1.0, grid.max_height - grid.min_height);
-      dGeomHeightfieldDataBuildDouble(d, h.data(), 0, grid.size_x, grid.size_y, grid.nx, grid.ny, 1.0, 0.0, thickness, 0);
-      dGeomHeightfieldDataSetBounds(d, grid.min_height, grid.max_height);
+      const double thickness = std::max(1.0, hg.max_height - hg.min_height);
+      dGeomHeightfieldDataBuildDouble(d, h.data(), 0, hg.size_x, hg.size_y, hg.nx, hg.ny, 1.0, 0.0, thickness, 0);
+      dGeomHeightfieldDataSetBounds(d, hg.min_height, hg.max_height);
       dGeomID g = dCreateHeightfield(static_space, d, 1);
       dMatrix3 R;
       dRFromAxisAndAngle(R, 1, 0, 0, 0.5 * kPiD);
       dGeomSetRotation(g, R);
-      dGeomSetPosition(g, grid.centre.x(), grid.centre.y(), grid.centre.z());
+      dGeomSetPosition(g, hg.centre.x(), hg.centre.y(), hg.centre.z());
       dGeomSetData(g, tag_ptr(kTagStatic));
       static_geoms.push_back(g);
       SceneHeightfield sh;
-      sh.samples_x = grid.nx;
-      sh.samples_y = grid.ny;
-      sh.size_x = grid.size_x;
-      sh.size_y = grid.size_y;
-      sh.centre = grid.centre;
-      sh.heights.assign(grid.heights.begin(), grid.heights.end());
+      sh.samples_x = hg.nx;
+      sh.samples_y = hg.ny;
+      sh.size_x = hg.size_x;
+      sh.size_y = hg.size_y;
+      sh.centre = hg.centre;
+      sh.heights.assign(hg.heights.begin(), hg.heights.end());
       scene.heightfields.push_back(std::move(sh));
     }
     scene.ground_plane = world.ground.enabled;
 
     // a static geom placed at `pose`, drawn with `mesh`
-    auto place_static = [&](dGeomID g, const Frame& pose, SceneMesh mesh, const Eigen::Vector4f& rgba) {
+    auto place_static = [&](dGeomID g, const Frame& pose, SceneMesh mesh, const Eigen::Vector4f& rgba, double bound) {
       dGeomSetPosition(g, pose.translation.x(), pose.translation.y(), pose.translation.z());
       dMatrix3 R;
       to_ode_rotation(pose.rotation, R);
       dGeomSetRotation(g, R);
-      dGeomSetData(g, tag_ptr(kTagStatic));
+      dGeomSetData(g, tag_ptr(kTagStatic, bound));
       static_geoms.push_back(g);
       scene.meshes.push_back(std::move(mesh));
       SceneObject o;
@@ -226,7 +240,7 @@ struct Simulation::Impl {
       scene.objects.push_back(o);
     };
     auto add_static_box = [&](const Eigen::Vector3d& size, const Frame& pose, const Eigen::Vector4f& rgba) {
-      place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba);
+      place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba, 0.5 * size.norm());
     };
 
     for (const auto& s : world.stairs) {
@@ -263,7 +277,7 @@ struct Simulation::Impl {
       dBodySetMass(body, &m);
       dGeomID g = dCreateBox(dynamic_space, b.size.x(), b.size.y(), b.size.z());
       dGeomSetBody(g, body);
-      dGeomSetData(g, tag_ptr(kTagDynamic));
+      dGeomSetData(g, tag_ptr(kTagDynamic, 0.5 * b.size.norm()));
       set_body_pose(body, pose);
       add_dynamic_scene(g, detail::box_mesh(b.size), b.rgba, b.name);
       dynamic_obstacles.push_back({body, g, b.name});
@@ -300,6 +314,8 @@ struct Simulation::Impl {
           g = dCreateConvex(space, cd.planes.data(), static_cast<unsigned>(shape.planes.size()), cd.points.data(),
                             static_cast<unsigned>(shape.points.size()), cd.polygons.data());
         }
+        double bound = 0.0;
+        for (const auto& p : shape.points) bound = std::max(bound, p.norm());
         const std::string name = "rock_" + std::to_string(field) + "_" + std::to_string(i);
         const Eigen::Vector4f rgba(0.45f, 0.42f, 0.38f, 1.0f);
         if (rf.dynamic) {
@@ -312,11 +328,11 @@ struct Simulation::Impl {
           dBodySetMass(body, &m);
           dGeomSetBody(g, body);
           set_body_pose(body, pose);
-          dGeomSetData(g, tag_ptr(kTagDynamic));
+          dGeomSetData(g, tag_ptr(kTagDynamic, bound));
           add_dynamic_scene(g, detail::convex_mesh(shape), rgba, name);
           dynamic_obstacles.push_back({body, g, name});
         } else {
-          place_static(g, pose, detail::convex_mesh(shape), rgba);
+          place_static(g, pose, detail::convex_mesh(shape), rgba, bound);
         }
       }
       ++field;
@@ -371,7 +387,7 @@ struct Simulation::Impl {
     for (std::size_t j = 0; j < model.joints.size(); ++j)
       child_joints[static_cast<std::size_t>(model.joints[j].parent_link)].push_back(static_cast<int>(j));
     std::vector<int> stack{0};
-    bodies.push_back(Body{nullptr, 0, Eigen::Vector3d::Zero(), 0.0});
+    bodies.push_back(Body{nullptr, 0, Eigen::Vector3d::Zero(), 0.0, false});
     link_body[0] = 0;
     while (!stack.empty()) {
       const int l = stack.back();
@@ -383,7 +399,7 @@ struct Simulation::Impl {
           link_body[c] = link_body[static_cast<std::size_t>(l)];
           link_in_root[c] = link_in_root[static_cast<std::size_t>(l)] * jt.origin;
         } else {
-          bodies.push_back(Body{nullptr, jt.child_link, Eigen::Vector3d::Zero(), 0.0});
+          bodies.push_back(Body{nullptr, jt.child_link, Eigen::Vector3d::Zero(), 0.0, false});
           link_body[c] = static_cast<int>(bodies.size()) - 1;
         }
         stack.push_back(jt.child_link);
@@ -443,6 +459,8 @@ struct Simulation::Impl {
       bodies[b].id = id;
     }
     root_body = link_body[0];
+    for (int wj : model.wheel_joints)
+      bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(wj)].child_link)])].wheel = true;
 
     // collision geoms, in the body (centre-of-mass) frame
     for (std::size_t l = 0; l < nl; ++l) {
@@ -454,14 +472,25 @@ struct Simulation::Impl {
           tag = kTagWheel0 + i;
       for (const Geometry& geo : model.links[l].collisions) {
         dGeomID g = nullptr;
+        double bound = 0.0;
         switch (geo.type) {
-          case GeometryType::Box: g = dCreateBox(rover_space, geo.box_size.x(), geo.box_size.y(), geo.box_size.z()); break;
-          case GeometryType::Cylinder: g = dCreateCylinder(rover_space, geo.radius, geo.length); break;
-          case GeometryType::Sphere: g = dCreateSphere(rover_space, geo.radius); break;
+          case GeometryType::Box:
+            g = dCreateBox(rover_space, geo.box_size.x(), geo.box_size.y(), geo.box_size.z());
+            bound = 0.5 * geo.box_size.norm();
+            break;
+          case GeometryType::Cylinder:
+            g = dCreateCylinder(rover_space, geo.radius, geo.length);
+            bound = std::hypot(geo.radius, 0.5 * geo.length);
+            break;
+          case GeometryType::Sphere:
+            g = dCreateSphere(rover_space, geo.radius);
+            bound = geo.radius;
+            break;
           case GeometryType::Mesh: {
             if (geo.mesh < 0 || geo.mesh >= static_cast<int>(model.meshes.size())) continue;
             const Mesh& mesh = model.meshes[static_cast<std::size_t>(geo.mesh)];
             if (mesh.indices.size() < 3) continue;
+            for (const auto& v : mesh.vertices) bound = std::max(bound, static_cast<double>(v.norm()));
             dTriMeshDataID td = dGeomTriMeshDataCreate();
             trimesh_data.push_back(td);
             dGeomTriMeshDataBuildSingle(td, mesh.vertices.data(), sizeof(Eigen::Vector3f),
@@ -479,7 +508,7 @@ struct Simulation::Impl {
         dMatrix3 R;
         to_ode_rotation(off.rotation, R);
         dGeomSetOffsetRotation(g, R);
-        dGeomSetData(g, tag_ptr(tag));
+        dGeomSetData(g, tag_ptr(tag, bound));
         rover_geoms.push_back(g);
       }
     }
@@ -620,6 +649,13 @@ struct Simulation::Impl {
   void collide_pair(dGeomID o1, dGeomID o2) {
     dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
     if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+    const double r1 = geom_bound(o1), r2 = geom_bound(o2);
+    if (r1 > 0.0 && r2 > 0.0) {
+      const dReal* c1 = dGeomGetPosition(o1);
+      const dReal* c2 = dGeomGetPosition(o2);
+      const double dx = c1[0] - c2[0], dy = c1[1] - c2[1], dz = c1[2] - c2[2];
+      if (dx * dx + dy * dy + dz * dz > (r1 + r2) * (r1 + r2)) return;
+    }
     const int max_n = world.contact.max_per_pair;
     int n = dCollide(o1, o2, max_n, &contact_buffer[0].geom, sizeof(dContact));
     if (n <= 0) return;
@@ -748,19 +784,36 @@ struct Simulation::Impl {
   }
 
   void step() {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
     apply_command();
     contacts_this_step = 0;
     wheel_touch.fill(false);
-    for (dGeomID g : rover_geoms) dSpaceCollide2(g, reinterpret_cast<dGeomID>(static_space), this, &near_callback);
+    if (use_grid) {
+      for (dGeomID g : rover_geoms) grid.query(g, [&](dGeomID st) { collide_pair(g, st); });
+    } else {
+      for (dGeomID g : rover_geoms) dSpaceCollide2(g, reinterpret_cast<dGeomID>(static_space), this, &near_callback);
+    }
     if (!dynamic_obstacles.empty()) {
       dSpaceCollide(dynamic_space, this, &near_callback);
-      dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(static_space), this, &near_callback);
+      for (const auto& d : dynamic_obstacles) {
+        if (use_grid)
+          grid.query(d.geom, [&](dGeomID st) { collide_pair(d.geom, st); });
+        else
+          dSpaceCollide2(d.geom, reinterpret_cast<dGeomID>(static_space), this, &near_callback);
+      }
       dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(rover_space), this, &near_callback);
     }
+    const auto t1 = Clock::now();
     dWorldQuickStep(ode_world, world.physics.dt);
     dJointGroupEmpty(contact_group);
+    const auto t2 = Clock::now();
     ++step_count;
     read_state();
+    timing.collide_s += std::chrono::duration<double>(t1 - t0).count();
+    timing.solve_s += std::chrono::duration<double>(t2 - t1).count();
+    timing.state_s += std::chrono::duration<double>(Clock::now() - t2).count();
+    timing.contacts += contacts_this_step;
   }
 
   void track_joints() {
@@ -887,7 +940,10 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
   for (const auto& r : world.ramps) grow(r.position.head<2>(), r.length + r.width);
   for (const auto& b : world.boxes) grow(b.position.head<2>(), b.size.norm());
   for (const auto& t : world.mission) grow(t.point.head<2>(), 2.0);
-  if (ph.space == "hash") {
+  m.use_grid = ph.space == "grid";
+  if (m.use_grid) {
+    m.static_space = dSimpleSpaceCreate(nullptr);  // owns the static geoms; the grid does the broad phase
+  } else if (ph.space == "hash") {
     m.static_space = dHashSpaceCreate(nullptr);
     dHashSpaceSetLevels(m.static_space, -3, 4);
   } else {
@@ -903,6 +959,7 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
   m.merge_count.resize(m.contact_buffer.size());
 
   m.build_terrain();
+  if (m.use_grid) m.grid.build(m.static_geoms);
   m.build_rover();
   m.build_scene_rover();
   m.read_state();
@@ -933,17 +990,13 @@ bool Simulation::finite() const {
 
 void Simulation::max_speeds(double& linear, double& angular) const {
   linear = angular = 0.0;
-  for (std::size_t b = 0; b < impl_->bodies.size(); ++b) {
-    linear = std::max(linear, to_eigen(dBodyGetLinearVel(impl_->bodies[b].id)).norm());
-    // wheels spin by design: count their angular speed only off the axle... simply skip wheel bodies
-    bool wheel = false;
-    for (int wj : impl_->model.wheel_joints)
-      if (impl_->link_body[static_cast<std::size_t>(impl_->model.joints[static_cast<std::size_t>(wj)].child_link)] ==
-          static_cast<int>(b))
-        wheel = true;
-    if (!wheel) angular = std::max(angular, to_eigen(dBodyGetAngularVel(impl_->bodies[b].id)).norm());
+  for (const auto& b : impl_->bodies) {
+    linear = std::max(linear, to_eigen(dBodyGetLinearVel(b.id)).norm());
+    if (!b.wheel) angular = std::max(angular, to_eigen(dBodyGetAngularVel(b.id)).norm());  // wheels spin by design
   }
 }
+
+const StepTiming& Simulation::timing() const { return impl_->timing; }
 
 double Simulation::joint_position(int joint) const { return impl_->joint_unwrapped[static_cast<std::size_t>(joint)]; }
 double Simulation::joint_rate(int joint) const { return impl_->joint_rate(joint); }

@@ -289,7 +289,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       e.number("sor", p.sor, 0.1, 2.0);
       e.number("erp", p.erp, 0.0, 1.0);
       e.number("cfm", p.cfm, 0.0, 1.0);
-      e.choice("space", p.space, {"quadtree", "hash"});
+      e.choice("space", p.space, {"grid", "quadtree", "hash"});
     } else if (kind == "contact") {
       once();
       Element e(c, path, {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",

@@ -67,6 +67,8 @@ struct RunSummary {
   double dt = 0.0;
   long steps = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0, real_time_factor = 0.0;
+  double cpu_time_s = 0.0;            ///< CPU time of the running thread over the step loop
+  double cpu_real_time_factor = 0.0;  ///< sim_time_s / cpu_time_s: the real-time factor on an idle core
   double distance_m = 0.0, max_roll_deg = 0.0, max_pitch_deg = 0.0;
   double min_stability_margin = 0.0;  ///< rad, the smallest force angle (Papadopoulos-Rey) seen
   double final_x = 0, final_y = 0, final_z = 0, final_roll = 0, final_pitch = 0, final_yaw = 0;  ///< m, deg
@@ -75,6 +77,9 @@ struct RunSummary {
   bool interrupted = false;
   long telemetry_rows = 0;
   double mean_step_us = 0.0;          ///< wall time per physics step, microseconds
+  double mean_collide_us = 0.0;       ///< of which collision detection and actuators
+  double mean_solve_us = 0.0;         ///< of which dWorldQuickStep
+  double mean_contacts = 0.0;         ///< contact points per step
   double max_differential_error_deg = 0.0;  ///< max |pitch - mean rocker world pitch| (deg), a physics check
 };
 
@@ -82,7 +87,10 @@ struct RunSummary {
 /// other exceptions are internal errors. Outputs written before a failure are flushed.
 RunSummary run_simulation(const RunOptions& options);
 
-/// The summary as JSON text (DESIGN.md keys, plus `interrupted`, `telemetry_rows`, `mean_step_us`).
+/// The summary as JSON text (DESIGN.md keys, plus `interrupted`, `max_differential_error_deg`,
+/// `telemetry_rows`, `mean_step_us` and `mean_contacts`). The CPU time and the collide / solve split stay
+/// out of it (the only timing keys are wall_time_s, real_time_factor and mean_step_us): rover_sim prints
+/// them in its closing line.
 std::string summary_json(const RunSummary& summary);
 
 /// The telemetry CSV header line (no newline).

@@ -54,6 +54,14 @@ struct RoverState {
   int contacts = 0;                                           ///< contact points this step
 };
 
+/// Where the step time goes (wall clock, accumulated over all steps so far).
+struct StepTiming {
+  double collide_s = 0.0;  ///< s, actuators and collision detection (contact joints created)
+  double solve_s = 0.0;    ///< s, dWorldQuickStep
+  double state_s = 0.0;    ///< s, reading the state back
+  long contacts = 0;       ///< contact points, summed over the steps
+};
+
 /// \brief The simulated world. Construction builds everything; step() advances by dt; never allocates
 /// on the step path once the contact buffers have grown to their working size.
 class Simulation {
@@ -78,6 +86,9 @@ class Simulation {
   bool finite() const;
   /// Largest |linear velocity| (m/s) and |angular velocity| (rad/s) over the rover's bodies.
   void max_speeds(double& linear, double& angular) const;
+
+  /// Accumulated step timing.
+  const StepTiming& timing() const;
 
   /// Angle (rad or m) and rate of any moving model joint (index into model().joints).
   double joint_position(int joint) const;

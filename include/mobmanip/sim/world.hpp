@@ -21,7 +21,7 @@ struct PhysicsSettings {
   double sor = 1.3;                                ///< over-relaxation of quickstep
   double erp = 0.2;                                ///< joint error reduction (world ERP)
   double cfm = 1e-7;                               ///< joint constraint force mixing (world CFM)
-  std::string space = "quadtree";                  ///< static collision space: quadtree | hash
+  std::string space = "grid";                      ///< static broad phase: grid (ours) | quadtree | hash (ODE's)
 };
 
 /// Contact model (<contact>): friction pyramid (dContactApprox1) with the rolling direction as fdir1.
