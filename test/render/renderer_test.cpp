@@ -255,6 +255,34 @@ TEST_F(RendererTest, HeightfieldIsShadedFromItsSlopes) {
   EXPECT_GT(stats_.terrain_tiles_drawn, 0);
 }
 
+// What is drawn is what collides: one cell with only its (+x, +y) corner raised 1 m. With ODE's cut the
+// surface at the cell centre is at 0 and a small box there shows from above; with the mirrored cut the
+// surface there is at 0.5 m and buries it.
+TEST_F(RendererTest, DrawnHeightfieldFollowsTheRequestedDiagonal) {
+  ms::SceneHeightfield hf;
+  hf.samples_x = hf.samples_y = 2;
+  hf.size_x = hf.size_y = 2.0;
+  hf.heights = {0.0f, 0.0f, 0.0f, 1.0f};
+  hf.rgba = Eigen::Vector4f(0.3f, 0.7f, 0.3f, 1.0f);
+  scene_.heightfields.push_back(hf);
+  scene_.ground_plane = false;
+  scene_.meshes[0] = mr::make_box(Eigen::Vector3f(0.1f, 0.1f, 0.1f));
+  poses_.bodies[0].translation = Eigen::Vector3d(0.0, 0.0, 0.25);  // top at 0.35 m
+  view_.eye = Eigen::Vector3d(0.0, 0.0, 5.0);
+  view_.target = Eigen::Vector3d::Zero();
+  view_.up = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d box_top(0.0, 0.0, 0.35);
+  auto options = small_options();
+  options.edge_antialiasing = false;
+
+  scene_.heightfields[0].diagonal = ms::HeightfieldDiagonal::kOde;
+  EXPECT_TRUE(is_box_red(at(render(options), box_top))) << "ODE's cut: the box stands above the surface";
+  scene_.heightfields[0].diagonal = ms::HeightfieldDiagonal::kMirrored;
+  const Rgb buried = at(render(options), box_top);
+  EXPECT_FALSE(is_box_red(buried));
+  EXPECT_GT(buried.g, buried.r) << "mirrored cut: terrain (green) covers the box";
+}
+
 TEST_F(RendererTest, DistantTerrainUsesCoarserLevels) {
   ms::SceneHeightfield hf;
   hf.samples_x = hf.samples_y = 257;
