@@ -86,7 +86,7 @@ std::unique_ptr<GlContext> create_osmesa_context(const GlContextOptions& options
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (options.core_profile) context = OSMesaCreateContextAttribs(attributes, nullptr);
   core = context != nullptr;
 #endif
   if (context == nullptr) context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);

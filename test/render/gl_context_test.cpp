@@ -50,6 +50,18 @@ TEST(GlContext, OsMesaGivesACoreContext) {
   expect_renders(*context);
 }
 
+TEST(GlContext, OsMesaLegacyFallbackRendersToo) {
+  mr::GlContextOptions options;
+  options.core_profile = false;  // the path taken when OSMesaCreateContextAttribs is missing or fails
+  std::string error;
+  auto context = mr::create_osmesa_context(options, &error);
+  if (!context && error.find("built without") != std::string::npos) GTEST_SKIP() << error;
+  ASSERT_TRUE(context) << error;
+  EXPECT_FALSE(context->is_core_profile());
+  EXPECT_NE(context->description().find("legacy"), std::string::npos) << context->description();
+  expect_renders(*context);
+}
+
 TEST(GlContext, EglSurfacelessRendersTheSameScene) {
   mr::GlContextOptions options;
   std::string error;

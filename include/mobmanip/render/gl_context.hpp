@@ -57,7 +57,8 @@ enum class GlBackend {
 /// Options for creating an off-screen context.
 struct GlContextOptions {
   GlBackend backend = GlBackend::kAuto;
-  int width = 640;  ///< size of the backend's own buffer (px); the renderer uses its own FBOs
+  bool core_profile = true;  ///< OSMesa: ask for 3.3 core first; false goes straight to the legacy context
+  int width = 640;           ///< size of the backend's own buffer (px); the renderer uses its own FBOs
   int height = 480;
   /// llvmpipe rasterizer threads (sets LP_NUM_THREADS before the first context when it is unset);
   /// 0 = one per hardware thread.
