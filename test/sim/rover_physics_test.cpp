@@ -193,3 +193,32 @@ TEST(Determinism, SameWorldTwiceInOneProcessGivesTheSameState) {
 
 }  // namespace
 }  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+RunSummary run_text_world(const std::string& name, const std::string& body) {
+  RunOptions o;
+  o.world_path = temp_file(name, "<world name=\"" + name + "\" duration=\"20\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                     "\"" + body + "</world>");
+  return run_simulation(o);
+}
+
+// Outcomes: a rover spawned on its side has tipped over; one driving into a wall is stuck.
+TEST(Outcomes, RoverOnItsSideHasTippedOver) {
+  const RunSummary s = run_text_world("side.world", " position=\"0 0 0.3\" rpy_deg=\"85 0 0\"/><ground/>"
+                                                    "<mission><drive_to position=\"3 0\"/></mission>");
+  EXPECT_EQ(s.outcome, "tipped_over");
+  EXPECT_GT(s.max_roll_deg, 60.0);
+}
+
+TEST(Outcomes, RoverDrivingIntoAWallIsStuck) {
+  const RunSummary s = run_text_world("wall.world", "/><ground/><box position=\"1.2 0 0.5\" size=\"0.3 3 1\"/>"
+                                                    "<outcome stuck_time=\"3\"/><mission><drive_to position=\"4 0\"/></mission>");
+  EXPECT_EQ(s.outcome, "stuck");
+  EXPECT_LT(s.final_x, 1.0);
+  EXPECT_LT(s.sim_time_s, 15.0);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
