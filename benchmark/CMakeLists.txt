@@ -16,7 +16,7 @@ else()
   message(STATUS "mobmanip_bench: Orocos KDL not found, KDL baselines skipped")
 endif()
 
-if(TARGET mobmanip_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp)
+if(TARGET mobmanip_render)
   target_sources(mobmanip_bench PRIVATE bench_render.cpp)
   target_link_libraries(mobmanip_bench PRIVATE mobmanip::render)
 endif()

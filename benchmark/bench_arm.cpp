@@ -62,7 +62,8 @@ void BM_JacobianGeneralDh(benchmark::State& state) {
 }
 BENCHMARK(BM_JacobianGeneralDh);
 
-// One solve per iteration over the whole target set; success_rate by the independent FK check.
+// One solve per iteration over the whole target set; success_rate by the independent FK check, and
+// median_us the median of the per-solve times (the distribution is skewed by the solves that restart).
 void run_ik(benchmark::State& state, mobmanip::IkTask task) {
   const auto& t = targets();
   mobmanip::IkOptions o;
@@ -70,8 +71,12 @@ void run_ik(benchmark::State& state, mobmanip::IkTask task) {
   o.tolerance = mobmanip::bench::kTolerance;
   std::size_t i = 0;
   long ok = 0, n = 0, iterations = 0;
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(state.max_iterations));
   for (auto _ : state) {
-    const auto r = mobmanip::solve_ik(t.arm, t.pose[i], mobmanip::PaperArm::JointVector::Zero(), o);
+    mobmanip::IkResult<5> r;
+    times.push_back(mobmanip::bench::timed(
+        [&] { r = mobmanip::solve_ik(t.arm, t.pose[i], mobmanip::PaperArm::JointVector::Zero(), o); }));
     benchmark::DoNotOptimize(r);
     ok += r.ok() && mobmanip::bench::reaches(t.arm, r.q, t.pose[i], task == mobmanip::IkTask::Pose);
     iterations += r.iterations;
@@ -80,6 +85,7 @@ void run_ik(benchmark::State& state, mobmanip::IkTask task) {
   }
   state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
   state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(n);
+  state.counters["median_us"] = mobmanip::bench::median_us(std::move(times));
 }
 
 void BM_IkPosition(benchmark::State& state) {

@@ -66,14 +66,18 @@ void run_kdl_ik(benchmark::State& state, Solver& solver, bool orientation) {
   KDL::JntArray q0(5), q(5);
   std::size_t i = 0;
   long ok = 0, n = 0;
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(state.max_iterations));
   for (auto _ : state) {
-    const int rc = solver.CartToJnt(q0, goals[i], q);
+    int rc = 0;
+    times.push_back(mobmanip::bench::timed([&] { rc = solver.CartToJnt(q0, goals[i], q); }));
     benchmark::DoNotOptimize(q);
     ok += rc >= 0 && mobmanip::bench::reaches(t.arm, from_kdl(q), t.pose[i], orientation);
     ++n;
     if (++i == goals.size()) i = 0;
   }
   state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+  state.counters["median_us"] = mobmanip::bench::median_us(std::move(times));
 }
 
 void BM_KDL_IkNRJL(benchmark::State& state) {

@@ -3,6 +3,9 @@
 // limits +-2.6 rad), 10,000 random configurations within the limits (fixed seed), their FK poses as
 // targets, each solved from q = 0 with tolerance 1e-6. Shared by our benchmarks and KDL's.
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "mobmanip/detail/random.hpp"
@@ -35,14 +38,32 @@ inline const TargetSet& targets() {
   return set;
 }
 
-/// Independent success check used for every solver (ours and KDL's): FK of the answer within 1e-5 of
-/// the target position and, when `orientation`, 1e-5 rad of its orientation.
+/// Independent success check used for every solver (ours and KDL's): FK of the answer within the protocol
+/// tolerance (1e-6 m, and 1e-6 rad when `orientation`; plus 1e-9 relative for FK's own rounding).
 inline bool reaches(const PaperArm& arm, const PaperArm::JointVector& q, const Frame& target, bool orientation) {
+  constexpr double kCheck = kTolerance * (1.0 + 1e-9);
   const Frame f = arm.tool_pose(q);
-  if ((f.translation - target.translation).norm() > 1e-5) return false;
+  if ((f.translation - target.translation).norm() > kCheck) return false;
   if (!orientation) return true;
   const Eigen::Matrix3d d = target.rotation * f.rotation.transpose();
-  return std::acos(std::min(1.0, 0.5 * (d.trace() - 1.0))) <= 1e-5;
+  const Eigen::Vector3d v(d(2, 1) - d(1, 2), d(0, 2) - d(2, 0), d(1, 0) - d(0, 1));
+  return std::atan2(0.5 * v.norm(), 0.5 * (d.trace() - 1.0)) <= kCheck;
+}
+
+/// Times one call (s) with the steady clock; used to report the median solve time over a target set.
+template <class F>
+double timed(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The median of the per-solve times (us), reported as the `median_us` counter.
+inline double median_us(std::vector<double> seconds) {
+  if (seconds.empty()) return 0.0;
+  const auto mid = seconds.begin() + static_cast<std::ptrdiff_t>(seconds.size() / 2);
+  std::nth_element(seconds.begin(), mid, seconds.end());
+  return *mid * 1e6;
 }
 
 }  // namespace mobmanip::bench

@@ -22,6 +22,13 @@ double pitch_of(const Frame& f) {
   return std::atan2(a.z(), a.dot(u));
 }
 
+// The roll argument that reproduces q's tool frame: q5 on the front shoulder (the arm plane faces the
+// tool point), q5 - pi on the back one.
+double front_roll_of(const Q& q, const Frame& f) {
+  const double r = f.translation.x() * std::cos(q[0]) + f.translation.y() * std::sin(q[0]);
+  return r >= 0.0 ? q[4] : q[4] - M_PI;
+}
+
 bool contains(const mobmanip::AnalyticIkSolutions& s, const Q& q, double tol) {
   for (int i = 0; i < s.count; ++i) {
     if ((s.q[static_cast<std::size_t>(i)] - q).cwiseAbs().maxCoeff() < tol) return true;
@@ -37,7 +44,7 @@ TEST(AnalyticIk, PositionPitchRoundTripRecoversTheConfigurationAndCoversAllBranc
   for (int k = 0; k < 20000; ++k) {
     const Q q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
     const Frame f = arm.tool_pose(q);
-    const auto s = mobmanip::solve_position_pitch(arm, f.translation, pitch_of(f), q[4]);
+    const auto s = mobmanip::solve_position_pitch(arm, f.translation, pitch_of(f), front_roll_of(q, f));
     ASSERT_EQ(s.status, AnalyticIkStatus::Ok) << q.transpose();
     EXPECT_TRUE(contains(s, q, 1e-7)) << q.transpose();
     for (int i = 0; i < s.count; ++i) {
@@ -118,9 +125,28 @@ TEST(AnalyticIk, TargetOnTheBaseAxisUsesTheAzimuthHint) {
   const auto s = mobmanip::solve_position_pitch(arm, on_axis, -M_PI / 2, 0.0, 0.7);
   ASSERT_TRUE(s.ok()) << to_string(s.status);
   for (int i = 0; i < s.count; ++i) {
-    EXPECT_LT((arm.tool_position(s.q[static_cast<std::size_t>(i)]) - on_axis).norm(), 1e-10);
+    const Q& qi = s.q[static_cast<std::size_t>(i)];
+    EXPECT_LT((arm.tool_position(qi) - on_axis).norm(), 1e-10);
+    // q1 is the hint (front shoulder) or the hint + pi, wrapped (back shoulder)
+    const double d = mobmanip::detail::wrap_angle(qi[0] - 0.7);
+    EXPECT_TRUE(std::fabs(d) < 1e-12 || std::fabs(std::fabs(d) - M_PI) < 1e-12) << qi[0];
   }
   (void)f0;
+}
+
+TEST(AnalyticIk, EverySolutionReachesTheSameToolFrame) {
+  // front and back shoulders differ in q5 by pi, so that the roll means the same tool frame on both
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(34);
+  for (int k = 0; k < 5000; ++k) {
+    const Q q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    const Frame f = arm.tool_pose(q);
+    const auto s = mobmanip::solve_position_pitch(arm, f.translation, pitch_of(f), front_roll_of(q, f));
+    EXPECT_GE(s.count, 1);
+    for (int i = 0; i < s.count; ++i) {
+      EXPECT_LT((arm.tool_pose(s.q[static_cast<std::size_t>(i)]).rotation - f.rotation).norm(), 1e-9);
+    }
+  }
 }
 
 TEST(AnalyticIk, AgreesWithTheIterativeSolver) {
@@ -134,9 +160,14 @@ TEST(AnalyticIk, AgreesWithTheIterativeSolver) {
     const Frame f = arm.tool_pose(q);
     const auto it = mobmanip::solve_ik(arm, f, Q::Zero(), o);
     ASSERT_TRUE(it.ok()) << q.transpose();
-    // the iterative answer is one of the closed-form branches (q5 is free in this task: use its value)
-    const auto s = mobmanip::solve_position_pitch(arm, f.translation, pitch_of(f), it.q[4]);
-    EXPECT_TRUE(contains(s, it.q, 1e-6)) << it.q.transpose();
+    // the iterative answer is one of the closed-form branches on q1..q4 (q5 is free in this task)
+    // (a roll of pi/2 keeps q5 within the limits on both shoulders: pi/2 and -pi/2)
+    const auto s = mobmanip::solve_position_pitch(arm, f.translation, pitch_of(f), M_PI / 2);
+    bool found = false;
+    for (int i = 0; i < s.count; ++i) {
+      found = found || (s.q[static_cast<std::size_t>(i)].head<4>() - it.q.head<4>()).cwiseAbs().maxCoeff() < 1e-6;
+    }
+    EXPECT_TRUE(found) << it.q.transpose();
   }
 }
 

@@ -42,6 +42,28 @@ TEST(CartesianLine, Fig12MoveAlongYStaysOnTheLine) {
   EXPECT_EQ(line.failed_at, 1.0);
 }
 
+TEST(CartesianLine, CommandedPointMatchesTheJointsAtEverySample) {
+  const PaperArm arm;
+  const Q q0 = start_configuration();
+  const auto line = mobmanip::plan_cartesian_line(arm, q0, arm.tool_position(q0) + Vector3d(0, 0.4, 0), max_velocity());
+  ASSERT_TRUE(line.ok());
+  for (const auto& s : line.samples) EXPECT_LT((s.commanded - s.actual).norm(), 1e-5) << s.time;
+}
+
+TEST(CartesianLine, ShortLineStillStartsAndStopsAtRest) {
+  // 1.5 mm, shorter than the 2 mm spacing: rest to rest under a takes at least 2 sqrt(L / a)
+  const PaperArm arm;
+  const Q q0 = start_configuration();
+  const double L = 0.0015;
+  CartesianLineOptions o;
+  const auto line =
+      mobmanip::plan_cartesian_line(arm, q0, arm.tool_position(q0) + Vector3d(0, L, 0), max_velocity(), o);
+  ASSERT_TRUE(line.ok());
+  EXPECT_GE(line.duration, 2.0 * std::sqrt(L / o.max_tool_acceleration) * (1 - 1e-9));
+  EXPECT_EQ((line.samples.front().q - q0).norm(), 0.0);
+  EXPECT_GE(line.samples.size(), 3u);
+}
+
 TEST(CartesianLine, RespectsJointVelocityAndToolSpeedLimits) {
   const PaperArm arm;
   const Q q0 = start_configuration();
@@ -93,9 +115,9 @@ TEST(CartesianLine, UnreachableGoalStopsWhereTheWorkspaceEnds) {
   EXPECT_EQ(line.status, CartesianLineStatus::IkFailed);
   EXPECT_GT(line.failed_at, 0.0);
   EXPECT_LT(line.failed_at, 0.5);
-  // the reach sphere bounds where it can have stopped
+  // the reach sphere about the shoulder bounds where it can have stopped
   const Vector3d last = p0 + line.failed_at * (goal - p0);
-  EXPECT_LE(last.norm(), arm.reach_bound() + 0.01);
+  EXPECT_LE((last - arm.reach_centre()).norm(), arm.reach_bound() + 0.01);
 }
 
 TEST(CartesianLine, InvalidInputs) {
@@ -111,6 +133,11 @@ TEST(CartesianLine, InvalidInputs) {
   CartesianLineOptions o;
   o.dt = 0;
   EXPECT_EQ(mobmanip::plan_cartesian_line(arm, q0, goal, max_velocity(), o).status, CartesianLineStatus::InvalidInput);
+  o = CartesianLineOptions{};
+  o.spacing = 1e-12;  // would be 1e11 samples
+  const auto tiny = mobmanip::plan_cartesian_line(arm, q0, goal, max_velocity(), o);
+  EXPECT_EQ(tiny.status, CartesianLineStatus::InvalidInput);
+  EXPECT_EQ(tiny.failed_at, 0.0);
 }
 
 }  // namespace

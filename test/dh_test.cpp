@@ -230,7 +230,41 @@ TEST(DhChain, LimitsAndReach) {
   EXPECT_FALSE(chain.within_limits(q));
   q[2] = std::nan("");
   EXPECT_FALSE(chain.within_limits(q));
-  EXPECT_NEAR(chain.reach_bound(), kP.l1 + kP.l2 + kP.l3 + kP.l4 + kP.l5, 1e-15);
+  // d1 is fixed under joint 1, so it moves the centre; every other link adds sqrt(a^2 + d^2)
+  EXPECT_LT((chain.reach_centre() - Vector3d(0, 0, kP.l1)).norm(), 1e-15);
+  EXPECT_NEAR(chain.reach_bound(), kP.l2 + kP.l3 + kP.l4 + kP.l5, 1e-15);
+}
+
+TEST(DhChain, ReachBoundHoldsForRandomChainsAndConfigurations) {
+  mobmanip::detail::SplitMix64 rng(16);
+  for (int k = 0; k < 200; ++k) {
+    std::array<DhJoint, 4> j{};
+    for (auto& row : j) {
+      row.type = rng.uniform() < 0.25 ? mobmanip::JointType::Prismatic : mobmanip::JointType::Revolute;
+      row.a = rng.uniform(-0.5, 0.5);
+      row.d = rng.uniform(-0.5, 0.5);
+      row.alpha = rng.uniform(-3, 3);
+      row.theta = rng.uniform(-3, 3);
+      row.lower = row.type == mobmanip::JointType::Prismatic ? -0.3 : -3.0;
+      row.upper = -row.lower;
+    }
+    Frame base, tool;
+    base.rotation = Eigen::AngleAxisd(rng.uniform(-3, 3), Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+    base.translation = Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    tool.translation = Vector3d(rng.uniform(-0.2, 0.2), 0.1, rng.uniform(-0.2, 0.2));
+    const DhChain<4> chain(j, base, tool);
+    for (int n = 0; n < 200; ++n) {
+      const auto q = mobmanip::test::random_in<4>(rng, chain.lower_limits(), chain.upper_limits());
+      EXPECT_LE((chain.tool_pose(q).translation - chain.reach_centre()).norm(), chain.reach_bound() + 1e-12);
+    }
+  }
+}
+
+TEST(DhChain, DefaultChainIsValid) {
+  const DhChain<2> chain;
+  const Frame f = chain.tool_pose(DhChain<2>::JointVector(0.3, -0.2));
+  EXPECT_NEAR(f.rotation.determinant(), 1.0, 1e-15);
+  EXPECT_LT((f.rotation - Eigen::AngleAxisd(0.1, Vector3d::UnitZ()).toRotationMatrix()).norm(), 1e-15);
 }
 
 }  // namespace

@@ -89,14 +89,25 @@ Frame inconsistent_pose(const PaperArm& arm) {
   return t;
 }
 
+TEST(IkStatusTest, BelowTheBaseBeyondTheShoulderSphereIsUnreachable) {
+  // (0, 0, -0.85) is within 1 m of the base but 1.0 m from the shoulder, beyond l2 + l3 + |(l4, l5)|
+  const PaperArm arm;
+  IkOptions o;
+  o.task = IkTask::Position;
+  const auto r = mobmanip::solve_ik(arm, mobmanip::position_target(Vector3d(0, 0, -0.85)), Q::Zero(), o);
+  EXPECT_EQ(r.status, IkStatus::Unreachable);
+  EXPECT_EQ(r.attempts, 0);
+}
+
 TEST(IkStatusTest, InconsistentPoseIsNotConverged) {
   const PaperArm arm;
   const Frame t = inconsistent_pose(arm);
   IkOptions o;
   o.max_attempts = 10;
   const auto r = mobmanip::solve_ik(arm, t, Q::Zero(), o);
-  EXPECT_TRUE(r.status == IkStatus::Stalled || r.status == IkStatus::MaxIterations) << to_string(r.status);
-  EXPECT_FALSE(r.ok());
+  // every attempt stops in a local minimum long before its 30-iteration budget
+  EXPECT_EQ(r.status, IkStatus::Stalled) << to_string(r.status);
+  EXPECT_LT(r.iterations, 10 * o.max_iterations);
   EXPECT_GT(r.orientation_error, 0.1);
   EXPECT_TRUE(r.q.allFinite());
   EXPECT_EQ(r.attempts, 10);
@@ -120,6 +131,21 @@ TEST(IkStatusTest, NonFiniteInputIsInvalid) {
   o = IkOptions{};
   o.weights[2] = NAN;
   EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput);
+  // a target whose rotation is not a rotation
+  Frame skew = good;
+  skew.rotation(0, 1) += 0.1;
+  EXPECT_EQ(mobmanip::solve_ik(arm, skew, Q::Zero()).status, IkStatus::InvalidInput);
+  Frame mirror = good;
+  mirror.rotation.col(2) *= -1.0;
+  EXPECT_EQ(mobmanip::solve_ik(arm, mirror, Q::Zero()).status, IkStatus::InvalidInput);
+  // nothing weighted: nothing to solve
+  o = IkOptions{};
+  o.weights.setZero();
+  EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput);
+  o = IkOptions{};
+  o.task = IkTask::Position;
+  o.weights << 0, 0, 0, 1, 1, 1;  // the position task ignores the orientation rows: none left
+  EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput);
   // an infinite rotation is irrelevant to the position task
   o = IkOptions{};
   o.task = IkTask::Position;
@@ -135,6 +161,23 @@ TEST(IkStatusTest, TimeBudgetEndsTheSearch) {
   const auto r = mobmanip::solve_ik(arm, t, Q::Zero(), o);
   EXPECT_EQ(r.status, IkStatus::Timeout);
   EXPECT_LT(r.attempts, 1000000);
+}
+
+TEST(IkOptionsTest, LimitsCanBeLifted) {
+  // a target reachable only with q2 beyond its 2.6 rad limit (arm folded back over itself)
+  const PaperArm arm;
+  Q q;
+  q << 0.0, 2.9, -0.4, 0.2, 0.0;
+  IkOptions o;
+  o.task = IkTask::Pose;
+  o.max_attempts = 20;
+  const Frame t = arm.tool_pose(q);
+  const auto limited = mobmanip::solve_ik(arm, t, q, o);
+  EXPECT_TRUE(arm.within_limits(limited.q));
+  o.enforce_limits = false;
+  const auto free = mobmanip::solve_ik(arm, t, q, o);
+  ASSERT_TRUE(free.ok());
+  EXPECT_LT((free.q - q).norm(), 1e-6);  // seeded at the answer, it stays there
 }
 
 TEST(IkOptionsTest, ZeroWeightRowsAreIgnored) {

@@ -1,17 +1,23 @@
 // Proves that the per-call paths of the library never touch the heap: FK, Jacobians, iterative and
-// closed-form IK, the wheel model, the ICR solver and the stability measure. Every global operator new
-// of this binary is counted; the counter itself is checked to see allocations.
-#include <gtest/gtest.h>
-
+// closed-form IK (with restarts and the time budget), the wheel model, the ICR solver and the stability
+// measure. Two independent counters: every global operator new of this binary, and every Eigen heap
+// allocation (EIGEN_RUNTIME_NO_MALLOC routes Eigen's malloc check through eigen_assert, which this file
+// turns into a counter so that it works in release builds). Both counters are checked to see allocations.
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-#include "mobmanip/mobmanip.hpp"
-
 namespace {
 std::atomic<long> g_news{0};
+std::atomic<long> g_eigen_asserts{0};
 }  // namespace
+
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x) ((x) ? (void)0 : (void)++g_eigen_asserts)
+
+#include <gtest/gtest.h>
+
+#include "mobmanip/mobmanip.hpp"
 
 void* operator new(std::size_t size) {
   ++g_news;
@@ -27,21 +33,29 @@ void operator delete(void* p, std::size_t) noexcept {
 
 namespace {
 
+using mobmanip::Frame;
 using mobmanip::PaperArm;
 using Q = PaperArm::JointVector;
 
-// Runs f and returns how many heap allocations it made.
+// Runs f with Eigen's heap forbidden and returns how many heap allocations (new or Eigen) it made.
 template <class F>
 long allocations_of(F&& f) {
-  const long before = g_news.load();
+  const long before = g_news.load() + g_eigen_asserts.load();
+  Eigen::internal::set_is_malloc_allowed(false);
   f();
-  return g_news.load() - before;
+  Eigen::internal::set_is_malloc_allowed(true);
+  return g_news.load() + g_eigen_asserts.load() - before;
 }
 
-TEST(NoAllocation, CounterSeesAllocations) {
+TEST(NoAllocation, CountersSeeAllocations) {
   EXPECT_EQ(allocations_of([] {
               int* volatile p = new int(3);
               delete p;
+            }),
+            1);
+  EXPECT_GE(allocations_of([] {
+              Eigen::MatrixXd m(4, 4);  // a dynamic Eigen matrix allocates through Eigen's aligned malloc
+              m.setZero();
             }),
             1);
 }
@@ -70,6 +84,15 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
         sink = sink + mobmanip::solve_ik(chain, target, Q::Zero(), o).q[0];
       }
     }
+    // restarts (an unreachable pose: every attempt fails) and the time-budget path
+    Frame tilted = target;
+    tilted.rotation = Eigen::AngleAxisd(0.5, target.rotation.col(0)).toRotationMatrix() * target.rotation;
+    mobmanip::IkOptions restarts;
+    restarts.max_attempts = 5;
+    sink = sink + mobmanip::solve_ik(arm, tilted, Q::Zero(), restarts).q[1];
+    restarts.max_attempts = 1000;
+    restarts.time_budget_s = 1e-4;
+    sink = sink + mobmanip::solve_ik(arm, tilted, Q::Zero(), restarts).q[1];
     sink = sink + mobmanip::solve_pose(arm, target).q[0][0];
     sink = sink + mobmanip::solve_position_pitch(arm, target.translation, 0.3).count;
   });

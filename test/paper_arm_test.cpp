@@ -74,4 +74,21 @@ TEST(PaperArm, StructureRollDoesNotMoveThePositionOrTheAxis) {
   EXPECT_NEAR(a.rotation.col(0).dot(b.rotation.col(0)), std::cos(1.7), 1e-15);
 }
 
+TEST(PaperArm, ReachBoundIsExactAboutTheShoulder) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(24);
+  double farthest = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const PaperArm::JointVector q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    const double d = (arm.tool_position(q) - arm.reach_centre()).norm();
+    EXPECT_LE(d, arm.reach_bound() + 1e-12);
+    farthest = std::max(farthest, d);
+  }
+  // attained by the stretched arm with the last link turned so that (l4, l5) is along the upper arm
+  PaperArm::JointVector q = PaperArm::JointVector::Zero();
+  q[3] = std::atan2(-arm.parameters().l5, arm.parameters().l4);
+  EXPECT_NEAR((arm.tool_position(q) - arm.reach_centre()).norm(), arm.reach_bound(), 1e-14);
+  EXPECT_GT(farthest, 0.95 * arm.reach_bound());
+}
+
 }  // namespace

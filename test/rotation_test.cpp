@@ -28,8 +28,8 @@ TEST(RotationLog, InvertsAngleAxisOverTheWholeRange) {
     const Vector3d w = mobmanip::rotation_log(R);
     // log is unique up to the sign of the axis at exactly pi; compare the rotation it rebuilds
     const Matrix3d back = AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-    EXPECT_LT((back - R).norm(), 1e-9) << angle;
-    EXPECT_NEAR(w.norm(), angle, 1e-8) << angle;
+    EXPECT_LT((back - R).norm(), 1e-12) << angle;
+    EXPECT_NEAR(w.norm(), angle, 1e-12) << angle;
   }
   EXPECT_LT(mobmanip::rotation_log(Matrix3d::Identity()).norm(), 1e-300);
 }

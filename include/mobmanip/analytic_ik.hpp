@@ -43,7 +43,8 @@ struct AnalyticIkBranch {
   bool elbow_up = false;       ///< q3 < 0 (for the front shoulder, the elbow above the shoulder-wrist line)
 };
 
-/// All closed-form solutions within the joint limits (at most 4), and a status.
+/// All closed-form solutions within the joint limits (at most 4), and a status. Each joint angle is given
+/// by one representative of its 2 pi class (limit ranges wider than 2 pi admit more, not enumerated).
 struct AnalyticIkSolutions {
   AnalyticIkStatus status = AnalyticIkStatus::InvalidInput;
   int count = 0;                             ///< solutions within limits, stored first in `q`
@@ -132,7 +133,8 @@ inline void finish_status(AnalyticIkSolutions& out) {
 /// \param[in] pitch Elevation of the tool axis z5 above the horizontal (rad), measured in the vertical
 ///            plane through the base axis and the target, positive upward, 0 = pointing away from the
 ///            base axis; pi/2 = tool axis up, -pi/2 = down (grasping from above).
-/// \param[in] roll The wrist roll joint q5 (rad): it only turns the tool about its axis.
+/// \param[in] roll The tool's roll about its axis (rad): q5 of the front-shoulder solutions; the back-shoulder
+///            ones get roll + pi, so that every solution reaches the same tool frame.
 /// \param[in] azimuth_hint q1 (rad) used when the target lies on the base axis, where q1 is free.
 /// \return Every solution within the limits (at most 4) with its branch; status explains an empty set.
 inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen::Vector3d& position, double pitch,
@@ -148,7 +150,8 @@ inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen
   double sp, cp;
   detail::sincos(pitch, sp, cp);
   detail::solve_arm_plane(arm, azimuth, rho, h, pitch, sp, cp, roll, false, out);
-  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll, true, out);
+  // the back shoulder reverses x4 and y4: the same tool frame needs q5 = roll + pi there
+  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll + kPi, true, out);
   detail::finish_status(out);
   return out;
 }

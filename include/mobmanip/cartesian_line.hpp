@@ -26,7 +26,7 @@ namespace mobmanip {
 enum class CartesianLineStatus {
   Ok,            ///< the whole segment was solved and time-scaled
   InvalidInput,  ///< NaN / inf, non-positive limits or spacing, or a seed outside the joint limits
-  IkFailed,      ///< no IK solution on the continuation branch at `failed_at` (e.g. out of reach)
+  IkFailed,      ///< no IK solution on the branch at `failed_at` (out of reach, or a singularity on the way)
   JointJump,     ///< the branch jumped (a joint moved more than max_joint_jump between samples)
 };
 
@@ -47,7 +47,8 @@ struct CartesianLineOptions {
   double max_tool_speed = 0.10;         ///< m/s
   double max_tool_acceleration = 0.25;  ///< m/s^2 along the line
   double max_joint_jump = 0.25;         ///< rad (or m) allowed between neighbouring IK samples
-  IkTask task = IkTask::Position;       ///< Position (the paper's eq. 14) or PositionAxis/Pose: keep the start's
+  /// Position (the paper's eq. 14); PositionAxis or Pose also hold the start's tool axis or orientation.
+  IkTask task = IkTask::Position;
 };
 
 /// One time sample of a planned line.
@@ -67,7 +68,7 @@ struct CartesianLine {
   std::vector<CartesianLineSample<N>> samples;  ///< at options.dt, first at t = 0, last at `duration`
   double duration = 0.0;                        ///< s
   double max_deviation = 0.0;                   ///< m, largest distance of `actual` from the segment
-  double failed_at = 1.0;                       ///< fraction of the segment where planning stopped (1 when Ok)
+  double failed_at = 0.0;  ///< fraction of the segment planned before stopping (1 when Ok, 0 for InvalidInput)
   bool ok() const { return status == CartesianLineStatus::Ok; }
 };
 
@@ -96,7 +97,8 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
   const bool opts_ok = options.spacing > 0.0 && options.dt > 0.0 && options.max_tool_speed > 0.0 &&
                        options.max_tool_acceleration > 0.0 && options.max_joint_jump > 0.0 &&
                        std::isfinite(options.spacing + options.dt + options.max_tool_speed +
-                                     options.max_tool_acceleration + options.max_joint_jump);
+                                     options.max_tool_acceleration + options.max_joint_jump) &&
+                       options.spacing >= 1e-6;  // at most ~1e6 samples per metre
   if (!opts_ok || !q_start.allFinite() || !goal.allFinite() || !max_velocity.allFinite() ||
       !(max_velocity.array() > 0.0).all() || (q_start.array() < model.lower_limits().array()).any() ||
       (q_start.array() > model.upper_limits().array()).any()) {
@@ -105,7 +107,9 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
   const Frame start = model.tool_pose(q_start);
   const Eigen::Vector3d p0 = start.translation;
   const double length = (goal - p0).norm();
-  const int intervals = std::max(1, static_cast<int>(std::ceil(length / options.spacing)));
+  if (!(length / options.spacing < 1e7)) return out;  // too many samples to plan
+  // at least two intervals: a rest-to-rest move needs time to accelerate and to brake
+  const int intervals = std::max(2, static_cast<int>(std::ceil(length / options.spacing)));
 
   // 1. continuation along the line
   std::vector<Vec> qs;
@@ -163,7 +167,8 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
   }
   out.duration = t.back();
 
-  // 3. resample at dt; joints interpolated linearly in time between samples
+  // 3. resample at dt: the path position at each time (constant acceleration inside each interval), then
+  // the joints interpolated at that position between the two IK samples around it
   const int steps = static_cast<int>(std::ceil(out.duration / options.dt - 1e-9));
   out.samples.reserve(static_cast<std::size_t>(steps) + 1);
   std::size_t seg = 0;
@@ -171,15 +176,14 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
     const double time = std::min(n * options.dt, out.duration);
     while (seg + 2 < t.size() && t[seg + 1] < time) ++seg;
     const double span = t[seg + 1] - t[seg];
-    const double u = span > 0.0 ? std::clamp((time - t[seg]) / span, 0.0, 1.0) : 1.0;
+    const double tau = std::clamp(time - t[seg], 0.0, span);
+    const double a_seg = span > 0.0 ? (v[seg + 1] - v[seg]) / span : 0.0;
+    const double in_seg = ds > 0.0 ? std::clamp((v[seg] * tau + 0.5 * a_seg * tau * tau) / ds, 0.0, 1.0) : 1.0;
+    const double along = std::min(1.0, (static_cast<double>(seg) + in_seg) / intervals);  // fraction of the line
     CartesianLineSample<N> sample;
     sample.time = time;
-    sample.q = qs[seg] + u * (qs[seg + 1] - qs[seg]);
-    // position along the line at this time under the constant-acceleration interval
-    const double a_seg = span > 0.0 ? (v[seg + 1] - v[seg]) / span : 0.0;
-    const double tau = u * span;
-    const double along = seg * ds + v[seg] * tau + 0.5 * a_seg * tau * tau;
-    sample.commanded = length > 0.0 ? Eigen::Vector3d(p0 + std::min(along / length, 1.0) * (goal - p0)) : p0;
+    sample.q = qs[seg] + in_seg * (qs[seg + 1] - qs[seg]);
+    sample.commanded = p0 + along * (goal - p0);
     sample.actual = model.tool_pose(sample.q).translation;
     out.max_deviation = std::max(out.max_deviation, distance_to_segment(sample.actual, p0, goal));
     out.samples.push_back(sample);

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -75,6 +76,16 @@ inline Frame dh_transform(const DhJoint& j, double q) {
   return f;
 }
 
+/// \brief Mutable workspace for a DhChain: every intermediate of FK and the Jacobian.
+///
+/// frames[0] is frame 0 (the base) and frames[i] is frame i in the reference frame; `tool` is the tool
+/// frame. Sized at compile time: evaluating into it never allocates.
+template <int N>
+struct DhData {
+  std::array<Frame, N + 1> frames{};
+  Frame tool{};
+};
+
 /// \brief A read-only serial chain of N joints in standard DH form.
 ///
 /// Invariant: the cosines and sines of every alpha (and of every fixed theta) are cached at construction,
@@ -89,7 +100,8 @@ class DhChain {
   using Jacobian = Eigen::Matrix<double, 6, N>;
   using PositionJacobian = Eigen::Matrix<double, 3, N>;
 
-  DhChain() = default;
+  /// N revolute joints with all DH parameters zero (a valid, if useless, chain).
+  DhChain() : DhChain(std::array<DhJoint, N>{}) {}
   /// \param[in] joints The DH rows, base to tip.
   /// \param[in] base Frame 0 in the reference ("world") frame.
   /// \param[in] tool The tool frame in frame N.
@@ -107,8 +119,12 @@ class DhChain {
   const std::array<DhJoint, N>& joints() const { return joints_; }
   const Frame& base() const { return base_; }
   const Frame& tool() const { return tool_; }
-  /// Origin of frame 0 in the reference frame (m): the centre of the reach_bound() sphere.
-  const Eigen::Vector3d& base_origin() const { return base_.translation; }
+  /// \brief Centre of the reach_bound() sphere (m, reference frame): the origin of frame 0, moved by d_1
+  /// along z_0 when joint 1 is revolute (that offset does not move with any joint).
+  Eigen::Vector3d reach_centre() const {
+    if (joints_[0].type == JointType::Prismatic) return base_.translation;
+    return base_.translation + joints_[0].d * base_.rotation.col(2);
+  }
 
   /// Lower joint limits (rad or m).
   JointVector lower_limits() const {
@@ -129,39 +145,60 @@ class DhChain {
     }
     return true;
   }
-  /// An upper bound of the distance from the first joint axis origin to the tool point (m).
+  /// \brief An upper bound of the distance from reach_centre() to the tool point (m).
+  ///
+  /// Link i moves the frame origin by d_i z_{i-1} + a_i x_i with x_i normal to z_{i-1}, i.e. by
+  /// sqrt(a_i^2 + d_i^2) (d_i at its largest for a prismatic joint); the first revolute joint's d_1 is
+  /// already in the centre. The sum of those lengths and the tool offset bounds the reach.
   double reach_bound() const {
     double r = tool_.translation.norm();
-    for (const auto& j : joints_) {
-      const double d = j.type == JointType::Prismatic ? std::max(std::fabs(j.d + j.lower), std::fabs(j.d + j.upper))
-                                                      : std::fabs(j.d);
-      r += std::fabs(j.a) + d;
+    for (int i = 0; i < N; ++i) {
+      const DhJoint& j = joints_[static_cast<std::size_t>(i)];
+      double d = std::fabs(j.d);
+      if (j.type == JointType::Prismatic) d = std::max(std::fabs(j.d + j.lower), std::fabs(j.d + j.upper));
+      if (i == 0 && j.type == JointType::Revolute) d = 0.0;
+      r += std::sqrt(j.a * j.a + d * d);
     }
     return r;
   }
 
-  /// \brief Tool pose and geometric Jacobian at q (the interface the IK solvers use).
-  /// \param[out] pose Tool frame in the reference frame.
-  /// \param[out] J 6 x N, rows: linear velocity of the tool origin, then angular velocity.
-  void pose_and_jacobian(const JointVector& q, Frame& pose, Jacobian& J) const {
-    std::array<Frame, N> axes;  // frame i-1 for joint i
-    Frame f = base_;
+  /// \brief Forward kinematics to every joint frame and the tool, stored in `data`.
+  void forward_kinematics(const JointVector& q, DhData<N>& data) const {
+    data.frames[0] = base_;
     for (int i = 0; i < N; ++i) {
-      axes[static_cast<std::size_t>(i)] = f;
-      apply_joint(i, q[i], f);
+      data.frames[static_cast<std::size_t>(i) + 1] = data.frames[static_cast<std::size_t>(i)];
+      apply_joint(i, q[i], data.frames[static_cast<std::size_t>(i) + 1]);
     }
-    pose = f * tool_;
+    data.tool = data.frames[N] * tool_;
+  }
+
+  /// \brief Geometric Jacobian of the tool frame from frames computed by forward_kinematics().
+  ///
+  /// Rows 0-2: linear velocity of the tool origin; rows 3-5: angular velocity; both in the reference
+  /// frame. Column i: revolute [z_{i-1} x (p_tool - o_{i-1}); z_{i-1}], prismatic [z_{i-1}; 0].
+  void jacobian_from_frames(const DhData<N>& data, Jacobian& J) const {
+    const Eigen::Vector3d& p = data.tool.translation;
     for (int i = 0; i < N; ++i) {
-      const Frame& a = axes[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d z = a.rotation.col(2);
+      const Frame& f = data.frames[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d z = f.rotation.col(2);
       if (joints_[static_cast<std::size_t>(i)].type == JointType::Revolute) {
-        J.template block<3, 1>(0, i) = z.cross(pose.translation - a.translation);
+        J.template block<3, 1>(0, i) = z.cross(p - f.translation);
         J.template block<3, 1>(3, i) = z;
       } else {
         J.template block<3, 1>(0, i) = z;
         J.template block<3, 1>(3, i).setZero();
       }
     }
+  }
+
+  /// \brief Tool pose and geometric Jacobian at q (the interface the IK solvers use).
+  /// \param[out] pose Tool frame in the reference frame.
+  /// \param[out] J 6 x N, rows: linear velocity of the tool origin, then angular velocity.
+  void pose_and_jacobian(const JointVector& q, Frame& pose, Jacobian& J) const {
+    DhData<N> data;
+    forward_kinematics(q, data);
+    jacobian_from_frames(data, J);
+    pose = data.tool;
   }
   /// Tool pose at q (reference frame).
   Frame tool_pose(const JointVector& q) const {
@@ -200,16 +237,6 @@ class DhChain {
   std::array<double, N> cos_alpha_{}, sin_alpha_{}, cos_theta_{}, sin_theta_{};
 };
 
-/// \brief Mutable workspace for a DhChain: every intermediate of FK and the Jacobian.
-///
-/// frames[0] is frame 0 (the base) and frames[i] is frame i in the reference frame; `tool` is the tool
-/// frame. Sized at compile time: evaluating into it never allocates.
-template <int N>
-struct DhData {
-  std::array<Frame, N + 1> frames{};
-  Frame tool{};
-};
-
 /// \brief Tool pose in the reference frame (eq. 6: T05 = T01 T12 T23 T34 T45, with T34 corrected).
 /// \param[in] chain The chain.
 /// \param[in] q Joint values (rad or m), dim N.
@@ -221,53 +248,30 @@ Frame tool_pose(const DhChain<N>& chain, const typename DhChain<N>::JointVector&
 /// \brief Forward kinematics to every joint frame and the tool, stored in `data`.
 template <int N>
 void forward_kinematics(const DhChain<N>& chain, DhData<N>& data, const typename DhChain<N>::JointVector& q) {
-  data.frames[0] = chain.base();
-  for (int i = 0; i < N; ++i) {
-    data.frames[static_cast<std::size_t>(i) + 1] = data.frames[static_cast<std::size_t>(i)];
-    chain.apply_joint(i, q[i], data.frames[static_cast<std::size_t>(i) + 1]);
-  }
-  data.tool = data.frames[N] * chain.tool();
+  chain.forward_kinematics(q, data);
 }
 
-/// \brief Geometric Jacobian of the tool frame, from frames already computed by forward_kinematics().
-///
-/// Rows 0-2: linear velocity of the tool origin; rows 3-5: angular velocity; both in the reference
-/// frame. Column i: revolute  [z_{i-1} x (p_tool - o_{i-1}); z_{i-1}], prismatic [z_{i-1}; 0].
+/// \brief Geometric Jacobian (6 x N, reference frame) from frames already computed by forward_kinematics().
 template <int N>
 void jacobian_from_frames(const DhChain<N>& chain, const DhData<N>& data, typename DhChain<N>::Jacobian& J) {
-  const Eigen::Vector3d& p = data.tool.translation;
-  for (int i = 0; i < N; ++i) {
-    const Frame& f = data.frames[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d z = f.rotation.col(2);
-    if (chain.joint(i).type == JointType::Revolute) {
-      J.template block<3, 1>(0, i) = z.cross(p - f.translation);
-      J.template block<3, 1>(3, i) = z;
-    } else {
-      J.template block<3, 1>(0, i) = z;
-      J.template block<3, 1>(3, i).setZero();
-    }
-  }
+  chain.jacobian_from_frames(data, J);
 }
 
 /// \brief FK and the geometric Jacobian (6 x N, reference frame) at q in one pass.
 template <int N>
 void jacobian(const DhChain<N>& chain, DhData<N>& data, const typename DhChain<N>::JointVector& q,
               typename DhChain<N>::Jacobian& J) {
-  forward_kinematics(chain, data, q);
-  jacobian_from_frames(chain, data, J);
+  chain.forward_kinematics(q, data);
+  chain.jacobian_from_frames(data, J);
 }
 
 /// \brief FK and the position Jacobian (3 x N, reference frame) of the tool origin at q.
 template <int N>
 void position_jacobian(const DhChain<N>& chain, DhData<N>& data, const typename DhChain<N>::JointVector& q,
                        typename DhChain<N>::PositionJacobian& Jp) {
-  forward_kinematics(chain, data, q);
-  const Eigen::Vector3d& p = data.tool.translation;
-  for (int i = 0; i < N; ++i) {
-    const Frame& f = data.frames[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d z = f.rotation.col(2);
-    Jp.col(i) = chain.joint(i).type == JointType::Revolute ? Eigen::Vector3d(z.cross(p - f.translation)) : z;
-  }
+  typename DhChain<N>::Jacobian J;
+  jacobian(chain, data, q, J);
+  Jp = J.template topRows<3>();
 }
 
 }  // namespace mobmanip

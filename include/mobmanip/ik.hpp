@@ -9,19 +9,23 @@
 /// tensor that cannot divide anything. The multivariate Newton step for f(q) = p(q) - p_d = 0 is
 ///   q_{i+1} = q_i - J(q_i)^+ f(q_i),  J = dp/dq (3x4),
 /// with ^+ the Moore-Penrose pseudo-inverse (minimum-norm step for the redundant arm). See
-/// docs/kinematics.md, correction K4.
+/// docs/kinematics.md, correction K3.
 ///
 /// The solvers work on any kinematic model with this interface (DhChain<N>, PaperArm):
 ///   static constexpr int kDof; JointVector; Jacobian (6 x kDof);
 ///   void pose_and_jacobian(const JointVector&, Frame&, Jacobian&) const;
-///   JointVector lower_limits() const, upper_limits() const; double reach_bound() const;
+///   JointVector lower_limits() const, upper_limits() const;
+///   double reach_bound() const; Eigen::Vector3d reach_centre() const (the tool is never farther than
+///   reach_bound() from reach_centre()).
 /// Poses and Jacobians are in the model's reference frame; units m and rad.
 
-#include <Eigen/Cholesky>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <utility>
 
 #include "mobmanip/detail/cholesky.hpp"
 #include "mobmanip/detail/random.hpp"
@@ -45,12 +49,12 @@ enum class IkMethod {
 
 /// How an IK call ended.
 enum class IkStatus {
-  Converged,      ///< error below tolerance; q is within limits
-  MaxIterations,  ///< iteration budget spent; q is the best found
+  Converged,      ///< error below tolerance (q is within the limits when they are enforced)
+  MaxIterations,  ///< an attempt spent its iteration budget and no attempt converged; q is the best found
   Timeout,        ///< time budget spent; q is the best found
   Unreachable,    ///< the target is provably outside the workspace (beyond the reach bound)
-  Stalled,        ///< every attempt ended in a local minimum of the error: most likely unreachable
-  InvalidInput,   ///< NaN / inf in the target, the seed or the options
+  Stalled,        ///< every attempt ended early in a local minimum (or stopped converging): most likely unreachable
+  InvalidInput,   ///< NaN / inf in the target, seed or options, a non-rotation target, or no weighted row
 };
 
 /// Human-readable name of a status.
@@ -75,7 +79,7 @@ struct IkOptions {
                             ///< then random restarts)
   int max_attempts = 200;   ///< 1 = no restarts
   int restart_candidates = 8;    ///< random configurations screened (by cost) for each restart
-  double initial_damping = 0.1;  ///< Levenberg-Marquardt lambda at the start of an attempt (relative to diag)
+  double initial_damping = 0.1;  ///< LM lambda at the start of an attempt, relative to diag(J^T W J)
   double time_budget_s = 0.0;    ///< wall-clock budget of the call; 0 = none
   double max_step = 0.6;         ///< rad (or m): the largest change of one joint per iteration
   bool enforce_limits = true;    ///< clamp every iterate to the joint limits
@@ -160,6 +164,12 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
     return result;
   }
 
+  if (options.task != IkTask::Position &&
+      !((target.rotation.transpose() * target.rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
+        target.rotation.determinant() > 0.0)) {
+    result.status = IkStatus::InvalidInput;  // not a rotation matrix
+    return result;
+  }
   const Vec lo = model.lower_limits(), hi = model.upper_limits();
   auto clamp = [&](Vec& q) {
     if (options.enforce_limits) q = q.cwiseMax(lo).cwiseMin(hi);
@@ -172,10 +182,14 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
   const bool use_orientation = (w.template tail<3>().array() > 0.0).any();
   // rows with weight 0 are free: they count neither in the cost nor in convergence
   const Eigen::Matrix<double, 6, 1> active = (w.array() > 0.0).template cast<double>();
+  if (!use_position && !use_orientation) {
+    result.status = IkStatus::InvalidInput;  // nothing to solve for
+    return result;
+  }
 
-  // the workspace bound: the tool cannot be farther than reach_bound from the base origin
+  // the workspace bound: the tool is never farther than reach_bound() from reach_centre()
   const bool full_position = (w.template head<3>().array() > 0.0).all();
-  if (full_position && (target.translation - model.base_origin()).norm() > model.reach_bound() * (1.0 + 1e-9)) {
+  if (full_position && (target.translation - model.reach_centre()).norm() > model.reach_bound() * (1.0 + 1e-9)) {
     result.status = IkStatus::Unreachable;
     clamp(result.q);
     Frame pose;
@@ -256,7 +270,10 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
     for (int it = 0;; ++it) {
       // an attempt that no longer converges fast is abandoned for a restart: less than a 25%
       // cost decrease over the last three iterations
-      if (it >= 6 && cur->cost > 0.75 * cost_history[(it - 3) & 3]) break;
+      if (it >= 6 && cur->cost > 0.75 * cost_history[(it - 3) & 3]) {
+        stalled = true;
+        break;
+      }
       cost_history[it & 3] = cur->cost;
       if (cur->cost < best_cost) {
         best_cost = cur->cost;

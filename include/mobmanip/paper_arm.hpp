@@ -54,9 +54,11 @@ class PaperArm {
   JointVector lower_limits() const { return chain_.lower_limits(); }
   JointVector upper_limits() const { return chain_.upper_limits(); }
   bool within_limits(const JointVector& q, double tol = 0.0) const { return chain_.within_limits(q, tol); }
-  double reach_bound() const { return chain_.reach_bound(); }
-  /// Origin of the arm base frame (m): the centre of the reach_bound() sphere.
-  Eigen::Vector3d base_origin() const { return Eigen::Vector3d::Zero(); }
+  /// \brief Exact reach (m) from reach_centre(): l2 + l3 + |(l4, l5)|, the stretched arm; the last link's
+  /// offsets l4 (along x4) and l5 (along z4) are perpendicular.
+  double reach_bound() const { return p_.l2 + p_.l3 + std::sqrt(p_.l4 * p_.l4 + p_.l5 * p_.l5); }
+  /// The shoulder (0, 0, l1) (m, arm base frame): the centre of the reach_bound() sphere.
+  Eigen::Vector3d reach_centre() const { return Eigen::Vector3d(0.0, 0.0, p_.l1); }
 
   /// Builds Table 1 as a DH chain.
   static DhChain<5> make_chain(const PaperArmParameters& p) {
@@ -90,8 +92,8 @@ class PaperArm {
   Eigen::Vector3d tool_position(const JointVector& q) const {
     Trig t;
     trig_position(q, t);
-    const double r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;
-    const double h = p_.l2 * t.s2 + p_.l3 * t.s23 + p_.l4 * t.s234 + p_.l5 * t.c234;
+    double r, h;
+    planar_position(t, r, h);
     return Eigen::Vector3d(r * t.c1, r * t.s1, p_.l1 + h);
   }
 
@@ -145,9 +147,14 @@ class PaperArm {
     t.s23 = sn[2], t.c23 = cs[2], t.s234 = sn[3], t.c234 = cs[3];
     t.s5 = sn[4], t.c5 = cs[4];
   }
+  /// The tool in the arm plane: radial r and height h above the shoulder (m).
+  void planar_position(const Trig& t, double& r, double& h) const {
+    r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;
+    h = p_.l2 * t.s2 + p_.l3 * t.s23 + p_.l4 * t.s234 + p_.l5 * t.c234;
+  }
   void planar_pose(const Trig& t, Frame& f) const {
-    const double r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;
-    const double h = p_.l2 * t.s2 + p_.l3 * t.s23 + p_.l4 * t.s234 + p_.l5 * t.c234;
+    double r, h;
+    planar_position(t, r, h);
     f.translation << r * t.c1, r * t.s1, p_.l1 + h;
     const Eigen::Vector3d x4(t.c234 * t.c1, t.c234 * t.s1, t.s234);
     const Eigen::Vector3d y4(-t.s1, t.c1, 0.0);

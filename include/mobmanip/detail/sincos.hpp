@@ -3,9 +3,9 @@
 /// \brief Fast, accurate sine and cosine of one argument in one call (internal).
 ///
 /// Cody-Waite reduction by pi/2 with a three-part constant, then the Taylor polynomials of sin (to x^15)
-/// and cos (to x^16) on [-pi/4, pi/4]. The truncation error there is below 5e-17, so the result is within
-/// about 1 ulp of the correctly rounded value for |x| <= 1e5. Larger or non-finite arguments fall back to
-/// std::sin / std::cos (NaN stays NaN).
+/// and cos (to x^16) on [-pi/4, pi/4]. The truncation error there is below 5e-17; the result is within
+/// 2.3e-16 of the exact value for |x| <= 1e5 (sincos_test; about 2.5 ulp at worst, 2 ulp where |value| > 0.1). Larger
+/// or non-finite arguments fall back to std::sin / std::cos (NaN stays NaN).
 
 #include <cmath>
 #include <cstdint>
