@@ -16,9 +16,11 @@ echo "== the paper's robot through libmobmanip =="
 if [ -x "$build/apps/rover_sim/rover_sim" ]; then
   echo "== rover_sim =="
   args=("$@")
-  [ ${#args[@]} -gt 0 ] || args=(--world stairs.world)
-  (cd "$root" && "$build/apps/rover_sim/rover_sim" "${args[@]}" --frames "$out/frames" --video "$out/rover.mp4" \
-     --telemetry "$out/telemetry.csv" --summary "$out/summary.json")
+  case " $* " in *" --world "*) ;; *) args=(--world stairs.world "${args[@]}") ;; esac
+  # 640x480 at 30 fps keeps up with real time on 2 cores (docs/rendering.md); options given to demo.sh
+  # come last, so they win
+  (cd "$root" && "$build/apps/rover_sim/rover_sim" --width 640 --height 480 --frames "$out/frames" \
+     --video "$out/rover.mp4" --telemetry "$out/telemetry.csv" --summary "$out/summary.json" "${args[@]}")
   echo "outputs: $out/summary.json $out/telemetry.csv $out/frames/ $out/rover.mp4 $out/kinematics.txt"
 else
   echo "rover_sim was not built; kinematics results: $out/kinematics.txt"
