@@ -66,6 +66,8 @@ struct MissionController::Impl {
   double line_max_dev = 0.0;
   Eigen::Vector3d tool_target = Eigen::Vector3d::Constant(kNaN);
   std::vector<GoalReport> reports;
+  RoverState last_state;  // for overlays()
+  bool have_state = false;
 
   // ---- helpers ----
   Frame arm_base_world(const RoverState& s) const { return s.body * model.arm_base; }
@@ -512,6 +514,8 @@ void MissionController::start(const RoverModel& model, const WorldDescription& w
 }
 
 void MissionController::update(const RoverState& state, RoverCommand& command) {
+  impl_->last_state = state;
+  impl_->have_state = true;
   impl_->update(state, command);
   impl_->phase_time += impl_->control_dt;
   impl_->task_time += impl_->control_dt;
@@ -527,5 +531,36 @@ bool MissionController::driving() const {
 
 Eigen::Vector3d MissionController::tool_target() const { return impl_->tool_target; }
 std::vector<GoalReport> MissionController::goals() const { return impl_->reports; }
+
+void MissionController::overlays(std::vector<std::vector<Eigen::Vector3d>>& lines) const {
+  const Impl& m = *impl_;
+  lines.clear();
+  if (finished() || !m.have_state) return;
+  const RoverState& s = m.last_state;
+  const MissionTask& t = m.world.mission[m.task];
+  const bool drive = (t.type == MissionTask::Type::DriveTo && !m.turning_first) || m.sub_drive;
+  if (drive) {
+    const Eigen::Vector2d goal = m.sub_drive ? m.sub_goal : Eigen::Vector2d(t.point.head<2>());
+    const Eigen::Vector3d pose(s.body.translation.x(), s.body.translation.y(), s.yaw);
+    const IcrSolution icr = solve_icr(pose, goal);
+    const double z = s.body.translation.z() - 0.3;  // about the ground under the body
+    std::vector<Eigen::Vector3d> arc;
+    if (icr.status == IcrStatus::Arc || icr.status == IcrStatus::GoalBehind) {
+      const double a0 = std::atan2(pose.y() - icr.centre.y(), pose.x() - icr.centre.x());
+      const double r = std::fabs(icr.radius);
+      for (int i = 0; i <= 48; ++i) {
+        const double a = a0 + icr.turn_angle * i / 48.0;
+        arc.emplace_back(icr.centre.x() + r * std::cos(a), icr.centre.y() + r * std::sin(a), z);
+      }
+    } else {
+      arc.emplace_back(pose.x(), pose.y(), z);
+      arc.emplace_back(goal.x(), goal.y(), z);
+    }
+    lines.push_back(std::move(arc));
+  }
+  if ((t.type == MissionTask::Type::ArmLine || t.type == MissionTask::Type::Reach) && !m.sub_drive && !m.sub_turn &&
+      m.phase != Impl::Phase::Start)
+    lines.push_back({m.line_point_world(s, 0.0), m.line_point_world(s, 1.0)});
+}
 
 }  // namespace mobmanip::sim

@@ -224,6 +224,7 @@ RunSummary run_simulation(const RunOptions& opt) {
     }
     if (opt.frame_sink && frame_every > 0 && step % frame_every == 0) {
       sim.scene_poses(poses);
+      controller.overlays(poses.overlay_lines);
       opt.frame_sink->frame(poses);
     }
   };

@@ -46,6 +46,9 @@ class Controller {
   virtual Eigen::Vector3d tool_target() const { return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()); }
   /// The goals so far, in mission order (the summary's `goals`).
   virtual std::vector<GoalReport> goals() const { return {}; }
+  /// Polylines (world frame, m) for the renderer to draw over the scene, e.g. the planned path; called at
+  /// the frame rate only, when frames are written.
+  virtual void overlays(std::vector<std::vector<Eigen::Vector3d>>& lines) const { lines.clear(); }
 };
 
 /// \brief Runs the tasks of a world's <mission> in order (docs/world-format.md, "mission").
@@ -73,6 +76,8 @@ class MissionController : public Controller {
   bool driving() const override;
   Eigen::Vector3d tool_target() const override;
   std::vector<GoalReport> goals() const override;
+  /// The ICR arc being driven (from the current pose to the goal), or the arm's line.
+  void overlays(std::vector<std::vector<Eigen::Vector3d>>& lines) const override;
 
  private:
   struct Impl;
