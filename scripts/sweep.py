@@ -406,6 +406,25 @@ def read_summary(path):
     return summary, ""
 
 
+def fingerprint(path):
+    """Which rover_sim build made a run: its path, size and modification time."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return {"path": path}
+    return {"path": path, "size": st.st_size, "mtime": int(st.st_mtime)}
+
+
+def made_by_other_build(out_dir, run):
+    """True when the run's result records a rover_sim build other than the one its argv names now."""
+    try:
+        with open(os.path.join(out_dir, "runs", run["id"], RESULT_FILE)) as f:
+            recorded = json.load(f).get("rover_sim")
+    except (OSError, ValueError):
+        return False
+    return recorded is not None and recorded != fingerprint(run["argv"][0])
+
+
 def is_done(out_dir, run):
     summary, _ = read_summary(os.path.join(out_dir, "runs", run["id"], SUMMARY_FILE))
     return summary is not None
@@ -461,7 +480,8 @@ def execute_run(out_dir, run, timeout):
     elif status == "ok":
         status, error = "failed", "no summary written"
     result = {"id": run["id"], "status": status, "exit_code": exit_code, "error": error,
-              "run_wall_s": round(wall, 3), "stderr_tail": tail(stderr), "argv": run["argv"]}
+              "run_wall_s": round(wall, 3), "stderr_tail": tail(stderr), "argv": run["argv"],
+              "rover_sim": fingerprint(run["argv"][0])}
     write_json_atomic(os.path.join(run_dir, RESULT_FILE), result)
     return result
 
@@ -528,9 +548,15 @@ def run_local(out_dir, runs, jobs, timeout, force, quiet):
     """Runs every run not done yet, `jobs` processes at a time; returns (ran, failed, wall seconds)."""
     todo = [r for r in runs if force or not is_done(out_dir, r)]
     progress = Progress(len(runs), len(runs) - len(todo), quiet)
-    if not quiet and len(todo) < len(runs):
-        sys.stderr.write("sweep: %d of %d runs already have a summary, skipped (--force reruns them)\n"
-                         % (len(runs) - len(todo), len(runs)))
+    if len(todo) < len(runs):
+        done = [r for r in runs if r not in todo]
+        stale = sum(1 for r in done if made_by_other_build(out_dir, r))
+        if not quiet:
+            sys.stderr.write("sweep: %d of %d runs already have a summary, skipped (--force reruns them)\n"
+                             % (len(done), len(runs)))
+        if stale:
+            sys.stderr.write("sweep: warning: %d of the skipped runs were made by another rover_sim build "
+                             "(its path, size or time differ); --force reruns them\n" % stale)
     progress.show()
     failed = 0
     start = time.monotonic()

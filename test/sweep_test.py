@@ -280,6 +280,22 @@ esac
         self.assertEqual(float(rows["crash"]["distance_m"]), 1.5)
         self.assertIn("NaN in body 3", rows["crash"]["stderr_tail"])
 
+    def test_resume_warns_when_the_summaries_come_from_another_build(self):
+        out = os.path.join(self.tmp, "stale")
+        args = [sys.executable, SWEEP, "--world", self.world, "--out", out, "--quiet", "--param", "mode=ok,other"]
+        first = subprocess.run(args + ["--rover-sim", self.fake], capture_output=True, text=True, timeout=60)
+        self.assertEqual(first.returncode, 0, first.stderr)
+        self.assertNotIn("another rover_sim build", first.stderr)
+        same = subprocess.run(args + ["--rover-sim", self.fake], capture_output=True, text=True, timeout=60)
+        self.assertNotIn("another rover_sim build", same.stderr)
+        rebuilt = os.path.join(self.tmp, "fake_rover_sim_rebuilt")
+        with open(self.fake) as src, open(rebuilt, "w") as dst:
+            dst.write(src.read() + "# rebuilt\n")
+        os.chmod(rebuilt, 0o755)
+        again = subprocess.run(args + ["--rover-sim", rebuilt], capture_output=True, text=True, timeout=60)
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertIn("2 of the skipped runs were made by another rover_sim build", again.stderr)
+
 
 if __name__ == "__main__":
     if len(sys.argv) < 2 or not os.access(sys.argv[1], os.X_OK):
