@@ -22,6 +22,7 @@ target_sources(mobmanip_sim PRIVATE
   mission_controller.cpp
   runner.cpp
   simulation.cpp
+  teleop.cpp
   terrain.cpp
   world_loader.cpp
 )

@@ -7,6 +7,7 @@
 #include "mobmanip/ik.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/sim/controller.hpp"
+#include "mobmanip/sim/teleop.hpp"
 
 namespace mobmanip::sim {
 namespace {
@@ -269,7 +270,46 @@ struct MissionController::Impl {
         break;
       case MissionTask::Type::ArmLine: arm_line_step(s, t, c); break;
       case MissionTask::Type::Reach: reach_step(s, t, c); break;
+      case MissionTask::Type::Teleop: teleop_step(s, t, c); break;
     }
+  }
+
+  // ---- teleop: the operator's twist through the inverse wheel model, tool jog through the IK ----
+  std::unique_ptr<TeleopDevice> device;
+  TeleopInput input;
+  Eigen::Vector3d jog_target = Eigen::Vector3d::Zero();  // arm frame
+
+  void teleop_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
+    if (phase == Phase::Start) {
+      device = TeleopDevice::open(t.device);
+      if (!device) {
+        stop_wheels(c);
+        next_task(false, kNaN);
+        return;
+      }
+      input = TeleopInput{};
+      jog_target = to_arm(s, s.tool);
+      phase = Phase::Move;
+    }
+    device->poll(input);
+    if (input.quit || task_time >= t.duration) {
+      stop_wheels(c);
+      device.reset();
+      next_task(true, kNaN);
+      return;
+    }
+    const WheelCommand w = wheel_commands_from_twist(wheels, Eigen::Vector3d(input.forward * t.speed, 0.0, input.turn * t.rate));
+    apply_wheels(w, c);
+    if (steer_error(s, c) > 0.05) stop_wheels(c);  // let the steering turn first
+    const Eigen::Vector3d next = jog_target + input.tool_step + 0.1 * control_dt * input.tool_rate;
+    input.tool_step.setZero();
+    Vec5 q;
+    if (next != jog_target && arm_ik(next, q_cmd, q, false)) {  // out of reach: the tool stays
+      jog_target = next;
+      q_cmd = q;
+    }
+    hold_arm(c);
+    tool_target = to_world(s, jog_target);
   }
 
   Eigen::Vector3d task_point_in_arm(const RoverState& s, const MissionTask& t, const Eigen::Vector3d& p) const {
@@ -522,6 +562,10 @@ void MissionController::update(const RoverState& state, RoverCommand& command) {
 }
 
 bool MissionController::finished() const { return impl_->task >= impl_->world.mission.size(); }
+
+bool MissionController::real_time() const {
+  return !finished() && impl_->world.mission[impl_->task].type == MissionTask::Type::Teleop && impl_->device != nullptr;
+}
 
 bool MissionController::driving() const {
   if (finished()) return false;

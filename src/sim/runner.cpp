@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/model_loader.hpp"
@@ -208,6 +209,9 @@ RunSummary run_simulation(const RunOptions& opt) {
   double stuck_since = 0.0;
   sum.min_stability_margin = std::numeric_limits<double>::infinity();
   std::string outcome;
+  bool pacing = false;
+  Clock::time_point pace_wall;
+  double pace_sim = 0.0;
   const int rocker_l = sim.model().rocker_joints[0] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[0])].child_link : -1;
   const int rocker_r = sim.model().rocker_joints[1] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[1])].child_link : -1;
 
@@ -241,6 +245,19 @@ RunSummary run_simulation(const RunOptions& opt) {
       if (step % control_every == 0) {
         controller.update(sim.state(), command);
         sim.set_command(command);
+        // an operator in the loop: keep simulated time from running ahead of the wall clock
+        if (controller.real_time()) {
+          if (!pacing) {
+            pacing = true;
+            pace_wall = Clock::now();
+            pace_sim = sim.state().time;
+          }
+          const auto due = pace_wall + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(sim.state().time - pace_sim));
+          if (due > Clock::now()) std::this_thread::sleep_until(due);
+        } else {
+          pacing = false;
+        }
       }
       const auto t0 = Clock::now();
       sim.step();

@@ -224,6 +224,17 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       e.number("speed", task.speed, 1e-4, 2.0);
       e.number("timeout", task.timeout, 0.0, 1e6);
       task.name = e.text("name", task.name);
+    } else if (kind == "teleop") {
+      Element e(t, file, {"name", "duration", "speed", "rate", "device"});
+      task.type = MissionTask::Type::Teleop;
+      task.duration = 60.0;
+      e.number("duration", task.duration, 0.0, 1e6);
+      task.speed = 0.4;
+      e.number("speed", task.speed, 0.01, 5.0);
+      task.rate = 0.6;
+      e.number("rate", task.rate, 0.01, 5.0);
+      e.choice("device", task.device, {"auto", "joystick", "keyboard", "none"});
+      task.name = e.text("name", task.name);
     } else if (kind == "wait") {
       Element e(t, file, {"name", "duration"});
       e.require("duration");
@@ -232,7 +243,7 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       task.name = e.text("name", task.name);
     } else {
       throw InputError(file + ":" + std::to_string(t->GetLineNum()) + ": unknown element <" + kind +
-                       "> in <mission> (allowed: drive_to, turn_in_place, arm_line, arm_joints, reach, wait)");
+                       "> in <mission> (allowed: drive_to, turn_in_place, arm_line, arm_joints, reach, wait, teleop)");
     }
     w.mission.push_back(task);
   }

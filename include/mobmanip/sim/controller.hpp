@@ -42,6 +42,8 @@ class Controller {
   virtual bool finished() const { return false; }
   /// True while the controller wants the base to move (the stuck detector watches only then).
   virtual bool driving() const { return false; }
+  /// True while the run should keep pace with the wall clock (an operator in the loop).
+  virtual bool real_time() const { return false; }
   /// The commanded tool point in the world (m), NaN when there is none; for telemetry.
   virtual Eigen::Vector3d tool_target() const { return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()); }
   /// The goals so far, in mission order (the summary's `goals`).
@@ -66,6 +68,9 @@ class Controller {
 ///   to that solution, then closed-loop re-solving until the tool is within `tolerance`; otherwise the base
 ///   drives to a stand-off point in front of the target, turns to face it, and tries again (twice at most).
 /// - wait: wheels stopped, arm held.
+/// - teleop: an operator drives (body twist through the inverse wheel model) and jogs the tool (position IK)
+///   from a joystick or the keyboard (teleop.hpp), in real time; ends after `duration` or on quit; without
+///   an input device it ends at once, not reached.
 class MissionController : public Controller {
  public:
   MissionController();
@@ -74,6 +79,7 @@ class MissionController : public Controller {
   void update(const RoverState& state, RoverCommand& command) override;
   bool finished() const override;
   bool driving() const override;
+  bool real_time() const override;
   Eigen::Vector3d tool_target() const override;
   std::vector<GoalReport> goals() const override;
   /// The ICR arc being driven (from the current pose to the goal), or the arm's line.

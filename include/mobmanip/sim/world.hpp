@@ -129,7 +129,7 @@ struct MarkerSpec {
 
 /// One step of the mission (children of <mission>).
 struct MissionTask {
-  enum class Type { DriveTo, TurnInPlace, ArmLine, ArmJoints, Reach, Wait };
+  enum class Type { DriveTo, TurnInPlace, ArmLine, ArmJoints, Reach, Wait, Teleop };
   Type type = Type::Wait;
   int line = 0;
   std::string name;
@@ -144,6 +144,7 @@ struct MissionTask {
   double duration = 0.0;       ///< s (Wait; ArmJoints: move time)
   double timeout = 0.0;        ///< s, the task fails when it takes longer; 0 = none
   Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad (ArmJoints)
+  std::string device = "auto";  ///< Teleop: auto | joystick | keyboard | none
 };
 
 /// When the run ends early (<outcome>).

@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// \brief Teleoperation input, as in the paper's gamepad: a Linux joystick (/dev/input/js*) when one is
+/// present, else the keyboard of the terminal on stdin. Used by the mission's `<teleop>` task.
+///
+/// Joystick (the Linux joystick API): axis 1 (left stick up/down) drives forward and back, axis 0 (left
+/// stick left/right) turns, axes 3 and 4 (right stick) jog the tool in the arm frame's x and y, axes 2 and 5
+/// (triggers) down and up; button 0 stops, button 1 ends the task.
+/// Keyboard: w / s (or up / down arrows) speed up and slow down by a tenth of the full speed, a / d (or left /
+/// right) turn more left / right, space stops; i / k, j / l, u / o jog the tool 1 cm in x, y, z of the
+/// arm frame; q ends the task.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+namespace mobmanip::sim {
+
+/// What the operator asks for. Drive values are fractions of the task's full speed and turn rate.
+struct TeleopInput {
+  double forward = 0.0;  ///< -1 .. 1, of the full speed
+  double turn = 0.0;     ///< -1 .. 1, of the full turn rate, > 0 left
+  Eigen::Vector3d tool_rate = Eigen::Vector3d::Zero();  ///< -1 .. 1 per axis, of the full tool speed (joystick)
+  Eigen::Vector3d tool_step = Eigen::Vector3d::Zero();  ///< m, tool displacement requested since the last poll
+  bool quit = false;
+};
+
+/// A source of operator input.
+class TeleopDevice {
+ public:
+  virtual ~TeleopDevice() = default;
+  /// Reads what arrived since the last call (never blocks) into `input`.
+  virtual void poll(TeleopInput& input) = 0;
+  /// "joystick /dev/input/js0" or "keyboard".
+  virtual std::string name() const = 0;
+
+  /// Opens a device: `kind` is auto (a joystick if one opens, else the keyboard when stdin is a terminal),
+  /// joystick, keyboard or none. Returns null when there is none.
+  static std::unique_ptr<TeleopDevice> open(const std::string& kind);
+};
+
+/// Applies one key (a byte; arrow keys arrive as 'A'..'D' after ESC '[') to `input`.
+void apply_teleop_key(char key, TeleopInput& input);
+/// Applies one Linux joystick event (type: 1 button, 2 axis; value -32767 .. 32767) to `input`.
+void apply_teleop_joystick_event(int type, int number, int value, TeleopInput& input);
+
+}  // namespace mobmanip::sim

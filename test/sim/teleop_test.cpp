@@ -1,0 +1,67 @@
+// Teleoperation: key and joystick mappings, and the mission's <teleop> task without a device.
+
+#include <gtest/gtest.h>
+#include <linux/joystick.h>
+
+#include "mobmanip/sim/teleop.hpp"
+#include "sim_test_util.hpp"
+
+namespace mobmanip::sim::test {
+namespace {
+
+TEST(Teleop, KeysDriveTurnStopJogAndQuit) {
+  TeleopInput in;
+  for (int i = 0; i < 3; ++i) apply_teleop_key('w', in);
+  EXPECT_NEAR(in.forward, 0.3, 1e-12);
+  for (int i = 0; i < 20; ++i) apply_teleop_key('w', in);
+  EXPECT_DOUBLE_EQ(in.forward, 1.0);  // capped
+  apply_teleop_key('a', in);
+  apply_teleop_key('D', in);  // the left arrow (after ESC [)
+  EXPECT_NEAR(in.turn, 0.2, 1e-12);
+  apply_teleop_key('d', in);
+  EXPECT_NEAR(in.turn, 0.1, 1e-12);
+  apply_teleop_key(' ', in);
+  EXPECT_EQ(in.forward, 0.0);
+  EXPECT_EQ(in.turn, 0.0);
+  apply_teleop_key('i', in);
+  apply_teleop_key('l', in);
+  apply_teleop_key('u', in);
+  EXPECT_TRUE(in.tool_step.isApprox(Eigen::Vector3d(0.01, -0.01, 0.01)));
+  EXPECT_FALSE(in.quit);
+  apply_teleop_key('q', in);
+  EXPECT_TRUE(in.quit);
+}
+
+TEST(Teleop, JoystickAxesAndButtons) {
+  TeleopInput in;
+  apply_teleop_joystick_event(JS_EVENT_AXIS, 1, -32767, in);  // left stick fully up
+  EXPECT_DOUBLE_EQ(in.forward, 1.0);
+  apply_teleop_joystick_event(JS_EVENT_AXIS, 0, 16384, in);   // half right
+  EXPECT_NEAR(in.turn, -0.5, 1e-3);
+  apply_teleop_joystick_event(JS_EVENT_AXIS | JS_EVENT_INIT, 0, 1000, in);  // inside the dead band
+  EXPECT_EQ(in.turn, 0.0);
+  apply_teleop_joystick_event(JS_EVENT_AXIS, 5, 32767, in);   // right trigger pressed: tool up
+  EXPECT_DOUBLE_EQ(in.tool_rate.z(), 1.0);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 0, 1, in);
+  EXPECT_EQ(in.forward, 0.0);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 1, 0, in);     // released: nothing
+  EXPECT_FALSE(in.quit);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 1, 1, in);
+  EXPECT_TRUE(in.quit);
+}
+
+TEST(Teleop, TaskWithoutADeviceEndsAtOnceNotReached) {
+  RunOptions o;
+  o.world_path = temp_file("teleop.world", "<world duration=\"30\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                               "\"/><ground/><mission><teleop name=\"op\" device=\"none\"/>"
+                                               "<wait duration=\"0.5\"/></mission></world>");
+  const RunSummary s = run_simulation(o);
+  EXPECT_EQ(s.outcome, "completed");
+  ASSERT_EQ(s.goals.size(), 2u);
+  EXPECT_EQ(s.goals[0].name, "op");
+  EXPECT_FALSE(s.goals[0].reached);
+  EXPECT_LT(s.sim_time_s, 1.0);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
