@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Experiment 2, suspension on rocks (the paper's Fig. 11): body roll and pitch, rocker and bogie angles
-and the number of wheels on the ground while crossing worlds/rocks.world, with the rocker-bogie free and
-with it locked.
+and the contact points while crossing worlds/rocks.world, with the rocker-bogie free and
+with it locked, on the world's rocks (up to 0.22 m, about one wheel diameter) and on a rougher field
+(--set rocks.size_max=0.32).
 
 rover_sim has no key that locks the suspension. The locked rover here is worlds/rocks.world with
 <rover passive_friction="1000">: the rocker and bogie hinges get a zero-velocity motor of 1000 N m, about
-ten times the largest gravity torque the 28.9 kg rover can put on them, so they cannot turn (checked below
-from telemetry). Seeds change the rock field.
+ten times the largest gravity torque the 28.9 kg rover can put on them. A velocity motor holds a rate, not
+an angle, so the joints still creep by a few degrees over a crossing (the printed rocker/bogie ranges).
+Seeds change the rock field.
 
 usage: scripts/experiments/suspension.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
@@ -21,6 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
 SEEDS = "1:4"
+SIZES = ["0.22", "0.32"]  # m, largest rock diameter: the world's, and a rougher field
 LOCK_TORQUE = 1000.0  # N m
 
 
@@ -33,8 +36,9 @@ def main():
     free = common.derive_world(base, os.path.join(out, "rocks_free.world"), name="rocks_free")
     locked = common.derive_world(base, os.path.join(out, "rocks_locked.world"), name="rocks_locked",
                                  edits={"rover": {"passive_friction": LOCK_TORQUE}})
-    rows = common.run_sweep(out, ["--param", "world=%s,%s" % (free, locked), "--seeds", SEEDS, "--telemetry",
-                                  "--quiet"], jobs=args.jobs, allow_failures=True)
+    rows = common.run_sweep(out, ["--param", "world=%s,%s" % (free, locked), "--param",
+                                  "rocks.size_max=" + ",".join(SIZES), "--seeds", SEEDS, "--telemetry", "--quiet"],
+                            jobs=args.jobs, allow_failures=True)
     analyse(out, rows)
 
 
@@ -63,31 +67,31 @@ def metrics(t):
 def analyse(out, rows):
     plt = common.pyplot()
     label = lambda r: "locked" if "locked" in r["world"] else "free"
-    stats = {"free": [], "locked": []}
-    print("\nsuspension seed outcome   max|roll| max|pitch| rms rate  >=6 contacts  min contacts"
+    stats = {(k, size): [] for k in ("free", "locked") for size in SIZES}
+    print("\nsuspension rocks<= seed outcome   max|roll| max|pitch| rms rate  >=6 contacts  min contacts"
           "  rocker/bogie range (deg)")
     tele = {}
     for r in rows:
         t = common.read_telemetry(os.path.join(out, "runs", r["run_id"], "telemetry.csv"))
         m = metrics(t)
         m["outcome"] = r["outcome"]
-        stats[label(r)].append(m)
-        tele[(label(r), int(r["seed"]))] = t
-        print("%-10s %4s %-10s %6.1f %9.1f %9.1f %10.0f %% %10d %10.1f / %.1f" % (
-            label(r), r["seed"], r["outcome"], m["max_roll"], m["max_pitch"], m["rms_rate"], 100 * m["all6"],
+        stats[(label(r), r["rocks.size_max"])].append(m)
+        tele[(label(r), r["rocks.size_max"], int(r["seed"]))] = t
+        print("%-10s %6s m %4s %-10s %6.1f %9.1f %9.1f %10.0f %% %10d %10.1f / %.1f" % (
+            label(r), r["rocks.size_max"], r["seed"], r["outcome"], m["max_roll"], m["max_pitch"], m["rms_rate"], 100 * m["all6"],
             m["min_contacts"], m["rocker_range"], m["bogie_range"]))
     for k, ms in stats.items():
-        print("%-7s mean over seeds: max|roll| %.1f deg, max|pitch| %.1f deg, rms angular rate %.1f deg/s, "
+        print("%-7s rocks <= %s m, mean over seeds: max|roll| %.1f deg, max|pitch| %.1f deg, rms angular rate %.1f deg/s, "
               ">= 6 contact points %.0f %% of the time, completed %d/%d" % (
-                  k, statistics.fmean(m["max_roll"] for m in ms), statistics.fmean(m["max_pitch"] for m in ms),
+                  k[0], k[1], statistics.fmean(m["max_roll"] for m in ms), statistics.fmean(m["max_pitch"] for m in ms),
                   statistics.fmean(m["rms_rate"] for m in ms), 100 * statistics.fmean(m["all6"] for m in ms),
                   sum(m["outcome"] == "completed" for m in ms), len(ms)))
 
-    seed = min(s for _, s in tele)
+    seed = min(s for _, _, s in tele)
     deg = 180.0 / math.pi
     fig, ax = plt.subplots(4, 1, figsize=(10, 10), sharex=True)
     for name, style in (("free", "-"), ("locked", "--")):
-        t = tele[(name, seed)]
+        t = tele[(name, SIZES[0], seed)]
         x = t["x_m"]
         ax[0].plot(x, [v * deg for v in t["roll_rad"]], style, label="roll, %s" % name)
         ax[0].plot(x, [v * deg for v in t["pitch_rad"]], style, label="pitch, %s" % name)
@@ -102,7 +106,7 @@ def analyse(out, rows):
             ax[2].plot(x, [v * deg for v in t["bogie_right_rad"]], label="bogie right")
         ax[3].plot(x, t["contacts"], style, label=name, alpha=0.8)
     ax[0].set_ylabel("body angle (deg)")
-    ax[0].set_title("Crossing rocks.world (seed %d): body roll and pitch, suspension free (solid) and locked (dashed)"
+    ax[0].set_title("rocks.world (seed %d): body roll and pitch, suspension free (solid) and locked (dashed)"
                     % seed)
     ax[1].set_ylabel("joint angle (deg)")
     ax[1].set_title("Rocker and bogie angles, suspension free")
@@ -117,20 +121,26 @@ def analyse(out, rows):
         a.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     common.save(fig, "suspension_rocks.png")
 
-    fig, ax = plt.subplots(1, 4, figsize=(12, 3.3))
+    fig, ax = plt.subplots(1, 4, figsize=(13, 3.6))
     keys = [("max_roll", "max |roll| (deg)"), ("max_pitch", "max |pitch| (deg)"),
             ("rms_rate", "rms body angular rate (deg/s)"), ("all6", "time with >= 6 contact points (%)")]
     for a, (k, title) in zip(ax, keys):
-        for i, name in enumerate(("free", "locked")):
-            vals = [m[k] * (100 if k == "all6" else 1) for m in stats[name]]
-            a.bar(i, statistics.fmean(vals), color=("tab:blue", "tab:red")[i], alpha=0.6)
-            a.plot([i] * len(vals), vals, "k.", markersize=6)
-        a.set_xticks([0, 1])
-        a.set_xticklabels(["free", "locked"])
+        for j, size in enumerate(SIZES):
+            for i, name in enumerate(("free", "locked")):
+                x = 3 * j + i
+                vals = [m[k] * (100 if k == "all6" else 1) for m in stats[(name, size)]]
+                a.bar(x, statistics.fmean(vals), color=("tab:blue", "tab:red")[i], alpha=0.6,
+                      label=name if j == 0 else None)
+                a.plot([x] * len(vals), vals, "k.", markersize=6)
+        a.set_xticks([3 * j + 0.5 for j in range(len(SIZES))])
+        a.set_xticklabels(SIZES)
+        a.set_xlabel("largest rock diameter (m)")
         a.set_title(title, fontsize=9)
     ax[0].set_ylabel("value (bars: mean; dots: seeds)")
+    ax[-1].legend(title="suspension", fontsize=8)
     common.save(fig, "suspension_summary.png",
-                title="Suspension free vs locked over %d rock fields" % len(stats["free"]))
+                title="Suspension free vs locked, %d rock fields (seeds) each, rocks up to 0.22 m (the world's) "
+                      "and 0.32 m" % len(stats[("free", SIZES[0])]))
 
 
 if __name__ == "__main__":
