@@ -38,6 +38,22 @@ TEST(PaperArm, ClosedFormJacobianEqualsDhJacobian) {
   }
 }
 
+TEST(PaperArm, PositionJacobianIsTheTopOfTheFullOne) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(25);
+  for (int k = 0; k < 2000; ++k) {
+    const PaperArm::JointVector q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    PaperArm::Jacobian J;
+    Frame pose;
+    arm.pose_and_jacobian(q, pose, J);
+    Eigen::Matrix<double, 3, 5> Jp;
+    Vector3d p;
+    arm.position_and_jacobian(q, p, Jp);
+    EXPECT_LT((p - pose.translation).norm(), 1e-15);
+    EXPECT_LT((Jp - J.topRows<3>()).norm(), 1e-15);
+  }
+}
+
 TEST(PaperArm, JacobianMatchesFiniteDifferences) {
   const PaperArm arm;
   mobmanip::detail::SplitMix64 rng(23);

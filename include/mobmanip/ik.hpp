@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "mobmanip/detail/cholesky.hpp"
@@ -79,9 +80,9 @@ struct IkOptions {
                             ///< then random restarts)
   int max_attempts = 200;   ///< 1 = no restarts
   int restart_candidates = 8;    ///< random configurations screened (by cost) for each restart
-  double initial_damping = 0.1;  ///< LM lambda at the start of an attempt, relative to diag(J^T W J)
+  double initial_damping = 1.0;  ///< LM lambda at the start of an attempt, relative to diag(J^T W J)
   double time_budget_s = 0.0;    ///< wall-clock budget of the call; 0 = none
-  double max_step = 0.6;         ///< rad (or m): the largest change of one joint per iteration
+  double max_step = 1.0;         ///< rad (or m): the largest change of one joint per iteration
   bool enforce_limits = true;    ///< clamp every iterate to the joint limits
   /// Task weights: rows x y z (position) then rx ry rz (orientation); rows a task does not use are ignored.
   Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
@@ -101,6 +102,16 @@ struct IkResult {
 };
 
 namespace detail {
+
+/// True when Model has `void position_and_jacobian(const JointVector&, Eigen::Vector3d&,
+/// Eigen::Matrix<double, 3, kDof>&) const`: a cheaper evaluation for the position task.
+template <class Model, class = void>
+struct has_position_and_jacobian : std::false_type {};
+template <class Model>
+struct has_position_and_jacobian<
+    Model, std::void_t<decltype(std::declval<const Model&>().position_and_jacobian(
+               std::declval<const Eigen::Matrix<double, Model::kDof, 1>&>(), std::declval<Eigen::Vector3d&>(),
+               std::declval<Eigen::Matrix<double, 3, Model::kDof>&>()))>> : std::true_type {};
 
 /// Task error e (6) and its Jacobian rows Jt (6 x N) for one task; inactive rows are zero.
 template <int N>
@@ -210,6 +221,18 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
   Eval* cur = &buffers[0];
   Eval* cand = &buffers[1];
   auto evaluate = [&](const Vec& qq, Eval& ev) {
+    if constexpr (detail::has_position_and_jacobian<Model>::value) {
+      if (options.task == IkTask::Position) {  // orientation rows unused: skip the orientation work
+        Eigen::Matrix<double, 3, N> Jp;
+        model.position_and_jacobian(qq, ev.pose.translation, Jp);
+        ev.e.template head<3>() = target.translation - ev.pose.translation;
+        ev.e.template tail<3>().setZero();
+        ev.Jt.template topRows<3>() = Jp;
+        ev.Jt.template bottomRows<3>().setZero();
+        ev.cost = ev.e.dot(w.asDiagonal() * ev.e);
+        return;
+      }
+    }
     model.pose_and_jacobian(qq, ev.pose, ev.J);
     detail::task_error<N>(options.task, target, ev.pose, ev.J, ev.e, ev.Jt);
     ev.cost = ev.e.dot(w.asDiagonal() * ev.e);
@@ -306,15 +329,38 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
         evaluate(q, *cur);
         continue;
       }
-      // Levenberg-Marquardt: (J^T W J + lambda (diag + eps)) dq = J^T W e; a step counts only if the cost drops
-      const MatNN A = cur->Jt.transpose() * WJ;
-      const Vec g = WJ.transpose() * cur->e;
+      // Levenberg-Marquardt: (J^T W J + lambda (diag + eps)) dq = J^T W e, or its dual form for the
+      // redundant position task; a step counts only if the cost drops
+      const bool dual = options.task == IkTask::Position && N > 3;
+      MatNN A;
+      Vec g;
+      if (!dual) {
+        A.noalias() = cur->Jt.transpose() * WJ;
+        g.noalias() = WJ.transpose() * cur->e;
+      }
       for (;;) {
-        MatNN H = A;
-        H.diagonal().array() += lambda * (A.diagonal().array() + 1e-6);
-        if (!detail::cholesky_solve<N>(H, g, dq)) {
-          lambda *= 10.0;
-          continue;
+        if (dual) {
+          // redundant position task: the damped least-squares (dual) form on the weighted rows
+          // Js = W^1/2 J, es = W^1/2 e: dq = Js^T (Js Js^T + mu I)^-1 es, mu = lambda trace(Js Js^T) / 3,
+          // a 3x3 solve giving minimum-norm steps (the same minimiser as the normal equations with mu I)
+          const Eigen::Vector3d sw = w.template head<3>().cwiseSqrt();
+          const Eigen::Matrix<double, 3, N> Js = sw.asDiagonal() * cur->Jt.template topRows<3>();
+          Eigen::Matrix3d M = Js * Js.transpose();
+          M.diagonal().array() += lambda * (M.trace() / 3.0 + 1e-12);
+          Eigen::Vector3d y;
+          const Eigen::Vector3d es = sw.cwiseProduct(cur->e.template head<3>());
+          if (!detail::cholesky_solve<3>(M, es, y)) {
+            lambda *= 10.0;
+            continue;
+          }
+          dq = Js.transpose() * y;
+        } else {
+          MatNN H = A;
+          H.diagonal().array() += lambda * (A.diagonal().array() + 1e-6);
+          if (!detail::cholesky_solve<N>(H, g, dq)) {
+            lambda *= 10.0;
+            continue;
+          }
         }
         limit_step(dq);
         Vec qn = q + dq;

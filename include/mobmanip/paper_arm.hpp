@@ -83,8 +83,10 @@ class PaperArm {
   Frame tool_pose(const JointVector& q) const {
     Trig t;
     trig(q, t);
+    double r, h;
+    planar_position(t, r, h);
     Frame f;
-    planar_pose(t, f);
+    planar_pose(t, r, h, f);
     return f;
   }
 
@@ -97,34 +99,31 @@ class PaperArm {
     return Eigen::Vector3d(r * t.c1, r * t.s1, p_.l1 + h);
   }
 
+  /// \brief Tool position and its Jacobian (3x5, arm base frame): the position task's evaluation, without
+  /// the orientation (no q5 sincos).
+  void position_and_jacobian(const JointVector& q, Eigen::Vector3d& p, Eigen::Matrix<double, 3, 5>& Jp) const {
+    Trig t;
+    trig_position(q, t);
+    double r, h;
+    planar_position(t, r, h);
+    p << r * t.c1, r * t.s1, p_.l1 + h;
+    linear_jacobian(t, p, r, h, Jp);
+  }
+
   /// \brief Tool pose and the geometric Jacobian (6x5, arm base frame, rows: linear then angular).
   void pose_and_jacobian(const JointVector& q, Frame& pose, Jacobian& J) const {
     Trig t;
     trig(q, t);
-    planar_pose(t, pose);
-    // planar offsets of the tool from each pitch joint (radial r, height h)
-    const double r4 = p_.l4 * t.c234 - p_.l5 * t.s234, h4 = p_.l4 * t.s234 + p_.l5 * t.c234;
-    const double r3 = r4 + p_.l3 * t.c23, h3 = h4 + p_.l3 * t.s23;
-    const double r2 = r3 + p_.l2 * t.c2, h2 = h3 + p_.l2 * t.s2;
-    // joint 1 about z0: v = z0 x p
-    J(0, 0) = -pose.translation.y();
-    J(1, 0) = pose.translation.x();
-    J(2, 0) = 0.0;
-    J(3, 0) = 0.0;
-    J(4, 0) = 0.0;
-    J(5, 0) = 1.0;
-    // joints 2-4 about n: (dr, dh) = (-h_i, r_i), mapped by radial (c1, s1, 0) and up (0, 0, 1)
-    const double rs[3] = {r2, r3, r4}, hs[3] = {h2, h3, h4};
-    for (int i = 0; i < 3; ++i) {
-      J(0, i + 1) = -hs[i] * t.c1;
-      J(1, i + 1) = -hs[i] * t.s1;
-      J(2, i + 1) = rs[i];
-      J(3, i + 1) = t.s1;
-      J(4, i + 1) = -t.c1;
-      J(5, i + 1) = 0.0;
-    }
-    // joint 5 rolls about the tool axis through the tool point
-    J.block<3, 1>(0, 4).setZero();
+    double r, h;
+    planar_position(t, r, h);
+    planar_pose(t, r, h, pose);
+    Eigen::Matrix<double, 3, 5> Jv;
+    linear_jacobian(t, pose.translation, r, h, Jv);
+    J.topRows<3>() = Jv;
+    // angular rows: z0 for joint 1, the plane normal n = (s1, -c1, 0) for the pitch joints
+    J.block<3, 1>(3, 0) << 0.0, 0.0, 1.0;
+    for (int i = 1; i < 4; ++i) J.block<3, 1>(3, i) << t.s1, -t.c1, 0.0;
+    // joint 5 rolls about the tool axis through the tool point: no linear velocity
     J.block<3, 1>(3, 4) = pose.rotation.col(2);
   }
 
@@ -147,14 +146,24 @@ class PaperArm {
     t.s23 = sn[2], t.c23 = cs[2], t.s234 = sn[3], t.c234 = cs[3];
     t.s5 = sn[4], t.c5 = cs[4];
   }
+  /// \brief Linear-velocity rows (3x5) from the tool position p and its plane coordinates (r, h): joint 1
+  /// about z0 gives z0 x p; pitch joint k gives (dr, dh) = (-h_k, r_k) with (r_k, h_k) the tool's offset
+  /// from joint k in the plane, mapped by radial (c1, s1, 0) and up (0, 0, 1); the roll joint gives 0.
+  void linear_jacobian(const Trig& t, const Eigen::Vector3d& p, double r, double h,
+                       Eigen::Matrix<double, 3, 5>& Jv) const {
+    const double r4 = p_.l4 * t.c234 - p_.l5 * t.s234, h4 = p_.l4 * t.s234 + p_.l5 * t.c234;
+    const double r3 = r4 + p_.l3 * t.c23, h3 = h4 + p_.l3 * t.s23;
+    const double rs[3] = {r, r3, r4}, hs[3] = {h, h3, h4};
+    Jv.col(0) << -p.y(), p.x(), 0.0;
+    for (int i = 0; i < 3; ++i) Jv.col(i + 1) << -hs[i] * t.c1, -hs[i] * t.s1, rs[i];
+    Jv.col(4).setZero();
+  }
   /// The tool in the arm plane: radial r and height h above the shoulder (m).
   void planar_position(const Trig& t, double& r, double& h) const {
     r = p_.l2 * t.c2 + p_.l3 * t.c23 + p_.l4 * t.c234 - p_.l5 * t.s234;
     h = p_.l2 * t.s2 + p_.l3 * t.s23 + p_.l4 * t.s234 + p_.l5 * t.c234;
   }
-  void planar_pose(const Trig& t, Frame& f) const {
-    double r, h;
-    planar_position(t, r, h);
+  void planar_pose(const Trig& t, double r, double h, Frame& f) const {
     f.translation << r * t.c1, r * t.s1, p_.l1 + h;
     const Eigen::Vector3d x4(t.c234 * t.c1, t.c234 * t.s1, t.s234);
     const Eigen::Vector3d y4(-t.s1, t.c1, 0.0);
