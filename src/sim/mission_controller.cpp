@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mobmanip/cartesian_line.hpp"
 #include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
 #include "mobmanip/rocker_bogie.hpp"
@@ -364,6 +365,37 @@ struct MissionController::Impl {
     line_max_dev = std::max(line_max_dev, (a - along * d).norm());
   }
 
+  // Lines fixed to the rover (arm or body frame) are planned once with plan_cartesian_line (IK
+  // continuation, time scaling under the joint speed limits and the task's tool speed) and played back;
+  // world-frame lines, which move in the arm frame when the body does, are solved step by step through
+  // the measured body pose (line_step). A line that cannot be planned falls back to line_step.
+  CartesianLine<5> plan;
+  bool planned = false;
+  void plan_line(const MissionTask& t) {
+    planned = false;
+    if (line_in_world) return;
+    CartesianLineOptions o;
+    o.dt = control_dt;
+    o.max_tool_speed = t.speed;
+    Vec5 vmax;
+    for (int i = 0; i < 5; ++i) {
+      const double v = model.arm.joint(i).max_velocity;
+      vmax[i] = std::isfinite(v) && v > 0.0 ? v : 1.0;
+    }
+    plan = plan_cartesian_line(model.arm, q_cmd, line_to, vmax, o);
+    planned = plan.ok() && !plan.samples.empty();
+  }
+  bool plan_step(const RoverState& s, RoverCommand& c) {
+    const auto i = std::min(plan.samples.size() - 1, static_cast<std::size_t>(std::lround(phase_time / control_dt)));
+    const CartesianLineSample<5>& p = plan.samples[i];
+    q_cmd = p.q;
+    c.arm_q = p.q;
+    c.arm_qd = p.qd;
+    tool_target = to_world(s, p.commanded);
+    track_line_deviation(s);
+    return i + 1 >= plan.samples.size();
+  }
+
   void arm_line_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
     stop_wheels(c);
     if (phase == Phase::Start) {
@@ -372,6 +404,7 @@ struct MissionController::Impl {
       const Eigen::Vector3d from = t.has_from ? in_frame(t.from) : (world_frame ? s.tool : to_arm(s, s.tool));
       begin_line(from, in_frame(t.point), world_frame, t.speed);
       phase = Phase::Move;
+      if (!t.has_from) plan_line(t);
       if (t.has_from) {  // first a joint move to the start of the line
         Vec5 q;
         if (!arm_ik(line_point(s, 0.0), q_cmd, q, true)) {
@@ -395,11 +428,12 @@ struct MissionController::Impl {
       if (done) {
         phase = Phase::Move;
         phase_time = 0.0;
+        plan_line(t);
       }
       return;
     }
     if (phase == Phase::Move) {
-      if (line_step(s, c)) {
+      if (planned ? plan_step(s, c) : line_step(s, c)) {
         phase = Phase::Settle;
         phase_time = 0.0;
       }
