@@ -43,7 +43,8 @@ class FigureEight : public mobmanip::sim::Controller {
     for (int i = 0; i < mobmanip::kWheelCount; ++i) {
       command.steer[static_cast<std::size_t>(i)] = w.steering[static_cast<std::size_t>(i)];
       // hold the wheels until the steering has turned to its angles
-      const bool aligned = std::fabs(s.steer[static_cast<std::size_t>(i)] - w.steering[static_cast<std::size_t>(i)]) < 0.05;
+      const bool aligned =
+          std::fabs(s.steer[static_cast<std::size_t>(i)] - w.steering[static_cast<std::size_t>(i)]) < 0.05;
       command.wheel_rate[static_cast<std::size_t>(i)] = aligned ? w.rate[static_cast<std::size_t>(i)] : 0.0;
     }
   }

@@ -80,7 +80,8 @@ double parse_number(const std::string& option, const std::string& v, double lo, 
   if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
     throw InputError("option " + option + ": bad number '" + v + "'");
   if (x < lo || x > hi)
-    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
   return x;
 }
 
@@ -90,7 +91,8 @@ long parse_integer(const std::string& option, const std::string& v, long lo, lon
   const long x = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || *end != '\0' || errno == ERANGE) throw InputError("option " + option + ": bad integer '" + v + "'");
   if (x < lo || x > hi)
-    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
   return x;
 }
 
@@ -155,7 +157,8 @@ bool parse_args(int argc, char** argv, Args& a) {
     } else if (opt == "--set") {
       const std::string kv = take();
       if (kv == "help") {
-        for (const auto& k : mobmanip::sim::world_override_keys()) std::printf("  %-24s %s\n", k.first.c_str(), k.second.c_str());
+        for (const auto& k : mobmanip::sim::world_override_keys())
+          std::printf("  %-24s %s\n", k.first.c_str(), k.second.c_str());
         return false;
       }
       const auto eq = kv.find('=');

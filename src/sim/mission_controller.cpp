@@ -48,8 +48,8 @@ struct MissionController::Impl {
   enum class Phase { Start, Align, Move, Settle, Done };
   Phase phase = Phase::Start;
   double phase_time = 0.0, task_time = 0.0, task_timeout = 0.0;
-  double speed = 0.0;              // current drive speed (ramped)
-  bool turning_first = false;      // drive_to: turning in place towards the goal first
+  double speed = 0.0;          // current drive speed (ramped)
+  bool turning_first = false;  // drive_to: turning in place towards the goal first
   int repositions = 0;
   // a sub-task queued by reach: drive / turn before trying again
   bool sub_drive = false, sub_turn = false;
@@ -61,9 +61,9 @@ struct MissionController::Impl {
   double move_time = 1.0, approach_time = 1.0;
   Eigen::Vector3d line_from = Eigen::Vector3d::Zero(), line_to = Eigen::Vector3d::Zero();  // arm frame or world
   bool line_in_world = false;
-  bool tool_down = false;                                      // reach: IK with the tool axis pointing down
-  bool direct = false;                                         // reach: without the approach from above
-  Eigen::Vector3d axis_in_arm = -Eigen::Vector3d::UnitZ();     // reach: the tool axis in the arm frame (this step)
+  bool tool_down = false;                                        // reach: IK with the tool axis pointing down
+  bool direct = false;                                           // reach: without the approach from above
+  Eigen::Vector3d axis_in_arm = -Eigen::Vector3d::UnitZ();       // reach: the tool axis in the arm frame (this step)
   Eigen::Vector3d reach_axis_world = -Eigen::Vector3d::UnitZ();  // reach: the tool axis chosen, world frame
   double line_max_dev = 0.0;
   Eigen::Vector3d tool_target = Eigen::Vector3d::Constant(kNaN);
@@ -299,7 +299,8 @@ struct MissionController::Impl {
       next_task(true, kNaN);
       return;
     }
-    const WheelCommand w = wheel_commands_from_twist(wheels, Eigen::Vector3d(input.forward * t.speed, 0.0, input.turn * t.rate));
+    const WheelCommand w =
+        wheel_commands_from_twist(wheels, Eigen::Vector3d(input.forward * t.speed, 0.0, input.turn * t.rate));
     apply_wheels(w, c);
     if (steer_error(s, c) > 0.05) stop_wheels(c);  // let the steering turn first
     const Eigen::Vector3d next = jog_target + input.tool_step + 0.1 * control_dt * input.tool_rate;
@@ -459,7 +460,8 @@ struct MissionController::Impl {
       const double tilt = tilt_deg * kPiD / 180.0;
       axis = std::cos(tilt) * down + std::sin(tilt) * radial;
       axis_in_arm = axis;
-      if (arm_ik(p, seed, q_target, true) && arm_ik(p - kApproachHeight * axis, q_target, q_approach, false)) return true;
+      if (arm_ik(p, seed, q_target, true) && arm_ik(p - kApproachHeight * axis, q_target, q_approach, false))
+        return true;
     }
     return false;
   }
@@ -471,13 +473,14 @@ struct MissionController::Impl {
   double standoff_distance(const RoverState& s, const Eigen::Vector3d& target) {
     const double height = target.z() - (s.body.translation.z() + model.arm_base.translation.z());
     const double span = model.arm.joint(1).a + model.arm.joint(2).a;
-    const double nearest = std::max(0.3 * span, model.geometry.a + model.geometry.wheel_radius[0] + 0.15 -
-                                                    model.arm_base.translation.x());
+    const double nearest =
+        std::max(0.3 * span, model.geometry.a + model.geometry.wheel_radius[0] + 0.15 - model.arm_base.translation.x());
     double first = -1.0, last = -1.0;
     for (double d = nearest; d <= 0.95 * span; d += 0.02) {
       Vec5 q, q_above;
       Eigen::Vector3d axis;
-      const bool ok = solve_reach(Eigen::Vector3d(d, 0.0, height), -Eigen::Vector3d::UnitZ(), Vec5::Zero(), q, q_above, axis);
+      const bool ok =
+          solve_reach(Eigen::Vector3d(d, 0.0, height), -Eigen::Vector3d::UnitZ(), Vec5::Zero(), q, q_above, axis);
       if (ok && first < 0.0) first = d;
       if (ok) last = d;
       if (!ok && first >= 0.0) break;
@@ -595,7 +598,9 @@ void MissionController::update(const RoverState& state, RoverCommand& command) {
   impl_->task_time += impl_->control_dt;
 }
 
-bool MissionController::finished() const { return impl_->task >= impl_->world.mission.size(); }
+bool MissionController::finished() const {
+  return impl_->task >= impl_->world.mission.size();
+}
 
 bool MissionController::real_time() const {
   return !finished() && impl_->world.mission[impl_->task].type == MissionTask::Type::Teleop && impl_->device != nullptr;
@@ -607,8 +612,12 @@ bool MissionController::driving() const {
   return (type == MissionTask::Type::DriveTo && impl_->phase == Impl::Phase::Move) || impl_->sub_drive;
 }
 
-Eigen::Vector3d MissionController::tool_target() const { return impl_->tool_target; }
-std::vector<GoalReport> MissionController::goals() const { return impl_->reports; }
+Eigen::Vector3d MissionController::tool_target() const {
+  return impl_->tool_target;
+}
+std::vector<GoalReport> MissionController::goals() const {
+  return impl_->reports;
+}
 
 void MissionController::overlays(std::vector<std::vector<Eigen::Vector3d>>& lines) const {
   const Impl& m = *impl_;

@@ -67,11 +67,16 @@ void write_row(std::FILE* f, const RoverState& s, const Eigen::Vector3d& tool_cm
   int n = std::snprintf(buf, sizeof buf, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", s.time,
                         s.body.translation.x(), s.body.translation.y(), s.body.translation.z(), s.roll, s.pitch, s.yaw,
                         s.rocker[0], s.rocker[1], s.bogie[0], s.bogie[1]);
-  for (int i : {0, 2, 3, 5}) n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.steer[static_cast<std::size_t>(i)]);
+  for (int i : {0, 2, 3, 5})
+    n +=
+        std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.steer[static_cast<std::size_t>(i)]);
   for (int i = 0; i < kWheelCount; ++i)
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.5f", s.wheel_rate[static_cast<std::size_t>(i)]);
-  for (int i = 0; i < 5; ++i) n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.arm_q[i]);
-  n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f,%.6f,%.6f", s.tool.x(), s.tool.y(), s.tool.z());
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.5f",
+                       s.wheel_rate[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 5; ++i)
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.arm_q[i]);
+  n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f,%.6f,%.6f", s.tool.x(), s.tool.y(),
+                     s.tool.z());
   for (int i = 0; i < 3; ++i) {
     if (std::isfinite(tool_cmd[i]))
       n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", tool_cmd[i]);
@@ -145,8 +150,8 @@ std::string summary_json(const RunSummary& s) {
   o << "  \"goals\": [";
   for (std::size_t i = 0; i < s.goals.size(); ++i) {
     const GoalReport& g = s.goals[i];
-    o << (i ? ",\n" : "\n") << "    {\"name\": " << json_string(g.name) << ", \"reached\": " << (g.reached ? "true" : "false")
-      << ", \"error_m\": " << json_number(g.error_m) << "}";
+    o << (i ? ",\n" : "\n") << "    {\"name\": " << json_string(g.name)
+      << ", \"reached\": " << (g.reached ? "true" : "false") << ", \"error_m\": " << json_number(g.error_m) << "}";
   }
   o << (s.goals.empty() ? "],\n" : "\n  ],\n");
   o << "  \"frames_written\": " << s.frames_written << ",\n";
@@ -212,8 +217,12 @@ RunSummary run_simulation(const RunOptions& opt) {
   bool pacing = false;
   Clock::time_point pace_wall;
   double pace_sim = 0.0;
-  const int rocker_l = sim.model().rocker_joints[0] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[0])].child_link : -1;
-  const int rocker_r = sim.model().rocker_joints[1] >= 0 ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[1])].child_link : -1;
+  const int rocker_l = sim.model().rocker_joints[0] >= 0
+                           ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[0])].child_link
+                           : -1;
+  const int rocker_r = sim.model().rocker_joints[1] >= 0
+                           ? sim.model().joints[static_cast<std::size_t>(sim.model().rocker_joints[1])].child_link
+                           : -1;
 
   double margin = std::numeric_limits<double>::quiet_NaN();
   auto record = [&](long step) {

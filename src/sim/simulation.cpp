@@ -33,8 +33,12 @@ void* tag_ptr(std::intptr_t tag, double bound_radius = 0.0) {
   const auto r = static_cast<std::intptr_t>(std::llround(bound_radius * 1e6));
   return reinterpret_cast<void*>((r << 8) | (tag + 1));
 }
-std::intptr_t geom_tag(dGeomID g) { return (reinterpret_cast<std::intptr_t>(dGeomGetData(g)) & 0xff) - 1; }
-double geom_bound(dGeomID g) { return static_cast<double>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)) >> 8) * 1e-6; }
+std::intptr_t geom_tag(dGeomID g) {
+  return (reinterpret_cast<std::intptr_t>(dGeomGetData(g)) & 0xff) - 1;
+}
+double geom_bound(dGeomID g) {
+  return static_cast<double>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)) >> 8) * 1e-6;
+}
 
 void ode_init_once() {
   static std::once_flag flag;
@@ -44,7 +48,9 @@ void ode_init_once() {
   });
 }
 
-Eigen::Vector3d to_eigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+Eigen::Vector3d to_eigen(const dReal* v) {
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
 
 Eigen::Matrix3d to_eigen_rotation(const dReal* r) {  // ODE dMatrix3 is row-major 3x4
   Eigen::Matrix3d m;
@@ -88,9 +94,9 @@ struct Simulation::Impl {
     bool wheel = false;
   };
   std::vector<Body> bodies;
-  std::vector<int> link_body;      // body of each link
-  std::vector<Frame> link_in_root; // link frame in its body's root link frame
-  std::vector<dJointID> joint_ids; // per model joint (null for fixed)
+  std::vector<int> link_body;                       // body of each link
+  std::vector<Frame> link_in_root;                  // link frame in its body's root link frame
+  std::vector<dJointID> joint_ids;                  // per model joint (null for fixed)
   std::vector<double> joint_unwrapped, joint_prev;  // continuous angle tracking
   std::vector<double> servo_integral;               // per joint, rad s
   std::vector<dGeomID> rover_geoms;
@@ -200,7 +206,8 @@ struct Simulation::Impl {
       std::vector<double>& h = ode_heights.emplace_back(hg.heights.size());
       for (int j = 0; j < hg.ny; ++j)
         for (int i = 0; i < hg.nx; ++i)
-          h[static_cast<std::size_t>(j * hg.nx + i)] = hg.heights[static_cast<std::size_t>((hg.ny - 1 - j) * hg.nx + i)];
+          h[static_cast<std::size_t>(j * hg.nx + i)] =
+              hg.heights[static_cast<std::size_t>((hg.ny - 1 - j) * hg.nx + i)];
       dHeightfieldDataID d = dGeomHeightfieldDataCreate();
       hf_data.push_back(d);
       const double thickness = std::max(1.0, hg.max_height - hg.min_height);
@@ -240,7 +247,8 @@ struct Simulation::Impl {
       scene.objects.push_back(o);
     };
     auto add_static_box = [&](const Eigen::Vector3d& size, const Frame& pose, const Eigen::Vector4f& rgba) {
-      place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba, 0.5 * size.norm());
+      place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba,
+                   0.5 * size.norm());
     };
 
     for (const auto& s : world.stairs) {
@@ -324,7 +332,8 @@ struct Simulation::Impl {
           const double mass = rf.density * shape.volume;
           const Eigen::Vector3d e = shape.half_extents;
           dMassSetParameters(&m, mass, 0, 0, 0, 0.2 * mass * (e.y() * e.y() + e.z() * e.z()),
-                             0.2 * mass * (e.x() * e.x() + e.z() * e.z()), 0.2 * mass * (e.x() * e.x() + e.y() * e.y()), 0, 0, 0);
+                             0.2 * mass * (e.x() * e.x() + e.z() * e.z()), 0.2 * mass * (e.x() * e.x() + e.y() * e.y()),
+                             0, 0, 0);
           dBodySetMass(body, &m);
           dGeomSetBody(g, body);
           set_body_pose(body, pose);
@@ -412,7 +421,8 @@ struct Simulation::Impl {
       std::vector<Frame> T0 = zero_pose_links(base);
       double lift = -std::numeric_limits<double>::infinity();
       for (int i = 0; i < kWheelCount; ++i) {
-        const int wl = model.joints[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])].child_link;
+        const int wl =
+            model.joints[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])].child_link;
         const Eigen::Vector3d c = T0[static_cast<std::size_t>(wl)].translation;
         const double r = model.geometry.wheel_radius[static_cast<std::size_t>(i)];
         lift = std::max(lift, terrain_height(c.x(), c.y()) + world.rover.clearance + r - c.z());
@@ -444,7 +454,8 @@ struct Simulation::Impl {
         const Inertial& in = model.links[l].inertial;
         const Eigen::Matrix3d& R = link_in_root[l].rotation;
         const Eigen::Vector3d d = R * in.com + link_in_root[l].translation - bodies[b].com;
-        I += R * in.inertia * R.transpose() + in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+        I += R * in.inertia * R.transpose() +
+             in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
       }
       // keep the tensor positive definite (tiny links, rounding in the URDF)
       const double floor_value = 1e-6 * std::max(1.0, I.trace());
@@ -460,7 +471,9 @@ struct Simulation::Impl {
     }
     root_body = link_body[0];
     for (int wj : model.wheel_joints)
-      bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(wj)].child_link)])].wheel = true;
+      bodies[static_cast<std::size_t>(
+                 link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(wj)].child_link)])]
+          .wheel = true;
 
     // collision geoms, in the body (centre-of-mass) frame
     for (std::size_t l = 0; l < nl; ++l) {
@@ -548,11 +561,13 @@ struct Simulation::Impl {
       joint_ids[j] = id;
     }
     for (int i = 0; i < kWheelCount; ++i) {
-      wheel_joint[static_cast<std::size_t>(i)] = joint_ids[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])];
+      wheel_joint[static_cast<std::size_t>(i)] =
+          joint_ids[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])];
       const int sj = model.steer_joints[static_cast<std::size_t>(i)];
       steer_joint[static_cast<std::size_t>(i)] = sj >= 0 ? joint_ids[static_cast<std::size_t>(sj)] : nullptr;
     }
-    for (int i = 0; i < 5; ++i) arm_joint_index[static_cast<std::size_t>(i)] = model.arm_joints[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 5; ++i)
+      arm_joint_index[static_cast<std::size_t>(i)] = model.arm_joints[static_cast<std::size_t>(i)];
     // passive joints (rockers, bogies, anything not actuated): a little Coulomb friction via a zero-velocity motor
     for (std::size_t j = 0; j < model.joints.size(); ++j) {
       if (!joint_ids[j] || model.joints[j].type == JointType::Prismatic) continue;
@@ -569,7 +584,8 @@ struct Simulation::Impl {
   // the opposite way: the rockers turn by opposite angles relative to the body.
   void build_differential(const std::vector<Frame>& T) {
     const int jl = model.rocker_joints[0], jr = model.rocker_joints[1];
-    if (jl < 0 || jr < 0 || !joint_ids[static_cast<std::size_t>(jl)] || !joint_ids[static_cast<std::size_t>(jr)]) return;
+    if (jl < 0 || jr < 0 || !joint_ids[static_cast<std::size_t>(jl)] || !joint_ids[static_cast<std::size_t>(jr)])
+      return;
     dVector3 pl, pr;
     dJointGetHingeAnchor(joint_ids[static_cast<std::size_t>(jl)], pl);
     dJointGetHingeAnchor(joint_ids[static_cast<std::size_t>(jr)], pr);
@@ -597,8 +613,12 @@ struct Simulation::Impl {
     dJointSetHingeAnchor(h, hinge.x(), hinge.y(), hinge.z());
     dJointSetHingeAxis(h, ex.x(), ex.y(), ex.z());
     const dBodyID rocker_body[2] = {
-        bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(jl)].child_link)])].id,
-        bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(jr)].child_link)])].id};
+        bodies[static_cast<std::size_t>(
+                   link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(jl)].child_link)])]
+            .id,
+        bodies[static_cast<std::size_t>(
+                   link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(jr)].child_link)])]
+            .id};
     const Eigen::Vector3d a[2] = {a_left, a_right}, bb[2] = {b_left, b_right};
     for (int s = 0; s < 2; ++s) {
       dJointID rodj = dJointCreateDBall(ode_world, nullptr);
@@ -642,9 +662,7 @@ struct Simulation::Impl {
   }
 
   // ---------------------------------------------------------------------------------------------
-  static void near_callback(void* data, dGeomID o1, dGeomID o2) {
-    static_cast<Impl*>(data)->collide_pair(o1, o2);
-  }
+  static void near_callback(void* data, dGeomID o1, dGeomID o2) { static_cast<Impl*>(data)->collide_pair(o1, o2); }
 
   void collide_pair(dGeomID o1, dGeomID o2) {
     dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
@@ -660,7 +678,8 @@ struct Simulation::Impl {
     int n = dCollide(o1, o2, max_n, &contact_buffer[0].geom, sizeof(dContact));
     if (n <= 0) return;
     const std::intptr_t t1 = geom_tag(o1), t2 = geom_tag(o2);
-    const bool w1 = t1 >= kTagWheel0 && t1 < kTagWheel0 + kWheelCount, w2 = t2 >= kTagWheel0 && t2 < kTagWheel0 + kWheelCount;
+    const bool w1 = t1 >= kTagWheel0 && t1 < kTagWheel0 + kWheelCount,
+               w2 = t2 >= kTagWheel0 && t2 < kTagWheel0 + kWheelCount;
     const int wheel = w1 ? static_cast<int>(t1 - kTagWheel0) : w2 ? static_cast<int>(t2 - kTagWheel0) : -1;
     if (wheel >= 0 && n > 1) n = merge_wheel_contacts(n);
     Eigen::Vector3d axle = Eigen::Vector3d::Zero();
@@ -750,7 +769,8 @@ struct Simulation::Impl {
     for (int i = 0; i < kWheelCount; ++i) {
       const auto si = static_cast<std::size_t>(i);
       dJointSetHingeParam(wheel_joint[si], dParamVel, command.wheel_rate[si]);
-      dJointSetHingeParam(wheel_joint[si], dParamFMax, model.joints[static_cast<std::size_t>(model.wheel_joints[si])].effort);
+      dJointSetHingeParam(wheel_joint[si], dParamFMax,
+                          model.joints[static_cast<std::size_t>(model.wheel_joints[si])].effort);
       if (dJointID s = steer_joint[si]) {
         const Joint& jt = model.joints[static_cast<std::size_t>(model.steer_joints[si])];
         const auto sj = static_cast<std::size_t>(model.steer_joints[si]);
@@ -802,7 +822,8 @@ struct Simulation::Impl {
         else
           dSpaceCollide2(d.geom, reinterpret_cast<dGeomID>(static_space), this, &near_callback);
       }
-      dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(rover_space), this, &near_callback);
+      dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(rover_space), this,
+                     &near_callback);
     }
     const auto t1 = Clock::now();
     dWorldQuickStep(ode_world, world.physics.dt);
@@ -839,14 +860,15 @@ struct Simulation::Impl {
   }
 
   Frame link_pose(int l) const {
-    return body_frame(static_cast<std::size_t>(link_body[static_cast<std::size_t>(l)])) * link_in_root[static_cast<std::size_t>(l)];
+    return body_frame(static_cast<std::size_t>(link_body[static_cast<std::size_t>(l)])) *
+           link_in_root[static_cast<std::size_t>(l)];
   }
 
   double joint_rate(int j) const {
     const dJointID id = joint_ids[static_cast<std::size_t>(j)];
     if (!id) return 0.0;
     return model.joints[static_cast<std::size_t>(j)].type == JointType::Prismatic ? dJointGetSliderPositionRate(id)
-                                                                                 : dJointGetHingeAngleRate(id);
+                                                                                  : dJointGetHingeAngleRate(id);
   }
 
   void read_state() {
@@ -868,7 +890,8 @@ struct Simulation::Impl {
       const auto wj = static_cast<std::size_t>(model.wheel_joints[si]);
       s.wheel_rate[si] = dJointGetHingeAngleRate(wheel_joint[si]);
       s.wheel_angle[si] = joint_unwrapped[wj];
-      s.steer[si] = model.steer_joints[si] >= 0 ? joint_unwrapped[static_cast<std::size_t>(model.steer_joints[si])] : 0.0;
+      s.steer[si] =
+          model.steer_joints[si] >= 0 ? joint_unwrapped[static_cast<std::size_t>(model.steer_joints[si])] : 0.0;
       s.wheel_centre[si] = link_pose(model.joints[wj].child_link).translation;
       // a wheel counts as in contact if it touched within the last 0.1 s (contacts flicker on rough ground)
       if (wheel_touch[si]) {
@@ -876,10 +899,12 @@ struct Simulation::Impl {
         s.wheel_ground[si] = wheel_contact_point[si];
       }
       s.wheel_contact[si] = step_count > 0 && s.time - wheel_last_touch[si] <= 0.1;
-      if (!s.wheel_contact[si]) s.wheel_ground[si] = s.wheel_centre[si] - model.geometry.wheel_radius[si] * Eigen::Vector3d::UnitZ();
+      if (!s.wheel_contact[si])
+        s.wheel_ground[si] = s.wheel_centre[si] - model.geometry.wheel_radius[si] * Eigen::Vector3d::UnitZ();
     }
     for (int side = 0; side < 2; ++side) {
-      const int rj = model.rocker_joints[static_cast<std::size_t>(side)], bj = model.bogie_joints[static_cast<std::size_t>(side)];
+      const int rj = model.rocker_joints[static_cast<std::size_t>(side)],
+                bj = model.bogie_joints[static_cast<std::size_t>(side)];
       s.rocker[static_cast<std::size_t>(side)] = rj >= 0 ? joint_unwrapped[static_cast<std::size_t>(rj)] : 0.0;
       s.bogie[static_cast<std::size_t>(side)] = bj >= 0 ? joint_unwrapped[static_cast<std::size_t>(bj)] : 0.0;
     }
@@ -926,7 +951,8 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
   m.contact_cfm = 1.0 / (hk + c);
 
   // the static world: a quadtree over the extent of everything placed (or a hash space)
-  Eigen::Vector2d lo = world.rover.position.head<2>() - Eigen::Vector2d(5, 5), hi = world.rover.position.head<2>() + Eigen::Vector2d(5, 5);
+  Eigen::Vector2d lo = world.rover.position.head<2>() - Eigen::Vector2d(5, 5),
+                  hi = world.rover.position.head<2>() + Eigen::Vector2d(5, 5);
   auto grow = [&](const Eigen::Vector2d& p, double r) {
     lo = lo.cwiseMin(p - Eigen::Vector2d(r, r));
     hi = hi.cwiseMax(p + Eigen::Vector2d(r, r));
@@ -969,13 +995,27 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
 
 Simulation::~Simulation() = default;
 
-void Simulation::set_command(const RoverCommand& command) { impl_->command = command; }
-void Simulation::step() { impl_->step(); }
-const RoverState& Simulation::state() const { return impl_->state; }
-const RoverModel& Simulation::model() const { return impl_->model; }
-const WorldDescription& Simulation::world() const { return impl_->world; }
-double Simulation::dt() const { return impl_->world.physics.dt; }
-long Simulation::steps() const { return impl_->step_count; }
+void Simulation::set_command(const RoverCommand& command) {
+  impl_->command = command;
+}
+void Simulation::step() {
+  impl_->step();
+}
+const RoverState& Simulation::state() const {
+  return impl_->state;
+}
+const RoverModel& Simulation::model() const {
+  return impl_->model;
+}
+const WorldDescription& Simulation::world() const {
+  return impl_->world;
+}
+double Simulation::dt() const {
+  return impl_->world.physics.dt;
+}
+long Simulation::steps() const {
+  return impl_->step_count;
+}
 
 bool Simulation::finite() const {
   for (const auto& b : impl_->bodies) {
@@ -996,13 +1036,25 @@ void Simulation::max_speeds(double& linear, double& angular) const {
   }
 }
 
-const StepTiming& Simulation::timing() const { return impl_->timing; }
+const StepTiming& Simulation::timing() const {
+  return impl_->timing;
+}
 
-double Simulation::joint_position(int joint) const { return impl_->joint_unwrapped[static_cast<std::size_t>(joint)]; }
-double Simulation::joint_rate(int joint) const { return impl_->joint_rate(joint); }
-Frame Simulation::link_pose(int link) const { return impl_->link_pose(link); }
-double Simulation::terrain_height(double x, double y) const { return impl_->terrain_height(x, y); }
-const SceneDescription& Simulation::scene() const { return impl_->scene; }
+double Simulation::joint_position(int joint) const {
+  return impl_->joint_unwrapped[static_cast<std::size_t>(joint)];
+}
+double Simulation::joint_rate(int joint) const {
+  return impl_->joint_rate(joint);
+}
+Frame Simulation::link_pose(int link) const {
+  return impl_->link_pose(link);
+}
+double Simulation::terrain_height(double x, double y) const {
+  return impl_->terrain_height(x, y);
+}
+const SceneDescription& Simulation::scene() const {
+  return impl_->scene;
+}
 
 void Simulation::scene_poses(ScenePoses& poses) const {
   const Impl& m = *impl_;
@@ -1011,7 +1063,8 @@ void Simulation::scene_poses(ScenePoses& poses) const {
   for (std::size_t l = 0; l < m.model.links.size(); ++l) poses.bodies[l] = m.link_pose(static_cast<int>(l));
   for (std::size_t d = 0; d < m.dynamic_obstacles.size(); ++d) {
     const dBodyID b = m.dynamic_obstacles[d].body;
-    poses.bodies[m.model.links.size() + d] = Frame{to_eigen_rotation(dBodyGetRotation(b)), to_eigen(dBodyGetPosition(b))};
+    poses.bodies[m.model.links.size() + d] =
+        Frame{to_eigen_rotation(dBodyGetRotation(b)), to_eigen(dBodyGetPosition(b))};
   }
   poses.focus = m.state.body.translation;
   poses.focus_yaw = m.state.yaw;

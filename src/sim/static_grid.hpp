@@ -61,7 +61,8 @@ class StaticGrid {
     for (std::size_t c = 0; c < count.size(); ++c) start_[c + 1] = start_[c] + count[c];
     items_.assign(static_cast<std::size_t>(start_.back()), 0);
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for_each_cell_of(boxes_, [&](int i, int c) { items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = i; });
+    for_each_cell_of(boxes_,
+                     [&](int i, int c) { items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = i; });
   }
 
   /// Calls `on_pair(static_geom)` for every static geom whose box overlaps g's (and every unbounded one).

@@ -16,10 +16,16 @@ namespace mobmanip::sim {
 void apply_teleop_key(char key, TeleopInput& in) {
   const double step = 0.1, jog = 0.01;
   switch (key) {
-    case 'w': case 'W': case 'A': in.forward = std::min(1.0, in.forward + step); break;   // 'A': up arrow
-    case 's': case 'S': case 'B': in.forward = std::max(-1.0, in.forward - step); break;  // 'B': down arrow
-    case 'a': case 'D': in.turn = std::min(1.0, in.turn + step); break;                   // 'D': left arrow
-    case 'd': case 'C': in.turn = std::max(-1.0, in.turn - step); break;                  // 'C': right arrow
+    case 'w':
+    case 'W':
+    case 'A': in.forward = std::min(1.0, in.forward + step); break;  // 'A': up arrow
+    case 's':
+    case 'S':
+    case 'B': in.forward = std::max(-1.0, in.forward - step); break;  // 'B': down arrow
+    case 'a':
+    case 'D': in.turn = std::min(1.0, in.turn + step); break;  // 'D': left arrow
+    case 'd':
+    case 'C': in.turn = std::max(-1.0, in.turn - step); break;  // 'C': right arrow
     case ' ': in.forward = in.turn = 0.0; break;
     case 'i': in.tool_step.x() += jog; break;
     case 'k': in.tool_step.x() -= jog; break;
@@ -27,7 +33,8 @@ void apply_teleop_key(char key, TeleopInput& in) {
     case 'l': in.tool_step.y() -= jog; break;
     case 'u': in.tool_step.z() += jog; break;
     case 'o': in.tool_step.z() -= jog; break;
-    case 'q': case 'Q': in.quit = true; break;
+    case 'q':
+    case 'Q': in.quit = true; break;
     default: break;
   }
 }
@@ -37,8 +44,8 @@ void apply_teleop_joystick_event(int type, int number, int value, TeleopInput& i
   const double dead = std::fabs(v) < 0.08 ? 0.0 : v;  // a dead band around the sticks' centre
   if ((type & ~JS_EVENT_INIT) == JS_EVENT_AXIS) {
     switch (number) {
-      case 0: in.turn = -dead; break;        // stick right = turn right
-      case 1: in.forward = -dead; break;     // stick up (negative) = forward
+      case 0: in.turn = -dead; break;     // stick right = turn right
+      case 1: in.forward = -dead; break;  // stick up (negative) = forward
       case 3: in.tool_rate.y() = -dead; break;
       case 4: in.tool_rate.x() = -dead; break;
       case 2: in.tool_rate.z() = -0.5 * (v + 1.0); break;  // triggers rest at -1
@@ -59,7 +66,8 @@ class Joystick : public TeleopDevice {
   ~Joystick() override { ::close(fd_); }
   void poll(TeleopInput& in) override {
     js_event e;
-    while (::read(fd_, &e, sizeof e) == static_cast<ssize_t>(sizeof e)) apply_teleop_joystick_event(e.type, e.number, e.value, in);
+    while (::read(fd_, &e, sizeof e) == static_cast<ssize_t>(sizeof e))
+      apply_teleop_joystick_event(e.type, e.number, e.value, in);
   }
   std::string name() const override { return "joystick " + path_; }
 

@@ -25,7 +25,9 @@ double lattice(std::uint64_t seed, int octave, long i, long j) {
   return 2.0 * r.uniform() - 1.0;
 }
 
-double smooth(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+double smooth(double t) {
+  return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
+}
 
 // value noise with quintic interpolation, in [-1, 1]
 double value_noise(std::uint64_t seed, int octave, double x, double y) {
@@ -76,7 +78,8 @@ double HeightGrid::height_at(double x, double y) const {
   return centre.z() + lo + (hi - lo) * tv;
 }
 
-HeightGrid make_height_grid(const HeightfieldSpec& spec, const Eigen::Vector2d& spawn_xy, const std::string& world_path) {
+HeightGrid make_height_grid(const HeightfieldSpec& spec, const Eigen::Vector2d& spawn_xy,
+                            const std::string& world_path) {
   HeightGrid g;
   g.size_x = spec.size.x();
   g.size_y = spec.size.y();
@@ -238,15 +241,16 @@ SceneMesh sphere_mesh(double radius, int rings, int segments) {
     const double th = kPiD * i / rings;
     for (int j = 0; j <= segments; ++j) {
       const double ph = 2.0 * kPiD * j / segments;
-      const Eigen::Vector3f n(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::sin(th) * std::sin(ph)),
-                              static_cast<float>(std::cos(th)));
+      const Eigen::Vector3f n(static_cast<float>(std::sin(th) * std::cos(ph)),
+                              static_cast<float>(std::sin(th) * std::sin(ph)), static_cast<float>(std::cos(th)));
       m.vertices.push_back(static_cast<float>(radius) * n);
       m.normals.push_back(n);
     }
   }
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
-      const auto a = static_cast<std::uint32_t>(i * (segments + 1) + j), b = a + static_cast<std::uint32_t>(segments + 1);
+      const auto a = static_cast<std::uint32_t>(i * (segments + 1) + j),
+                 b = a + static_cast<std::uint32_t>(segments + 1);
       for (std::uint32_t t : {a, b, a + 1, a + 1, b, b + 1}) m.indices.push_back(t);
     }
   return m;
@@ -258,7 +262,8 @@ SceneMesh convex_mesh(const ConvexShape& shape) {
     const Eigen::Vector3f n = shape.planes[f].head<3>().cast<float>();
     for (int c = 0; c < 3; ++c) {
       m.indices.push_back(static_cast<std::uint32_t>(m.vertices.size()));
-      m.vertices.push_back(shape.points[static_cast<std::size_t>(shape.faces[f][static_cast<std::size_t>(c)])].cast<float>());
+      m.vertices.push_back(
+          shape.points[static_cast<std::size_t>(shape.faces[f][static_cast<std::size_t>(c)])].cast<float>());
       m.normals.push_back(n);
     }
   }

@@ -25,7 +25,8 @@ struct HeightGrid {
 
 /// \brief Builds the grid of a <heightfield>: value noise (fading to 0 within flat_radius of `spawn_xy`)
 /// or a PNG. \throws InputError for an unreadable PNG (message "FILE:LINE: ...", `world_path` and spec.line).
-HeightGrid make_height_grid(const HeightfieldSpec& spec, const Eigen::Vector2d& spawn_xy, const std::string& world_path);
+HeightGrid make_height_grid(const HeightfieldSpec& spec, const Eigen::Vector2d& spawn_xy,
+                            const std::string& world_path);
 
 /// A convex polyhedron: points, outward triangle faces and their planes (n . p = d, |n| = 1).
 struct ConvexShape {

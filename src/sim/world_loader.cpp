@@ -24,14 +24,13 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 // One element being read: checks that only known attributes are present and parses them.
 class Element {
  public:
-  Element(const tinyxml2::XMLElement* e, const std::string& file, std::set<std::string> allowed)
-      : e_(e), file_(file) {
+  Element(const tinyxml2::XMLElement* e, const std::string& file, std::set<std::string> allowed) : e_(e), file_(file) {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
       if (!allowed.count(a->Name())) {
         std::string list;
         for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
-        fail("unknown attribute '" + std::string(a->Name()) + "' of <" + e->Name() + "> (allowed: " +
-             (list.empty() ? "none" : list) + ")");
+        fail("unknown attribute '" + std::string(a->Name()) + "' of <" + e->Name() +
+             "> (allowed: " + (list.empty() ? "none" : list) + ")");
       }
     }
   }
@@ -70,8 +69,8 @@ class Element {
     if (!has(name)) return;
     const double x = numbers(name, 1)[0];
     if (x < lo || x > hi)
-      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: " + fmt(x) + " is out of range [" +
-           fmt(lo) + ", " + fmt(hi) + "]");
+      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: " + fmt(x) + " is out of range [" + fmt(lo) +
+           ", " + fmt(hi) + "]");
     out = x;
   }
   void angle(const char* name, double& out_rad, double lo_deg = -HUGE_VAL, double hi_deg = HUGE_VAL) const {
@@ -82,7 +81,8 @@ class Element {
   void integer(const char* name, int& out, int lo, int hi) const {
     if (!has(name)) return;
     const double x = numbers(name, 1)[0];
-    if (x != std::floor(x)) fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: '" + text(name) + "' is not an integer");
+    if (x != std::floor(x))
+      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: '" + text(name) + "' is not an integer");
     double d = x;
     number(name, d, lo, hi);
     out = static_cast<int>(d);
@@ -115,9 +115,12 @@ class Element {
   void boolean(const char* name, bool& out) const {
     if (!has(name)) return;
     const std::string v = text(name);
-    if (v == "true" || v == "1") out = true;
-    else if (v == "false" || v == "0") out = false;
-    else fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: expected true or false, got '" + v + "'");
+    if (v == "true" || v == "1")
+      out = true;
+    else if (v == "false" || v == "0")
+      out = false;
+    else
+      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: expected true or false, got '" + v + "'");
   }
   void choice(const char* name, std::string& out, const std::set<std::string>& options) const {
     if (!has(name)) return;
@@ -303,8 +306,9 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       e.choice("space", p.space, {"grid", "quadtree", "hash"});
     } else if (kind == "contact") {
       once();
-      Element e(c, path, {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",
-                          "max_correcting_vel"});
+      Element e(c, path,
+                {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",
+                 "max_correcting_vel"});
       auto& k = w.contact;
       e.number("mu", k.mu, 0.0, 100.0);
       e.number("mu2", k.mu2, 0.0, 100.0);
@@ -319,8 +323,9 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
     } else if (kind == "rover") {
       once();
       have_rover = true;
-      Element e(c, path, {"urdf", "position", "rpy_deg", "clearance", "speed", "wheel_radius", "wheel_torque",
-                          "steer_gain", "arm_gain", "passive_friction", "control_rate"});
+      Element e(c, path,
+                {"urdf", "position", "rpy_deg", "clearance", "speed", "wheel_radius", "wheel_torque", "steer_gain",
+                 "arm_gain", "passive_friction", "control_rate"});
       e.require("urdf");
       auto& r = w.rover;
       e.path("urdf", r.urdf, dir);
@@ -340,8 +345,8 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       w.ground.enabled = true;
       e.number("height", w.ground.height);
     } else if (kind == "heightfield") {
-      Element e(c, path, {"png", "size", "samples", "position", "amplitude", "feature", "octaves", "seed",
-                          "flat_radius"});
+      Element e(c, path,
+                {"png", "size", "samples", "position", "amplitude", "feature", "octaves", "seed", "flat_radius"});
       HeightfieldSpec h;
       h.line = e.line();
       e.path("png", h.png, dir);
@@ -351,10 +356,12 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
         h.size = Eigen::Vector2d(s[0], s[1]);
       }
       if (e.has("samples")) {
-        if (!h.png.empty()) e.fail("attribute 'samples' of <heightfield>: a PNG heightfield takes its samples from the image");
+        if (!h.png.empty())
+          e.fail("attribute 'samples' of <heightfield>: a PNG heightfield takes its samples from the image");
         const auto s = e.numbers("samples", 2);
         for (double v : s)
-          if (v != std::floor(v) || v < 2 || v > 4096) e.fail("attribute 'samples' of <heightfield>: integers in [2, 4096]");
+          if (v != std::floor(v) || v < 2 || v > 4096)
+            e.fail("attribute 'samples' of <heightfield>: integers in [2, 4096]");
         h.samples_x = static_cast<int>(s[0]);
         h.samples_y = static_cast<int>(s[1]);
       }
@@ -379,7 +386,8 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       }
       if (e.has("region")) {
         const auto g = e.numbers("region", 4);
-        if (g[2] <= g[0] || g[3] <= g[1]) e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
+        if (g[2] <= g[0] || g[3] <= g[1])
+          e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
         r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
       }
       e.number("density", r.density, 1.0, 1e5);
@@ -448,7 +456,8 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
                        "marker, mission, outcome, telemetry)");
     }
   }
-  if (!have_rover) throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
+  if (!have_rover)
+    throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
   if (!w.ground.enabled && w.heightfields.empty())
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
   return w;
@@ -484,24 +493,28 @@ const std::vector<OverrideKey>& override_table() {
        [](WorldDescription& w, double v) { w.contact.mu = w.contact.mu2 = v; }},
       {"contact.mu", "wheel friction along the rolling direction", 0.0, 100.0,
        [](WorldDescription& w, double v) { w.contact.mu = v; }},
-      {"contact.mu2", "wheel friction along the axle", 0.0, 100.0, [](WorldDescription& w, double v) { w.contact.mu2 = v; }},
+      {"contact.mu2", "wheel friction along the axle", 0.0, 100.0,
+       [](WorldDescription& w, double v) { w.contact.mu2 = v; }},
       {"contact.slip1", "longitudinal force-dependent slip", 0.0, 1.0,
        [](WorldDescription& w, double v) { w.contact.slip1 = v; }},
-      {"contact.slip2", "lateral force-dependent slip", 0.0, 1.0, [](WorldDescription& w, double v) { w.contact.slip2 = v; }},
+      {"contact.slip2", "lateral force-dependent slip", 0.0, 1.0,
+       [](WorldDescription& w, double v) { w.contact.slip2 = v; }},
       {"contact.stiffness", "contact stiffness (N/m)", 1.0, 1e12,
        [](WorldDescription& w, double v) { w.contact.stiffness = v; }},
       {"contact.damping", "contact damping (N s/m)", 0.0, 1e12,
        [](WorldDescription& w, double v) { w.contact.damping = v; }},
       {"contact.obstacle_mu", "friction of non-wheel contacts", 0.0, 100.0,
        [](WorldDescription& w, double v) { w.contact.obstacle_mu = v; }},
-      {"speed", "cruise speed of drive tasks (m/s)", 0.0, 5.0, [](WorldDescription& w, double v) { w.rover.speed = v; }},
+      {"speed", "cruise speed of drive tasks (m/s)", 0.0, 5.0,
+       [](WorldDescription& w, double v) { w.rover.speed = v; }},
       {"wheel_radius", "radius of every wheel (m)", 0.01, 2.0,
        [](WorldDescription& w, double v) { w.rover.wheel_radius = v; }},
       {"wheel_torque", "wheel motor torque limit (N m)", 0.0, 1e5,
        [](WorldDescription& w, double v) { w.rover.wheel_torque = v; }},
       {"rover.x", "spawn x (m)", -1e6, 1e6, [](WorldDescription& w, double v) { w.rover.position.x() = v; }},
       {"rover.y", "spawn y (m)", -1e6, 1e6, [](WorldDescription& w, double v) { w.rover.position.y() = v; }},
-      {"rover.yaw_deg", "spawn heading (deg)", -360, 360, [](WorldDescription& w, double v) { w.rover.rpy.z() = v * kDeg; }},
+      {"rover.yaw_deg", "spawn heading (deg)", -360, 360,
+       [](WorldDescription& w, double v) { w.rover.rpy.z() = v * kDeg; }},
       {"rover.control_rate", "controller rate (Hz)", 1.0, 10000.0,
        [](WorldDescription& w, double v) { w.rover.control_rate = v; }},
       {"step_height", "rise of every stairs step (m)", 0.001, 5.0,

@@ -40,11 +40,12 @@ class Recorder : public Controller {
 TEST(ArmInPhysics, StraightLineAlongYDeviatesAtMost5mm) {
   const Eigen::Vector3d from(0.45, -0.2, 0.05), to(0.45, 0.25, 0.05);
   RunOptions o;
-  o.world_path = temp_file("arm_line.world",
-                           "<world name=\"arm_line\" duration=\"20\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
-                               "\"/><ground/><mission>"
-                               "<arm_line name=\"fig12\" from=\"0.45 -0.2 0.05\" to=\"0.45 0.25 0.05\" frame=\"arm\" speed=\"0.06\"/>"
-                               "</mission></world>");
+  o.world_path = temp_file(
+      "arm_line.world",
+      "<world name=\"arm_line\" duration=\"20\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
+          "\"/><ground/><mission>"
+          "<arm_line name=\"fig12\" from=\"0.45 -0.2 0.05\" to=\"0.45 0.25 0.05\" frame=\"arm\" speed=\"0.06\"/>"
+          "</mission></world>");
   Recorder rec;
   o.controller = &rec;
   const RunSummary s = run_simulation(o);

@@ -21,7 +21,8 @@
 namespace mobmanip::sim::test {
 namespace {
 
-RunSummary timed_run(const std::string& world, double seconds, std::vector<std::pair<std::string, std::string>> sets = {}) {
+RunSummary timed_run(const std::string& world, double seconds,
+                     std::vector<std::pair<std::string, std::string>> sets = {}) {
   RunOptions o;
   o.world_path = source_path("worlds/" + world);
   o.duration = seconds;

@@ -14,7 +14,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrap(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 // Flat ground: the wheel commands of the inverse model for (vx, omega) give the body that twist.
 class FlatTwist : public ::testing::TestWithParam<std::pair<double, double>> {};
@@ -28,9 +30,11 @@ TEST_P(FlatTwist, MeasuredTwistMatchesInverseWheelModelWithin3Percent) {
   ASSERT_TRUE(w.ok()) << to_string(w.status);
   FixedCommand ctl;
   ctl.command.arm_q = sim.state().arm_q;
-  for (int i = 0; i < kWheelCount; ++i) ctl.command.steer[static_cast<std::size_t>(i)] = w.steering[static_cast<std::size_t>(i)];
+  for (int i = 0; i < kWheelCount; ++i)
+    ctl.command.steer[static_cast<std::size_t>(i)] = w.steering[static_cast<std::size_t>(i)];
   run_steps(sim, ctl, 1.0, [](const RoverState&) {});  // steer first, wheels still
-  for (int i = 0; i < kWheelCount; ++i) ctl.command.wheel_rate[static_cast<std::size_t>(i)] = w.rate[static_cast<std::size_t>(i)];
+  for (int i = 0; i < kWheelCount; ++i)
+    ctl.command.wheel_rate[static_cast<std::size_t>(i)] = w.rate[static_cast<std::size_t>(i)];
   run_steps(sim, ctl, 1.5, [](const RoverState&) {});  // accelerate to steady state
   // average the body twist over 2 s: displacement in the body frame at the start, heading change
   const RoverState s0 = sim.state();
@@ -48,10 +52,14 @@ TEST_P(FlatTwist, MeasuredTwistMatchesInverseWheelModelWithin3Percent) {
   });
   const double T = sim.state().time - t0;
   const double vx_meas = forward / T, vy_meas = lateral / T, omega_meas = yaw_change / T;
-  if (vx != 0.0) EXPECT_NEAR(vx_meas, vx, 0.03 * std::fabs(vx)) << "vx";
-  else EXPECT_NEAR(vx_meas, 0.0, 0.005);
-  if (omega != 0.0) EXPECT_NEAR(omega_meas, omega, 0.03 * std::fabs(omega)) << "omega";
-  else EXPECT_NEAR(omega_meas, 0.0, 0.005);
+  if (vx != 0.0)
+    EXPECT_NEAR(vx_meas, vx, 0.03 * std::fabs(vx)) << "vx";
+  else
+    EXPECT_NEAR(vx_meas, 0.0, 0.005);
+  if (omega != 0.0)
+    EXPECT_NEAR(omega_meas, omega, 0.03 * std::fabs(omega)) << "omega";
+  else
+    EXPECT_NEAR(omega_meas, 0.0, 0.005);
   EXPECT_NEAR(vy_meas, 0.0, 0.03 * (std::fabs(vx) + 0.5 * std::fabs(omega)));
   std::printf("twist (%.2f, %.2f): measured vx %.4f m/s, vy %.4f m/s, omega %.4f rad/s\n", vx, omega, vx_meas, vy_meas,
               omega_meas);
@@ -79,8 +87,8 @@ TEST(Icr, DriveToGoalStaysOnPlannedCircleAndArrives) {
   });
   ASSERT_TRUE(ctl.finished());
   EXPECT_LT(worst, 0.02 * R) << "radius " << R;
-  std::printf("icr: radius %.3f m, largest deviation %.4f m (%.2f %%), arrival error %.4f m\n", R, worst, 100.0 * worst / R,
-              (sim.state().body.translation.head<2>() - goal).norm());
+  std::printf("icr: radius %.3f m, largest deviation %.4f m (%.2f %%), arrival error %.4f m\n", R, worst,
+              100.0 * worst / R, (sim.state().body.translation.head<2>() - goal).norm());
   EXPECT_LT((sim.state().body.translation.head<2>() - goal).norm(), 0.05);
   ASSERT_EQ(ctl.goals().size(), 1u);
   EXPECT_TRUE(ctl.goals()[0].reached);
@@ -89,9 +97,8 @@ TEST(Icr, DriveToGoalStaysOnPlannedCircleAndArrives) {
 // The differential: with the left bogie's wheels on a 10 cm block and the rear wheel on the ground, the left
 // rocker turns; the body pitch is the mean of the two rockers' pitch angles (the URDF mimic, -1).
 TEST(Differential, BodyPitchIsMeanRockerPitchWithLeftBogieOnBlock) {
-  const WorldDescription world = world_from_text(
-      rover_line("position=\"0 0 0.12\"") +
-      "<ground/><box position=\"0.25 0.35 0.05\" size=\"0.6 0.3 0.1\"/>");
+  const WorldDescription world = world_from_text(rover_line("position=\"0 0 0.12\"") +
+                                                 "<ground/><box position=\"0.25 0.35 0.05\" size=\"0.6 0.3 0.1\"/>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   FixedCommand ctl;
   ctl.command.arm_q = sim.state().arm_q;
@@ -119,10 +126,10 @@ TEST(Differential, BodyPitchIsMeanRockerPitchWithLeftBogieOnBlock) {
 // The same while driving the left wheels over the block.
 TEST(Differential, HoldsWhileDrivingOneSideOverABlock) {
   RunOptions o;
-  o.world_path = temp_file("block.world", "<world name=\"block\" duration=\"16\"><rover urdf=\"" +
-                                              source_path("urdf/rover.urdf") +
-                                              "\"/><ground/><box position=\"1.5 0.35 0.05\" size=\"0.6 0.3 0.1\"/>"
-                                              "<mission><drive_to position=\"3.5 0\" tolerance=\"0.05\"/></mission></world>");
+  o.world_path =
+      temp_file("block.world", "<world name=\"block\" duration=\"16\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                   "\"/><ground/><box position=\"1.5 0.35 0.05\" size=\"0.6 0.3 0.1\"/>"
+                                   "<mission><drive_to position=\"3.5 0\" tolerance=\"0.05\"/></mission></world>");
   const RunSummary s = run_simulation(o);
   EXPECT_EQ(s.outcome, "completed");
   EXPECT_GT(s.max_roll_deg, 3.0);  // the block was really under the left wheels
@@ -199,22 +206,24 @@ namespace {
 
 RunSummary run_text_world(const std::string& name, const std::string& body) {
   RunOptions o;
-  o.world_path = temp_file(name, "<world name=\"" + name + "\" duration=\"20\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
-                                     "\"" + body + "</world>");
+  o.world_path = temp_file(name, "<world name=\"" + name + "\" duration=\"20\"><rover urdf=\"" +
+                                     source_path("urdf/rover.urdf") + "\"" + body + "</world>");
   return run_simulation(o);
 }
 
 // Outcomes: a rover spawned on its side has tipped over; one driving into a wall is stuck.
 TEST(Outcomes, RoverOnItsSideHasTippedOver) {
-  const RunSummary s = run_text_world("side.world", " position=\"0 0 0.3\" rpy_deg=\"85 0 0\"/><ground/>"
-                                                    "<mission><drive_to position=\"3 0\"/></mission>");
+  const RunSummary s = run_text_world("side.world",
+                                      " position=\"0 0 0.3\" rpy_deg=\"85 0 0\"/><ground/>"
+                                      "<mission><drive_to position=\"3 0\"/></mission>");
   EXPECT_EQ(s.outcome, "tipped_over");
   EXPECT_GT(s.max_roll_deg, 60.0);
 }
 
 TEST(Outcomes, RoverDrivingIntoAWallIsStuck) {
-  const RunSummary s = run_text_world("wall.world", "/><ground/><box position=\"1.2 0 0.5\" size=\"0.3 3 1\"/>"
-                                                    "<outcome stuck_time=\"3\"/><mission><drive_to position=\"4 0\"/></mission>");
+  const RunSummary s = run_text_world("wall.world",
+                                      "/><ground/><box position=\"1.2 0 0.5\" size=\"0.3 3 1\"/>"
+                                      "<outcome stuck_time=\"3\"/><mission><drive_to position=\"4 0\"/></mission>");
   EXPECT_EQ(s.outcome, "stuck");
   EXPECT_LT(s.final_x, 1.0);
   EXPECT_LT(s.sim_time_s, 15.0);

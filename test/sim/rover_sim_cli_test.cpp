@@ -68,9 +68,11 @@ TEST(RoverSimCli, BadWorldFilesExit2WithFileAndLine) {
   const std::string number = bad_world("number.world", "<ground/>\n<stairs rise=\"0.1.5\"/>");
   expect_bad_input(run_cli("--quiet --world " + number), "number.world:4: ");
   const std::string nan_pose =
-      temp_file("nan.world", "<world>\n<ground/>\n<rover urdf=\"" + source_path("urdf/rover.urdf") + "\" position=\"nan 0 0\"/>\n</world>");
+      temp_file("nan.world", "<world>\n<ground/>\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                 "\" position=\"nan 0 0\"/>\n</world>");
   expect_bad_input(run_cli("--quiet --world " + nan_pose), "nan.world:3: ");
-  const std::string no_urdf = temp_file("nourdf.world", "<world>\n<ground/>\n\n<rover urdf=\"missing/rover.urdf\"/>\n</world>");
+  const std::string no_urdf =
+      temp_file("nourdf.world", "<world>\n<ground/>\n\n<rover urdf=\"missing/rover.urdf\"/>\n</world>");
   expect_bad_input(run_cli("--quiet --world " + no_urdf), "nourdf.world:4: file not found");
 }
 
@@ -89,13 +91,14 @@ TEST(RoverSimCli, BadOptionsExit2NamingTheOption) {
 
 TEST(RoverSimCli, RunWritesSummaryAndTelemetry) {
   const std::string summary = temp_file("s.json", ""), telemetry = temp_file("t.csv", "");
-  const Result r = run_cli("--quiet --world " + source_path("worlds/flat.world") + " --duration 2 --summary " + summary +
-                           " --telemetry " + telemetry + " --set speed=0.2");
+  const Result r = run_cli("--quiet --world " + source_path("worlds/flat.world") + " --duration 2 --summary " +
+                           summary + " --telemetry " + telemetry + " --set speed=0.2");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string json = read_file(summary);
-  for (const char* key : {"\"world\"", "\"seed\"", "\"dt\"", "\"steps\"", "\"sim_time_s\"", "\"wall_time_s\"",
-                          "\"real_time_factor\"", "\"outcome\"", "\"distance_m\"", "\"max_roll_deg\"", "\"max_pitch_deg\"",
-                          "\"min_stability_margin\"", "\"final_pose\"", "\"goals\"", "\"frames_written\""})
+  for (const char* key :
+       {"\"world\"", "\"seed\"", "\"dt\"", "\"steps\"", "\"sim_time_s\"", "\"wall_time_s\"", "\"real_time_factor\"",
+        "\"outcome\"", "\"distance_m\"", "\"max_roll_deg\"", "\"max_pitch_deg\"", "\"min_stability_margin\"",
+        "\"final_pose\"", "\"goals\"", "\"frames_written\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_NE(json.find("\"outcome\": \"timeout\""), std::string::npos) << json;  // 2 s is not enough for the mission
   EXPECT_NE(json.find("\"steps\": 2000"), std::string::npos) << json;
@@ -106,7 +109,8 @@ TEST(RoverSimCli, RunWritesSummaryAndTelemetry) {
 
 TEST(RoverSimCli, SameWorldSeedAndOptionsGiveByteIdenticalTelemetry) {
   const std::string a = temp_file("a.csv", ""), b = temp_file("b.csv", ""), c = temp_file("c.csv", "");
-  const std::string common = "--quiet --world " + source_path("worlds/rocks.world") + " --duration 6 --summary /dev/null --telemetry ";
+  const std::string common =
+      "--quiet --world " + source_path("worlds/rocks.world") + " --duration 6 --summary /dev/null --telemetry ";
   ASSERT_EQ(run_cli(common + a + " --seed 4").status, 0);
   ASSERT_EQ(run_cli(common + b + " --seed 4").status, 0);
   ASSERT_EQ(run_cli(common + c + " --seed 5").status, 0);
@@ -125,9 +129,9 @@ namespace {
 // SIGINT ends the run cleanly: exit 0, the summary says interrupted, the telemetry is complete rows.
 TEST(RoverSimCli, SigintEndsTheRunCleanly) {
   const std::string summary = temp_file("int.json", ""), telemetry = temp_file("int.csv", "");
-  const std::string cmd = "sh -c '" + std::string(ROVER_SIM_EXE) + " --quiet --world " + source_path("worlds/terrain.world") +
-                          " --duration 100000 --summary " + summary + " --telemetry " + telemetry +
-                          " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
+  const std::string cmd = "sh -c '" + std::string(ROVER_SIM_EXE) + " --quiet --world " +
+                          source_path("worlds/terrain.world") + " --duration 100000 --summary " + summary +
+                          " --telemetry " + telemetry + " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
   const int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 0);
@@ -141,8 +145,9 @@ TEST(RoverSimCli, SigintEndsTheRunCleanly) {
 
 // A simulation that blows up ends as diverged with exit status 1, and its outputs are written.
 TEST(RoverSimCli, DivergenceExits1WithASummary) {
-  const std::string world = temp_file("boom.world", "<world duration=\"5\"><physics gravity=\"0 0 -1e7\"/><rover urdf=\"" +
-                                                        source_path("urdf/rover.urdf") + "\"/><ground/></world>");
+  const std::string world =
+      temp_file("boom.world", "<world duration=\"5\"><physics gravity=\"0 0 -1e7\"/><rover urdf=\"" +
+                                  source_path("urdf/rover.urdf") + "\"/><ground/></world>");
   const std::string summary = temp_file("boom.json", "");
   const Result r = run_cli("--quiet --world " + world + " --summary " + summary);
   EXPECT_EQ(r.status, 1) << r.err;

@@ -17,7 +17,9 @@
 
 namespace mobmanip::sim::test {
 
-inline std::string source_path(const std::string& rel) { return std::string(MOBMANIP_SOURCE_DIR) + "/" + rel; }
+inline std::string source_path(const std::string& rel) {
+  return std::string(MOBMANIP_SOURCE_DIR) + "/" + rel;
+}
 
 /// A world parsed from text as if it lived in worlds/ (so ../urdf/rover.urdf resolves).
 inline WorldDescription world_from_text(const std::string& body, const std::string& name = "test.world") {

@@ -1,9 +1,10 @@
 // Teleoperation: key and joystick mappings, and the mission's <teleop> task without a device.
 
+#include "mobmanip/sim/teleop.hpp"
+
 #include <gtest/gtest.h>
 #include <linux/joystick.h>
 
-#include "mobmanip/sim/teleop.hpp"
 #include "sim_test_util.hpp"
 
 namespace mobmanip::sim::test {
@@ -36,15 +37,15 @@ TEST(Teleop, JoystickAxesAndButtons) {
   TeleopInput in;
   apply_teleop_joystick_event(JS_EVENT_AXIS, 1, -32767, in);  // left stick fully up
   EXPECT_DOUBLE_EQ(in.forward, 1.0);
-  apply_teleop_joystick_event(JS_EVENT_AXIS, 0, 16384, in);   // half right
+  apply_teleop_joystick_event(JS_EVENT_AXIS, 0, 16384, in);  // half right
   EXPECT_NEAR(in.turn, -0.5, 1e-3);
   apply_teleop_joystick_event(JS_EVENT_AXIS | JS_EVENT_INIT, 0, 1000, in);  // inside the dead band
   EXPECT_EQ(in.turn, 0.0);
-  apply_teleop_joystick_event(JS_EVENT_AXIS, 5, 32767, in);   // right trigger pressed: tool up
+  apply_teleop_joystick_event(JS_EVENT_AXIS, 5, 32767, in);  // right trigger pressed: tool up
   EXPECT_DOUBLE_EQ(in.tool_rate.z(), 1.0);
   apply_teleop_joystick_event(JS_EVENT_BUTTON, 0, 1, in);
   EXPECT_EQ(in.forward, 0.0);
-  apply_teleop_joystick_event(JS_EVENT_BUTTON, 1, 0, in);     // released: nothing
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 1, 0, in);  // released: nothing
   EXPECT_FALSE(in.quit);
   apply_teleop_joystick_event(JS_EVENT_BUTTON, 1, 1, in);
   EXPECT_TRUE(in.quit);

@@ -74,11 +74,13 @@ TEST(Terrain, PngHeightmapHasTheImagesSlopeAndOrientation) {
   const int n = 64;
   std::vector<std::uint8_t> px(static_cast<std::size_t>(n * n));
   for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) px[static_cast<std::size_t>(r * n + c)] = static_cast<std::uint8_t>(std::lround(255.0 * r / (n - 1)));
+    for (int c = 0; c < n; ++c)
+      px[static_cast<std::size_t>(r * n + c)] = static_cast<std::uint8_t>(std::lround(255.0 * r / (n - 1)));
   const std::string png = temp_file("ramp.png", "");
   write_grey_png(png, n, n, px);
   const double amplitude = 0.6, size = 12.0;
-  const WorldDescription world = world_from_text(rover_line() + "<heightfield png=\"" + png + "\" size=\"12 12\" amplitude=\"0.6\"/>");
+  const WorldDescription world =
+      world_from_text(rover_line() + "<heightfield png=\"" + png + "\" size=\"12 12\" amplitude=\"0.6\"/>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   // at the samples: the grey level of image row n - 1 - iy, scaled
   for (int iy : {3, 20, 31, 50}) {
@@ -101,7 +103,8 @@ TEST(Terrain, PngHeightmapHasTheImagesSlopeAndOrientation) {
 // Value noise: every wheel rests on the height the grid gives at its contact point.
 TEST(Terrain, NoiseHeightfieldMatchesItsGridUnderTheWheels) {
   const WorldDescription world = world_from_text(
-      rover_line() + "<heightfield size=\"10 10\" samples=\"101 101\" amplitude=\"0.3\" feature=\"2\" seed=\"9\" flat_radius=\"0\"/>");
+      rover_line() +
+      "<heightfield size=\"10 10\" samples=\"101 101\" amplitude=\"0.3\" feature=\"2\" seed=\"9\" flat_radius=\"0\"/>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   FixedCommand ctl;
   ctl.command.arm_q = sim.state().arm_q;
@@ -125,8 +128,8 @@ TEST(Terrain, NoiseHeightfieldMatchesItsGridUnderTheWheels) {
 
 TEST(Terrain, BadPngIsAnInputErrorWithTheLine) {
   const std::string not_png = temp_file("not.png", "this is not an image");
-  const std::string xml = "<world>\n<rover urdf=\"" + source_path("urdf/rover.urdf") + "\"/>\n<heightfield png=\"" + not_png +
-                          "\"/>\n</world>";
+  const std::string xml = "<world>\n<rover urdf=\"" + source_path("urdf/rover.urdf") + "\"/>\n<heightfield png=\"" +
+                          not_png + "\"/>\n</world>";
   const WorldDescription w = parse_world(xml, temp_file("png.world", xml));
   try {
     Simulation sim(w, load_rover_model(w.rover.urdf));
@@ -138,11 +141,11 @@ TEST(Terrain, BadPngIsAnInputErrorWithTheLine) {
 
 // A ramp of 10 deg is climbed; its top is at the given height.
 TEST(Terrain, RampIsClimbedToItsHeight) {
-  const WorldDescription world = world_from_text(
-      rover_line("speed=\"0.25\"") +
-      "<ground/><ramp position=\"1.0 0 0\" length=\"2.0\" width=\"1.6\" height=\"0.35\"/>"
-      "<box position=\"4.0 0 0.175\" size=\"2.0 1.6 0.35\"/>"
-      "<mission><drive_to position=\"4.2 0\" tolerance=\"0.05\"/></mission>");
+  const WorldDescription world =
+      world_from_text(rover_line("speed=\"0.25\"") +
+                      "<ground/><ramp position=\"1.0 0 0\" length=\"2.0\" width=\"1.6\" height=\"0.35\"/>"
+                      "<box position=\"4.0 0 0.175\" size=\"2.0 1.6 0.35\"/>"
+                      "<mission><drive_to position=\"4.2 0\" tolerance=\"0.05\"/></mission>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   const double start_z = sim.state().body.translation.z() - world.rover.clearance;
   MissionController ctl;
@@ -157,9 +160,10 @@ TEST(Terrain, RampIsClimbedToItsHeight) {
 
 // A box with a mass in front of the left wheels is pushed away.
 TEST(Terrain, BoxWithMassIsPushedAside) {
-  const WorldDescription world = world_from_text(
-      rover_line() + "<ground/><box name=\"crate\" position=\"0.9 0.35 0.125\" size=\"0.25 0.25 0.25\" mass=\"1\"/>"
-                     "<mission><drive_to position=\"2.5 0\" tolerance=\"0.05\"/></mission>");
+  const WorldDescription world =
+      world_from_text(rover_line() +
+                      "<ground/><box name=\"crate\" position=\"0.9 0.35 0.125\" size=\"0.25 0.25 0.25\" mass=\"1\"/>"
+                      "<mission><drive_to position=\"2.5 0\" tolerance=\"0.05\"/></mission>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   ASSERT_EQ(sim.scene().body_names.back(), "crate");
   MissionController ctl;

@@ -43,8 +43,10 @@ TEST(WorldLoader, ShippedWorldsLoad) {
 TEST(WorldLoader, ParsesEveryElement) {
   const WorldDescription w = parse_world(
       "<world name=\"all\" duration=\"5\" seed=\"3\">\n"
-      "<physics dt=\"0.002\" gravity=\"0 0 -9.8\" iterations=\"12\" sor=\"1.2\" erp=\"0.3\" cfm=\"1e-6\" space=\"hash\"/>\n"
-      "<contact mu=\"0.8\" mu2=\"0.7\" slip1=\"0.001\" slip2=\"0.002\" stiffness=\"1e5\" damping=\"1e3\" obstacle_mu=\"0.5\" "
+      "<physics dt=\"0.002\" gravity=\"0 0 -9.8\" iterations=\"12\" sor=\"1.2\" erp=\"0.3\" cfm=\"1e-6\" "
+      "space=\"hash\"/>\n"
+      "<contact mu=\"0.8\" mu2=\"0.7\" slip1=\"0.001\" slip2=\"0.002\" stiffness=\"1e5\" damping=\"1e3\" "
+      "obstacle_mu=\"0.5\" "
       "max_per_pair=\"3\"/>\n" +
           kRover +
           "<ground height=\"0.1\"/>\n"
@@ -74,7 +76,8 @@ TEST(WorldLoader, ParsesEveryElement) {
 
 TEST(WorldLoader, UnknownElementNamesItsLine) {
   expect_error_at("<world>\n" + kRover + "<ground/>\n<volcano/>\n</world>", 4, "unknown element <volcano>");
-  expect_error_at("<world>\n" + kRover + "<ground/>\n<mission>\n<fly_to/>\n</mission></world>", 5, "unknown element <fly_to>");
+  expect_error_at("<world>\n" + kRover + "<ground/>\n<mission>\n<fly_to/>\n</mission></world>", 5,
+                  "unknown element <fly_to>");
 }
 
 TEST(WorldLoader, UnknownAttributeNamesItsLine) {
@@ -89,8 +92,10 @@ TEST(WorldLoader, BadNumbersNameTheirLine) {
 }
 
 TEST(WorldLoader, NanPoseIsRejected) {
-  expect_error_at("<world>\n<rover urdf=\"../urdf/rover.urdf\"\n position=\"0 nan 0\"/>\n<ground/></world>", 2, "bad number 'nan'");
-  expect_error_at("<world>\n<rover urdf=\"../urdf/rover.urdf\" rpy_deg=\"0 0 inf\"/>\n<ground/></world>", 2, "bad number 'inf'");
+  expect_error_at("<world>\n<rover urdf=\"../urdf/rover.urdf\"\n position=\"0 nan 0\"/>\n<ground/></world>", 2,
+                  "bad number 'nan'");
+  expect_error_at("<world>\n<rover urdf=\"../urdf/rover.urdf\" rpy_deg=\"0 0 inf\"/>\n<ground/></world>", 2,
+                  "bad number 'inf'");
 }
 
 TEST(WorldLoader, MissingUrdfNamesItsLine) {

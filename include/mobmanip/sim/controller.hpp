@@ -45,7 +45,9 @@ class Controller {
   /// True while the run should keep pace with the wall clock (an operator in the loop).
   virtual bool real_time() const { return false; }
   /// The commanded tool point in the world (m), NaN when there is none; for telemetry.
-  virtual Eigen::Vector3d tool_target() const { return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()); }
+  virtual Eigen::Vector3d tool_target() const {
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
   /// The goals so far, in mission order (the summary's `goals`).
   virtual std::vector<GoalReport> goals() const { return {}; }
   /// Polylines (world frame, m) for the renderer to draw over the scene, e.g. the planned path; called at

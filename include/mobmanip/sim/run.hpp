@@ -46,18 +46,18 @@ struct RenderOptions {
 
 /// Everything a run takes. Negative numbers mean "as the world file says".
 struct RunOptions {
-  std::string world_path;                                         ///< the world file (already looked up)
-  double duration = -1.0;                                         ///< s
+  std::string world_path;  ///< the world file (already looked up)
+  double duration = -1.0;  ///< s
   std::int64_t seed = -1;
-  double dt = -1.0;                                               ///< s
-  std::vector<std::pair<std::string, std::string>> overrides;     ///< --set KEY=VALUE, in order
-  std::string telemetry_path;                                     ///< CSV; empty = none
-  std::string summary_path;                                       ///< JSON; empty = none
-  bool progress = false;                                          ///< a progress line on stderr
-  const std::atomic<bool>* interrupt = nullptr;                   ///< set asynchronously to stop the run
-  Controller* controller = nullptr;                               ///< null = MissionController
-  FrameSink* frame_sink = nullptr;                                ///< null = no frames
-  double fps = 30.0;                                              ///< frame rate for frame_sink (sim time)
+  double dt = -1.0;                                            ///< s
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< --set KEY=VALUE, in order
+  std::string telemetry_path;                                  ///< CSV; empty = none
+  std::string summary_path;                                    ///< JSON; empty = none
+  bool progress = false;                                       ///< a progress line on stderr
+  const std::atomic<bool>* interrupt = nullptr;                ///< set asynchronously to stop the run
+  Controller* controller = nullptr;                            ///< null = MissionController
+  FrameSink* frame_sink = nullptr;                             ///< null = no frames
+  double fps = 30.0;                                           ///< frame rate for frame_sink (sim time)
 };
 
 /// The summary of a run (the summary JSON of DESIGN.md).
@@ -76,10 +76,10 @@ struct RunSummary {
   int frames_written = 0;
   bool interrupted = false;
   long telemetry_rows = 0;
-  double mean_step_us = 0.0;          ///< wall time per physics step, microseconds
-  double mean_collide_us = 0.0;       ///< of which collision detection and actuators
-  double mean_solve_us = 0.0;         ///< of which dWorldQuickStep
-  double mean_contacts = 0.0;         ///< contact points per step
+  double mean_step_us = 0.0;                ///< wall time per physics step, microseconds
+  double mean_collide_us = 0.0;             ///< of which collision detection and actuators
+  double mean_solve_us = 0.0;               ///< of which dWorldQuickStep
+  double mean_contacts = 0.0;               ///< contact points per step
   double max_differential_error_deg = 0.0;  ///< max |pitch - mean rocker world pitch| (deg), a physics check
 };
 

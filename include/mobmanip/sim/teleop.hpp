@@ -18,8 +18,8 @@ namespace mobmanip::sim {
 
 /// What the operator asks for. Drive values are fractions of the task's full speed and turn rate.
 struct TeleopInput {
-  double forward = 0.0;  ///< -1 .. 1, of the full speed
-  double turn = 0.0;     ///< -1 .. 1, of the full turn rate, > 0 left
+  double forward = 0.0;                                 ///< -1 .. 1, of the full speed
+  double turn = 0.0;                                    ///< -1 .. 1, of the full turn rate, > 0 left
   Eigen::Vector3d tool_rate = Eigen::Vector3d::Zero();  ///< -1 .. 1 per axis, of the full tool speed (joystick)
   Eigen::Vector3d tool_step = Eigen::Vector3d::Zero();  ///< m, tool displacement requested since the last poll
   bool quit = false;

@@ -15,40 +15,40 @@ namespace mobmanip::sim {
 
 /// Rigid-body solver settings (<physics>).
 struct PhysicsSettings {
-  double dt = 0.001;                               ///< s, the fixed step of dWorldQuickStep
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81};        ///< m/s^2
-  int iterations = 10;                             ///< quickstep SOR-LCP iterations
-  double sor = 1.3;                                ///< over-relaxation of quickstep
-  double erp = 0.2;                                ///< joint error reduction (world ERP)
-  double cfm = 1e-7;                               ///< joint constraint force mixing (world CFM)
-  std::string space = "grid";                      ///< static broad phase: grid (ours) | quadtree | hash (ODE's)
+  double dt = 0.001;                         ///< s, the fixed step of dWorldQuickStep
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< m/s^2
+  int iterations = 10;                       ///< quickstep SOR-LCP iterations
+  double sor = 1.3;                          ///< over-relaxation of quickstep
+  double erp = 0.2;                          ///< joint error reduction (world ERP)
+  double cfm = 1e-7;                         ///< joint constraint force mixing (world CFM)
+  std::string space = "grid";                ///< static broad phase: grid (ours) | quadtree | hash (ODE's)
 };
 
 /// Contact model (<contact>): friction pyramid (dContactApprox1) with the rolling direction as fdir1.
 struct ContactSettings {
-  double mu = 1.0;            ///< wheel friction along the rolling direction (fdir1)
-  double mu2 = 0.9;           ///< wheel friction along the axle (lateral)
-  double slip1 = 0.0;         ///< force-dependent slip along fdir1 (m/s per N), 0 = none
-  double slip2 = 0.0;         ///< force-dependent lateral slip (m/s per N)
-  double stiffness = 2e5;     ///< N/m, normal contact stiffness; with damping and dt gives the soft ERP/CFM
-  double damping = 2e3;       ///< N s/m, normal contact damping (ERP = dt k/(dt k + c), CFM = 1/(dt k + c))
-  double obstacle_mu = 0.8;   ///< friction of every non-wheel contact (body, arm against the world)
-  int max_per_pair = 4;       ///< contact points kept per geom pair
-  double surface_layer = 0.001;   ///< m, allowed penetration before correction
+  double mu = 1.0;                  ///< wheel friction along the rolling direction (fdir1)
+  double mu2 = 0.9;                 ///< wheel friction along the axle (lateral)
+  double slip1 = 0.0;               ///< force-dependent slip along fdir1 (m/s per N), 0 = none
+  double slip2 = 0.0;               ///< force-dependent lateral slip (m/s per N)
+  double stiffness = 2e5;           ///< N/m, normal contact stiffness; with damping and dt gives the soft ERP/CFM
+  double damping = 2e3;             ///< N s/m, normal contact damping (ERP = dt k/(dt k + c), CFM = 1/(dt k + c))
+  double obstacle_mu = 0.8;         ///< friction of every non-wheel contact (body, arm against the world)
+  int max_per_pair = 4;             ///< contact points kept per geom pair
+  double surface_layer = 0.001;     ///< m, allowed penetration before correction
   double max_correcting_vel = 0.5;  ///< m/s, cap on the velocity contacts use to remove penetration
 };
 
 /// The rover (<rover>).
 struct RoverSpawn {
-  std::string urdf;                                ///< absolute path of the URDF
+  std::string urdf;                                    ///< absolute path of the URDF
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, body (base_link) origin; z is added to the ground
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();   ///< rad, roll pitch yaw of the body at spawn
-  double clearance = 0.01;    ///< m, height of the wheels' bottom above the terrain below them at spawn
-  double speed = 0.3;         ///< m/s, default cruise speed of drive tasks
-  double wheel_radius = 0.0;  ///< m, overrides every wheel's radius when > 0
-  double wheel_torque = 0.0;  ///< N m, overrides the wheel motors' torque limit when > 0
-  double steer_gain = 20.0;   ///< 1/s, steering servo proportional gain
-  double arm_gain = 20.0;     ///< 1/s, arm servo proportional gain
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< rad, roll pitch yaw of the body at spawn
+  double clearance = 0.01;        ///< m, height of the wheels' bottom above the terrain below them at spawn
+  double speed = 0.3;             ///< m/s, default cruise speed of drive tasks
+  double wheel_radius = 0.0;      ///< m, overrides every wheel's radius when > 0
+  double wheel_torque = 0.0;      ///< N m, overrides the wheel motors' torque limit when > 0
+  double steer_gain = 20.0;       ///< 1/s, steering servo proportional gain
+  double arm_gain = 20.0;         ///< 1/s, arm servo proportional gain
   double passive_friction = 0.2;  ///< N m, Coulomb friction of the passive rocker and bogie hinges
   double control_rate = 100.0;    ///< Hz, how often the controller runs
 };
@@ -61,16 +61,16 @@ struct GroundPlane {
 
 /// A heightfield (<heightfield>): procedural value noise, or a grey PNG.
 struct HeightfieldSpec {
-  int line = 0;                                   ///< line in the world file, for messages
-  std::string png;                                ///< absolute path, empty = procedural
-  Eigen::Vector2d size{20.0, 20.0};               ///< m, extent along x and y
-  int samples_x = 201, samples_y = 201;           ///< grid samples (PNG: its width and height)
+  int line = 0;                                        ///< line in the world file, for messages
+  std::string png;                                     ///< absolute path, empty = procedural
+  Eigen::Vector2d size{20.0, 20.0};                    ///< m, extent along x and y
+  int samples_x = 201, samples_y = 201;                ///< grid samples (PNG: its width and height)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, centre of the grid; z = height of value 0
-  double amplitude = 0.2;                         ///< m, peak-to-peak height (noise), or height of white (PNG)
-  double feature = 2.0;                           ///< m, wavelength of the coarsest noise octave
-  int octaves = 3;                                ///< noise octaves, each half the wavelength and amplitude
-  std::uint64_t seed = 1;                         ///< noise seed
-  double flat_radius = 1.5;                       ///< m, around the rover spawn the noise fades to 0
+  double amplitude = 0.2;                              ///< m, peak-to-peak height (noise), or height of white (PNG)
+  double feature = 2.0;                                ///< m, wavelength of the coarsest noise octave
+  int octaves = 3;                                     ///< noise octaves, each half the wavelength and amplitude
+  std::uint64_t seed = 1;                              ///< noise seed
+  double flat_radius = 1.5;                            ///< m, around the rover spawn the noise fades to 0
 };
 
 /// Rocks scattered at random (<rocks>).
@@ -78,34 +78,34 @@ struct RockField {
   int line = 0;
   int count = 10;
   std::uint64_t seed = 1;
-  double size_min = 0.05, size_max = 0.15;        ///< m, range of the rocks' diameter (uniform)
-  Eigen::Vector4d region{2.0, -1.5, 8.0, 1.5};    ///< m, x_min y_min x_max y_max
-  double density = 2600.0;                        ///< kg/m^3 (rocks with density 0 are static)
-  bool dynamic = false;                           ///< rocks move when pushed (else static obstacles)
-  std::string shape = "convex";                   ///< convex | trimesh
-  double embed = 0.3;                             ///< fraction of a rock's height sunk into the ground
+  double size_min = 0.05, size_max = 0.15;      ///< m, range of the rocks' diameter (uniform)
+  Eigen::Vector4d region{2.0, -1.5, 8.0, 1.5};  ///< m, x_min y_min x_max y_max
+  double density = 2600.0;                      ///< kg/m^3 (rocks with density 0 are static)
+  bool dynamic = false;                         ///< rocks move when pushed (else static obstacles)
+  std::string shape = "convex";                 ///< convex | trimesh
+  double embed = 0.3;                           ///< fraction of a rock's height sunk into the ground
 };
 
 /// A straight flight of steps (<stairs>).
 struct StairsSpec {
   int line = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, centre of the foot of the first step
-  double yaw = 0.0;                                ///< rad, climbing direction
+  double yaw = 0.0;                                    ///< rad, climbing direction
   int steps = 3;
-  double rise = 0.16;                              ///< m per step
-  double run = 0.6;                                ///< m per step (tread depth)
-  double width = 1.8;                              ///< m
-  double landing = 2.0;                            ///< m, the top platform length
+  double rise = 0.16;    ///< m per step
+  double run = 0.6;      ///< m per step (tread depth)
+  double width = 1.8;    ///< m
+  double landing = 2.0;  ///< m, the top platform length
 };
 
 /// A ramp (<ramp>): a tilted box whose top face rises from the ground to `height` over `length`.
 struct RampSpec {
   int line = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, centre of the ramp's foot edge on the ground
-  double yaw = 0.0;                                ///< rad, uphill direction
-  double length = 2.0;                             ///< m, horizontal length
-  double width = 1.5;                              ///< m
-  double height = 0.3;                             ///< m, rise at the top edge
+  double yaw = 0.0;                                    ///< rad, uphill direction
+  double length = 2.0;                                 ///< m, horizontal length
+  double width = 1.5;                                  ///< m
+  double height = 0.3;                                 ///< m, rise at the top edge
 };
 
 /// A box (<box>), static unless it has a mass.
@@ -113,9 +113,9 @@ struct BoxSpec {
   int line = 0;
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, centre
-  Eigen::Vector3d size{0.2, 0.2, 0.2};             ///< m, full extents
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();   ///< rad
-  double mass = 0.0;                               ///< kg, 0 = static
+  Eigen::Vector3d size{0.2, 0.2, 0.2};                 ///< m, full extents
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< rad
+  double mass = 0.0;                                   ///< kg, 0 = static
   Eigen::Vector4f rgba{0.6f, 0.6f, 0.65f, 1.0f};
 };
 
@@ -136,32 +136,32 @@ struct MissionTask {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< DriveTo: goal (x, y); Reach: world point; ArmLine: end
   Eigen::Vector3d from = Eigen::Vector3d::Zero();   ///< ArmLine: start (when has_from)
   bool has_from = false;
-  std::string frame = "arm";   ///< ArmLine: frame of from/to: arm (DH frame 0) | body | world
-  double speed = 0.0;          ///< m/s (DriveTo, ArmLine); 0 = default
-  double rate = 0.4;           ///< rad/s (TurnInPlace)
-  double heading = 0.0;        ///< rad (TurnInPlace: absolute world yaw to reach)
-  double tolerance = 0.05;     ///< m (DriveTo, Reach) or rad (TurnInPlace)
-  double duration = 0.0;       ///< s (Wait; ArmJoints: move time)
-  double timeout = 0.0;        ///< s, the task fails when it takes longer; 0 = none
+  std::string frame = "arm";  ///< ArmLine: frame of from/to: arm (DH frame 0) | body | world
+  double speed = 0.0;         ///< m/s (DriveTo, ArmLine); 0 = default
+  double rate = 0.4;          ///< rad/s (TurnInPlace)
+  double heading = 0.0;       ///< rad (TurnInPlace: absolute world yaw to reach)
+  double tolerance = 0.05;    ///< m (DriveTo, Reach) or rad (TurnInPlace)
+  double duration = 0.0;      ///< s (Wait; ArmJoints: move time)
+  double timeout = 0.0;       ///< s, the task fails when it takes longer; 0 = none
   Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad (ArmJoints)
-  std::string device = "auto";  ///< Teleop: auto | joystick | keyboard | none
+  std::string device = "auto";                                          ///< Teleop: auto | joystick | keyboard | none
 };
 
 /// When the run ends early (<outcome>).
 struct OutcomeSettings {
-  double tip_angle = 1.0472;     ///< rad, |roll| or |pitch| beyond this is tipped_over (60 deg)
-  double stuck_time = 8.0;       ///< s, driving without moving stuck_distance in this time is stuck
-  double stuck_distance = 0.05;  ///< m
-  double max_linear_speed = 20.0;   ///< m/s, a body faster than this has diverged
-  double max_angular_speed = 400.0; ///< rad/s
+  double tip_angle = 1.0472;         ///< rad, |roll| or |pitch| beyond this is tipped_over (60 deg)
+  double stuck_time = 8.0;           ///< s, driving without moving stuck_distance in this time is stuck
+  double stuck_distance = 0.05;      ///< m
+  double max_linear_speed = 20.0;    ///< m/s, a body faster than this has diverged
+  double max_angular_speed = 400.0;  ///< rad/s
 };
 
 /// A whole world file.
 struct WorldDescription {
-  std::string path;            ///< absolute path of the world file
-  std::string name;            ///< <world name>, or the file stem
-  double duration = 30.0;      ///< s, default run length
-  std::uint64_t seed = 1;      ///< base seed; each random element mixes in its own seed
+  std::string path;              ///< absolute path of the world file
+  std::string name;              ///< <world name>, or the file stem
+  double duration = 30.0;        ///< s, default run length
+  std::uint64_t seed = 1;        ///< base seed; each random element mixes in its own seed
   double telemetry_rate = 50.0;  ///< Hz
   PhysicsSettings physics;
   ContactSettings contact;
