@@ -1,0 +1,68 @@
+// The step loop does not allocate once warmed up: physics step, contacts, state read-out and the mission
+// controller (drive, arm line, reach). malloc is interposed in this executable and counted while stepping.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "sim_test_util.hpp"
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define MOBMANIP_SIM_COUNT_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define MOBMANIP_SIM_COUNT_MALLOC 0
+#endif
+#endif
+#ifndef MOBMANIP_SIM_COUNT_MALLOC
+#define MOBMANIP_SIM_COUNT_MALLOC 1
+#endif
+
+namespace {
+std::atomic<long> g_mallocs{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+#if MOBMANIP_SIM_COUNT_MALLOC
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* malloc(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+#endif
+
+namespace mobmanip::sim::test {
+namespace {
+
+long mallocs_while_stepping(const std::string& world_file, int warm_steps, int counted_steps) {
+  const WorldDescription world = load_world(source_path("worlds/" + world_file));
+  Simulation sim(world, load_rover_model(world.rover.urdf));
+  MissionController ctl;
+  ctl.start(sim.model(), sim.world());
+  RoverCommand c;
+  c.arm_q = sim.state().arm_q;
+  for (int i = 0; i < warm_steps + counted_steps; ++i) {
+    if (i == warm_steps) {
+      g_mallocs = 0;
+      g_counting = true;
+    }
+    if (i % 10 == 0) {
+      ctl.update(sim.state(), c);
+      sim.set_command(c);
+    }
+    sim.step();
+  }
+  g_counting = false;
+  return g_mallocs.load();
+}
+
+TEST(SimNoAllocation, StepLoopDoesNotAllocateOnceWarm) {
+  if (!MOBMANIP_SIM_COUNT_MALLOC) GTEST_SKIP() << "malloc is the sanitizer's in this build";
+  EXPECT_EQ(mallocs_while_stepping("rocks.world", 3000, 4000), 0) << "rocks: driving among rocks";
+  EXPECT_EQ(mallocs_while_stepping("reach.world", 3000, 9000), 0) << "reach: driving, turning, arm IK";
+  EXPECT_EQ(mallocs_while_stepping("stairs.world", 3000, 4000), 0) << "stairs";
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
