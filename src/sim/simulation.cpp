@@ -301,7 +301,7 @@ struct Simulation::Impl {
         const double hz = shape.half_extents.z();
         const double ground = terrain_height(x, y);
         const Frame pose{Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
-                         Eigen::Vector3d(x, y, ground + hz - 2.0 * hz * rf.embed)};
+                         Eigen::Vector3d(x, y, ground + hz - (rf.dynamic ? 0.0 : 2.0 * hz * rf.embed))};
         ConvexData& cd = convex_data.emplace_back();
         for (const auto& p : shape.points) cd.points.insert(cd.points.end(), {p.x(), p.y(), p.z()});
         for (const auto& pl : shape.planes) cd.planes.insert(cd.planes.end(), {pl[0], pl[1], pl[2], pl[3]});
