@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -261,7 +262,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
     std::string msg = detail ? detail : "malformed XML";
     for (char& ch : msg)
       if (ch == '\n' || ch == '\r') ch = ' ';
-    throw InputError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": XML error: " + msg);
+    throw InputError(path + ":" + std::to_string(std::max(1, doc.ErrorLineNum())) + ": XML error: " + msg);
   }
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "world")

@@ -153,3 +153,15 @@ TEST(WorldLoader, DocumentationExampleParses) {
 
 }  // namespace
 }  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+TEST(WorldLoader, EmptyAndBinaryFilesNameLine1) {
+  expect_error_at("", 1, "XML error");
+  expect_error_at(std::string("\x01\x02\xff garbage <", 14), 1, "XML error");
+  expect_error_at("<robot/>", 1, "root element must be <world>");
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
