@@ -63,6 +63,9 @@ const char* kUsage =
     "  --quiet               no progress line and no closing message\n"
     "  --help, --version\n"
     "\n"
+    "Ctrl-C ends the run cleanly: outcome timeout with \"interrupted\": true, every output written.\n"
+    "World files: docs/world-format.md; the simulator: docs/simulator.md.\n"
+    "\n"
     "exit status: 0 the run finished (whatever its outcome), 1 the simulation failed (diverged, internal\n"
     "error), 2 bad input (the message names the option or FILE:LINE).\n";
 
