@@ -95,9 +95,12 @@ inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, 
   const double D = (wr * wr + wh * wh - p.l2 * p.l2 - p.l3 * p.l3) / (2.0 * p.l2 * p.l3);
   if (!(std::fabs(D) <= 1.0 + 1e-12)) return;
   const double c3 = std::max(-1.0, std::min(1.0, D));
+  const int n_elbow = c3 == 1.0 || c3 == -1.0 ? 1 : 2;  // a stretched or folded arm has one elbow
+  out.geometric_count += n_elbow;
+  // q1 and q5 are shared by both elbows: when either cannot be within its limits, skip the trigonometry
+  if (!fit_in_limits(q1, p.lower[0], p.upper[0]) || !fit_in_limits(q5, p.lower[4], p.upper[4])) return;
   const double q3_abs = std::acos(c3);
   const double s3_abs = std::sqrt(std::max(0.0, 1.0 - c3 * c3));
-  const int n_elbow = q3_abs == 0.0 || q3_abs == kPi ? 1 : 2;  // a stretched or folded arm has one elbow
   for (int e = 0; e < n_elbow; ++e) {
     const double q3 = e == 0 ? q3_abs : -q3_abs;
     const double s3 = e == 0 ? s3_abs : -s3_abs;
@@ -105,9 +108,8 @@ inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, 
     const double kx = p.l2 + p.l3 * c3, ky = p.l3 * s3;
     const double q2 = std::atan2(wh * kx - wr * ky, wr * kx + wh * ky);
     PaperArm::JointVector q(q1, q2, q3, psi - 0.5 * kPi - q2 - q3, q5);
-    ++out.geometric_count;
     bool in = true;
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 1; i < 4; ++i) {
       in = fit_in_limits(q[i], p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]) && in;
     }
     if (in && out.count < 4) {
