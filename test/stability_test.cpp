@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "mobmanip/paper_arm.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 
 namespace {
@@ -147,6 +148,48 @@ TEST(Stability, DegenerateAndInvalidInputs) {
       mobmanip::force_angle_stability(flat_contacts(), MassPoint{1.0, Vector3d(0, 0, 1)}, Vector3d::Zero()).status,
       StabilityStatus::ZeroForce);
   EXPECT_STREQ(mobmanip::to_string(StabilityStatus::DegenerateSupport), "degenerate_support");
+}
+
+TEST(ChainCenterOfMass, MatchesHandComputedStretchedArm) {
+  // the paper's arm stretched along x at q = 0: link i's COM at the middle of its DH link, hand-placed
+  const mobmanip::PaperArm arm;
+  const auto& p = arm.parameters();
+  std::array<mobmanip::MassPoint, 5> links;
+  // in DH frame i the link from o_{i-1} to o_i lies along -x_i (a_i) or -z_{i-1} (d_i): put each COM at
+  // the middle of that segment, expressed in frame i
+  links[0] = {2.0, Eigen::Vector3d(0.0, -0.5 * p.l1, 0.0)};  // frame 1: z0 = y1 at q = 0
+  links[1] = {1.5, Eigen::Vector3d(-0.5 * p.l2, 0.0, 0.0)};
+  links[2] = {1.0, Eigen::Vector3d(-0.5 * p.l3, 0.0, 0.0)};
+  links[3] = {0.5, Eigen::Vector3d(-0.5 * p.l4, 0.0, 0.0)};
+  links[4] = {0.2, Eigen::Vector3d(0.0, 0.0, -0.5 * p.l5)};
+  const mobmanip::MassPoint body{20.0, Eigen::Vector3d(-0.1, 0.0, -0.2)};
+  const auto com = mobmanip::chain_center_of_mass(arm.chain(), mobmanip::PaperArm::JointVector::Zero(), links, body);
+  // world positions at q = 0: (0,0,l1/2), (l2/2,0,l1), (l2+l3/2,0,l1), (l2+l3+l4/2,0,l1), (l2+l3+l4,0,l1+l5/2)
+  const double x = (1.5 * 0.5 * p.l2 + 1.0 * (p.l2 + 0.5 * p.l3) + 0.5 * (p.l2 + p.l3 + 0.5 * p.l4) +
+                    0.2 * (p.l2 + p.l3 + p.l4) + 20.0 * -0.1) /
+                   25.2;
+  const double z = (2.0 * 0.5 * p.l1 + (1.5 + 1.0 + 0.5) * p.l1 + 0.2 * (p.l1 + 0.5 * p.l5) + 20.0 * -0.2) / 25.2;
+  EXPECT_NEAR(com.mass, 25.2, 1e-12);
+  EXPECT_LT((com.position - Eigen::Vector3d(x, 0.0, z)).norm(), 1e-12);
+}
+
+TEST(ChainCenterOfMass, ReachingOutLowersTheMarginOverThatEdge) {
+  // a 30 kg rover on flat ground: extending a 5 kg arm forward moves the COM towards the front edge
+  const mobmanip::PaperArm arm;
+  std::array<mobmanip::MassPoint, 5> links;
+  for (auto& l : links) l = {1.0, Eigen::Vector3d::Zero()};
+  const mobmanip::MassPoint body{25.0, Eigen::Vector3d(0.0, 0.0, 0.3)};
+  std::array<Eigen::Vector3d, 4> contacts{Eigen::Vector3d(0.4, 0.35, 0), Eigen::Vector3d(-0.4, 0.35, 0),
+                                          Eigen::Vector3d(-0.4, -0.35, 0), Eigen::Vector3d(0.4, -0.35, 0)};
+  mobmanip::PaperArm::JointVector stowed, reaching;
+  stowed << 0.0, 2.0, -2.5, 0.5, 0.0;    // folded back over the body
+  reaching << 0.0, -0.3, 0.0, 0.0, 0.0;  // stretched forward and down
+  const auto a =
+      mobmanip::force_angle_stability(contacts, mobmanip::chain_center_of_mass(arm.chain(), stowed, links, body));
+  const auto b =
+      mobmanip::force_angle_stability(contacts, mobmanip::chain_center_of_mass(arm.chain(), reaching, links, body));
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT(b.min_measure, a.min_measure);
 }
 
 }  // namespace

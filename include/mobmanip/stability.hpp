@@ -26,6 +26,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mobmanip/dh.hpp"
+
 namespace mobmanip {
 
 /// Largest number of contact points a stability call takes.
@@ -49,6 +51,28 @@ inline MassPoint combined_center_of_mass(const MassPoint* parts, int count) {
   out.position = out.mass > 0.0 ? Eigen::Vector3d(moment / out.mass)
                                 : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   return out;
+}
+
+/// \brief Centre of mass of a serial chain's links at configuration q, combined with a base part.
+///
+/// \param[in] chain The arm (its base frame places it in the reference frame, e.g. the world).
+/// \param[in] q Joint values (rad or m).
+/// \param[in] links Mass (kg) and centre of mass of link i in DH frame i (m), for i = 1..N (index i - 1).
+/// \param[in] base A part that does not move with the chain (e.g. the rover body), in the reference frame.
+/// \return The total mass and combined COM in the reference frame: the input of force_angle_stability when
+///         the arm's pose shifts the rover's centre of mass (the paper's tip-over risk).
+template <class Chain, std::size_t N>
+MassPoint chain_center_of_mass(const Chain& chain, const Eigen::Matrix<double, static_cast<int>(N), 1>& q,
+                               const std::array<MassPoint, N>& links, const MassPoint& base = MassPoint{}) {
+  std::array<MassPoint, N + 1> parts;
+  Frame f = chain.base();
+  for (std::size_t i = 0; i < N; ++i) {
+    chain.apply_joint(static_cast<int>(i), q[static_cast<Eigen::Index>(i)], f);
+    parts[i].mass = links[i].mass;
+    parts[i].position = f.rotation * links[i].position + f.translation;
+  }
+  parts[N] = base;
+  return combined_center_of_mass(parts.data(), static_cast<int>(N + 1));
 }
 
 /// How a stability evaluation ended.
