@@ -5,3 +5,11 @@ mobmanip_set_warnings(paper_robot_demo)
 if(MOBMANIP_BUILD_TESTS)
   add_test(NAME example_paper_robot_demo COMMAND paper_robot_demo)
 endif()
+
+# The Fig. 12 straight line in kinematics (scripts/experiments/arm_line.py plots its CSV).
+add_executable(line_experiment line_experiment.cpp)
+target_link_libraries(line_experiment PRIVATE mobmanip::mobmanip)
+mobmanip_set_warnings(line_experiment)
+if(MOBMANIP_BUILD_TESTS)
+  add_test(NAME example_line_experiment COMMAND line_experiment)
+endif()
