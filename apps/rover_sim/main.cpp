@@ -192,8 +192,10 @@ class RenderSink : public mobmanip::sim::FrameSink {
   explicit RenderSink(const mobmanip::sim::RenderOptions& o) : writer_(options(o)) {}
   void begin(const mobmanip::sim::SceneDescription& scene) override {
     const auto s = writer_.begin(scene);
-    if (s != mobmanip::render::RenderStatus::kOk)
-      std::fprintf(stderr, "rover_sim: renderer: %s\n", mobmanip::render::to_string(s));
+    if (s != mobmanip::render::RenderStatus::kOk) {
+      const std::string& why = writer_.message();
+      std::fprintf(stderr, "rover_sim: renderer: %s\n", why.empty() ? mobmanip::render::to_string(s) : why.c_str());
+    }
   }
   void frame(const mobmanip::sim::ScenePoses& poses) override { writer_.frame(poses); }
   int end() override { return writer_.finish(); }

@@ -227,6 +227,9 @@ struct Simulation::Impl {
       sh.size_y = hg.size_y;
       sh.centre = hg.centre;
       sh.heights.assign(hg.heights.begin(), hg.heights.end());
+      // the +90 deg turn about x with rows reordered so that iy grows with world y mirrors ODE's cell
+      // diagonal (checked against 2000 ODE ray casts in docs/rendering.md): draw what collides
+      sh.diagonal = HeightfieldDiagonal::kMirrored;
       scene.heightfields.push_back(std::move(sh));
     }
     scene.ground_plane = world.ground.enabled;
@@ -244,6 +247,7 @@ struct Simulation::Impl {
       o.mesh = static_cast<int>(scene.meshes.size()) - 1;
       o.local = pose;
       o.rgba = rgba;
+      o.grid_lines = true;  // stairs, ramps and boxes: the ground grid on their faces makes steps read
       scene.objects.push_back(o);
     };
     auto add_static_box = [&](const Eigen::Vector3d& size, const Frame& pose, const Eigen::Vector4f& rgba) {
