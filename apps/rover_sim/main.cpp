@@ -58,7 +58,7 @@ const char* kUsage =
     "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
     "  --fps N               frames per simulated second (default 30)\n"
     "  --width W --height H  frame size in pixels (default 1280x720)\n"
-    "  --camera chase|side|top\n"
+    "  --camera NAME         chase (default), side, top, or a <camera name> of the world file\n"
     "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
     "  --quiet               no progress line and no closing message\n"
     "  --help, --version\n"
@@ -154,9 +154,8 @@ bool parse_args(int argc, char** argv, Args& a) {
     } else if (opt == "--height") {
       a.render.height = static_cast<int>(parse_integer(opt, take(), 16, 8192));
     } else if (opt == "--camera") {
-      a.render.camera = take();
-      if (a.render.camera != "chase" && a.render.camera != "side" && a.render.camera != "top")
-        throw InputError("option --camera: '" + a.render.camera + "' is not one of chase, side, top");
+      a.render.camera = take();  // a built-in one, or a <camera> of the world: checked once the world is found
+      if (a.render.camera.empty()) throw InputError("option --camera: needs a camera name");
     } else if (opt == "--set") {
       const std::string kv = take();
       if (kv == "help") {
@@ -185,6 +184,25 @@ std::string installed_worlds_dir(const char* argv0) {
   return MOBMANIP_INSTALL_WORLDS_DIR;
 }
 
+// --camera: a built-in mode, else a <camera> of the world file (its eye, target and field of view)
+void select_camera(const std::string& world_path, mobmanip::sim::RenderOptions& r) {
+  if (r.camera == "chase" || r.camera == "side" || r.camera == "top") return;
+  const mobmanip::sim::WorldDescription w = mobmanip::sim::load_world(world_path);
+  std::string names = "chase, side, top";
+  for (const auto& c : w.cameras) {
+    if (c.name == r.camera) {
+      r.fixed = true;
+      r.fixed_eye = c.eye;
+      r.fixed_target = c.target;
+      r.fov_deg = c.fov_deg;
+      return;
+    }
+    names += ", " + c.name;
+  }
+  throw InputError("option --camera: '" + r.camera + "' is not one of " + names + " (the built-in cameras and the " +
+                   "<camera> elements of " + world_path + ")");
+}
+
 #if MOBMANIP_HAVE_RENDER
 // the renderer's FrameWriter behind the simulator's FrameSink hook
 class RenderSink : public mobmanip::sim::FrameSink {
@@ -208,7 +226,14 @@ class RenderSink : public mobmanip::sim::FrameSink {
     w.fps = o.fps;
     w.render.width = o.width;
     w.render.height = o.height;
-    mobmanip::render::parse_camera_mode(o.camera, &w.camera.mode);
+    if (o.fixed) {
+      w.camera.mode = mobmanip::render::CameraMode::kFixed;
+      w.camera.fixed_eye = o.fixed_eye;
+      w.camera.fixed_target = o.fixed_target;
+      w.camera.fov_y_deg = o.fov_deg;
+    } else {
+      mobmanip::render::parse_camera_mode(o.camera, &w.camera.mode);
+    }
     return w;
   }
   mobmanip::render::FrameWriter writer_;
@@ -226,6 +251,7 @@ int main(int argc, char** argv) {
       throw InputError("option --world: no world file '" + a.world + "' (looked as given, in ./worlds/ and in " +
                        installed_worlds_dir(argv[0]) + ")");
     a.run.world_path = found;
+    select_camera(found, a.render);
     a.run.progress = !a.quiet;
     a.run.interrupt = &g_interrupt;
     a.run.fps = a.render.fps;

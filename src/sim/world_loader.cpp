@@ -438,6 +438,26 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       e.number("radius", m.radius, 1e-4, 10.0);
       e.rgba("rgba", m.rgba);
       w.markers.push_back(m);
+    } else if (kind == "camera") {
+      Element e(c, path, {"name", "eye", "target", "fov_deg"});
+      e.require("name");
+      e.require("eye");
+      e.require("target");
+      CameraSpec cam;
+      cam.line = e.line();
+      cam.name = e.text("name");
+      if (cam.name.empty()) e.fail("attribute 'name' of <camera> is empty");
+      if (cam.name == "chase" || cam.name == "side" || cam.name == "top" || cam.name == "fixed")
+        e.fail("attribute 'name' of <camera>: '" + cam.name + "' is a built-in camera (chase, side, top, fixed)");
+      for (const auto& other : w.cameras)
+        if (other.name == cam.name)
+          e.fail("attribute 'name' of <camera>: '" + cam.name + "' is already used on line " +
+                 std::to_string(other.line));
+      e.vec3("eye", cam.eye);
+      e.vec3("target", cam.target);
+      if ((cam.target - cam.eye).norm() < 1e-6) e.fail("<camera>: 'eye' and 'target' must differ");
+      e.number("fov_deg", cam.fov_deg, 1.0, 170.0);
+      w.cameras.push_back(cam);
     } else if (kind == "outcome") {
       once();
       Element e(c, path, {"tip_angle_deg", "stuck_time", "stuck_distance", "max_linear_speed", "max_angular_speed"});
@@ -454,7 +474,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
     } else {
       throw InputError(path + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" + kind +
                        "> in <world> (allowed: physics, contact, rover, ground, heightfield, rocks, stairs, ramp, box, "
-                       "marker, mission, outcome, telemetry)");
+                       "marker, camera, mission, outcome, telemetry)");
     }
   }
   if (!have_rover)

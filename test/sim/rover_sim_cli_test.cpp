@@ -83,6 +83,16 @@ TEST(RoverSimCli, BadOptionsExit2NamingTheOption) {
   expect_bad_input(run_cli(flat + " --set nothing=1"), "option --set");
   expect_bad_input(run_cli(flat + " --set speed=fast"), "option --set");
   expect_bad_input(run_cli(flat + " --camera drone"), "option --camera");
+  // a world with its own cameras: an unknown name lists the built-in ones and the world's
+  const std::string cams = temp_file("cams.world", "<world>\n<ground/>\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                                       "\"/>\n<camera name=\"overview\" eye=\"-3 -3 2\" "
+                                                       "target=\"0 0 0.3\"/>\n</world>");
+  const Result drone = run_cli("--quiet --duration 0.01 --world " + cams + " --camera drone");
+  expect_bad_input(drone, "option --camera: 'drone' is not one of chase, side, top, overview");
+  EXPECT_EQ(run_cli("--quiet --duration 0.01 --world " + cams + " --camera overview --summary " +
+                    temp_file("cams.json", ""))
+                .status,
+            0);
   expect_bad_input(run_cli(flat + " --summary /no/such/dir/s.json"), "option --summary");
   expect_bad_input(run_cli("--world no_such_world.world"), "option --world");
   expect_bad_input(run_cli("--duration 1"), "option --world");

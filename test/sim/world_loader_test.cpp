@@ -91,6 +91,36 @@ TEST(WorldLoader, BadNumbersNameTheirLine) {
   expect_error_at("<world>\n" + kRover + "<ground/>\n<box size=\"1 2\"/>\n</world>", 4, "expected 3 numbers");
 }
 
+TEST(WorldLoader, FixedCamerasParseAndBadOnesNameTheirLine) {
+  const WorldDescription w = parse_world(
+      "<world>\n" + kRover +
+          "<ground/>\n<camera name=\"arm\" eye=\"1 -2 0.5\" target=\"0.25 0 0.4\" fov_deg=\"35\"/>\n"
+          "<camera name=\"far\" eye=\"-9 0 4\" target=\"0 0 0\"/>\n</world>",
+      source_path("worlds/cams.world"));
+  ASSERT_EQ(w.cameras.size(), 2u);
+  EXPECT_EQ(w.cameras[0].name, "arm");
+  EXPECT_EQ(w.cameras[0].line, 4);
+  EXPECT_DOUBLE_EQ(w.cameras[0].eye.y(), -2.0);
+  EXPECT_DOUBLE_EQ(w.cameras[0].target.x(), 0.25);
+  EXPECT_DOUBLE_EQ(w.cameras[0].fov_deg, 35.0);
+  EXPECT_EQ(w.cameras[1].name, "far");
+  EXPECT_DOUBLE_EQ(w.cameras[1].fov_deg, 50.0);  // the default
+
+  const std::string head = "<world>\n" + kRover + "<ground/>\n";
+  expect_error_at(head + "<camera name=\"a\" eye=\"1 0 1\" target=\"0 0 0\" zoom=\"2\"/>\n</world>", 4,
+                  "unknown attribute 'zoom'");
+  expect_error_at(head + "<camera name=\"a\" eye=\"1 x 1\" target=\"0 0 0\"/>\n</world>", 4, "bad number 'x'");
+  expect_error_at(head + "<camera name=\"a\" eye=\"1 0\" target=\"0 0 0\"/>\n</world>", 4, "expected 3 numbers");
+  expect_error_at(head + "<camera name=\"a\" eye=\"1 0 1\" target=\"0 0 0\" fov_deg=\"200\"/>\n</world>", 4,
+                  "out of range");
+  expect_error_at(head + "<camera eye=\"1 0 1\" target=\"0 0 0\"/>\n</world>", 4, "needs the attribute 'name'");
+  expect_error_at(head + "<camera name=\"a\" target=\"0 0 0\"/>\n</world>", 4, "needs the attribute 'eye'");
+  expect_error_at(head + "<camera name=\"a\" eye=\"0 0 0\" target=\"0 0 0\"/>\n</world>", 4, "must differ");
+  expect_error_at(head + "<camera name=\"side\" eye=\"1 0 1\" target=\"0 0 0\"/>\n</world>", 4, "built-in");
+  expect_error_at(head + "<camera name=\"a\" eye=\"1 0 1\" target=\"0 0 0\"/>\n<camera name=\"a\" eye=\"2 0 1\" "
+                  "target=\"0 0 0\"/>\n</world>", 5, "already used on line 4");
+}
+
 TEST(WorldLoader, NanPoseIsRejected) {
   expect_error_at("<world>\n<rover urdf=\"../urdf/rover.urdf\"\n position=\"0 nan 0\"/>\n<ground/></world>", 2,
                   "bad number 'nan'");

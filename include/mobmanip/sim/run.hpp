@@ -40,7 +40,10 @@ struct RenderOptions {
   std::string video_path;  ///< --video FILE.mp4
   int fps = 30;
   int width = 1280, height = 720;
-  std::string camera = "chase";  ///< chase | side | top
+  std::string camera = "chase";  ///< chase | side | top | the name of a <camera> of the world file
+  bool fixed = false;            ///< a world-file camera: the three below are used
+  Eigen::Vector3d fixed_eye = Eigen::Vector3d::Zero(), fixed_target = Eigen::Vector3d::UnitX();  ///< m, world
+  double fov_deg = 50.0;  ///< vertical field of view (deg)
   bool enabled() const { return !frames_dir.empty() || !video_path.empty(); }
 };
 

@@ -127,6 +127,15 @@ struct MarkerSpec {
   Eigen::Vector4f rgba{0.9f, 0.2f, 0.1f, 1.0f};
 };
 
+/// A fixed camera (<camera>), selected with `rover_sim --camera NAME`; visual only.
+struct CameraSpec {
+  int line = 0;
+  std::string name;
+  Eigen::Vector3d eye{-4.0, -4.0, 3.0};            ///< m, world
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< m, world
+  double fov_deg = 50.0;                             ///< vertical field of view (deg)
+};
+
 /// One step of the mission (children of <mission>).
 struct MissionTask {
   enum class Type { DriveTo, TurnInPlace, ArmLine, ArmJoints, Reach, Wait, Teleop };
@@ -173,6 +182,7 @@ struct WorldDescription {
   std::vector<RampSpec> ramps;
   std::vector<BoxSpec> boxes;
   std::vector<MarkerSpec> markers;
+  std::vector<CameraSpec> cameras;
   std::vector<MissionTask> mission;
   OutcomeSettings outcome;
 };
