@@ -191,7 +191,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   const long frame_every = opt.fps > 0.0 ? std::max(1L, static_cast<long>(std::llround(1.0 / (opt.fps * dt)))) : 0;
   double total_mass = 0.0;
   for (const auto& l : sim.model().links) total_mass += l.inertial.mass;
-  const Eigen::Vector3d gravity = world.physics.gravity;
+  const Eigen::Vector3d gravity = effective_gravity(world.physics);  // tilted on a slope
 
   RoverCommand command;
   command.arm_q = sim.state().arm_q;

@@ -98,6 +98,9 @@ struct Simulation::Impl {
   std::vector<Frame> link_in_root;                  // link frame in its body's root link frame
   std::vector<dJointID> joint_ids;                  // per model joint (null for fixed)
   std::vector<double> joint_unwrapped, joint_prev;  // continuous angle tracking
+  std::vector<double> joint_initial;  // joint angle at spawn (arm.q; else 0): ODE's hinge angle reads 0 there
+  Eigen::Matrix3d level = Eigen::Matrix3d::Identity();  // simulated frame -> level frame of a slope
+  bool sloped = false;
   std::vector<double> servo_integral;               // per joint, rad s
   std::vector<dGeomID> rover_geoms;
   std::array<dJointID, kWheelCount> wheel_joint{}, steer_joint{};
@@ -171,6 +174,16 @@ struct Simulation::Impl {
         if (wj >= 0) model.joints[static_cast<std::size_t>(wj)].effort = r.wheel_torque;
   }
 
+  // joints that make no ODE joint: fixed ones, and the rockers and bogies when the suspension is locked
+  // (their links are then merged into the chassis body, perfectly rigid at the spawn angle 0)
+  bool rigid(std::size_t j) const {
+    if (model.joints[j].type == JointType::Fixed) return true;
+    if (!world.rover.suspension_locked) return false;
+    const int ji = static_cast<int>(j);
+    return std::find(model.rocker_joints.begin(), model.rocker_joints.end(), ji) != model.rocker_joints.end() ||
+           std::find(model.bogie_joints.begin(), model.bogie_joints.end(), ji) != model.bogie_joints.end();
+  }
+
   // world pose of every link at the zero configuration, the body placed at `base`
   std::vector<Frame> zero_pose_links(const Frame& base) const {
     std::vector<Frame> T(model.links.size());
@@ -183,6 +196,13 @@ struct Simulation::Impl {
         const auto p = static_cast<std::size_t>(j.parent_link), c = static_cast<std::size_t>(j.child_link);
         if (done[p] && !done[c]) {
           T[c] = T[p] * j.origin;
+          const double q0 = joint_initial.empty() ? 0.0 : joint_initial[static_cast<std::size_t>(&j - model.joints.data())];
+          if (q0 != 0.0) {
+            if (j.type == JointType::Prismatic)
+              T[c].translation += T[c].rotation * (q0 * j.axis.normalized());
+            else
+              T[c].rotation = T[c].rotation * Eigen::AngleAxisd(q0, j.axis.normalized()).toRotationMatrix();
+          }
           done[c] = true;
           progress = true;
         }
@@ -408,7 +428,7 @@ struct Simulation::Impl {
       for (int j : child_joints[static_cast<std::size_t>(l)]) {
         const Joint& jt = model.joints[static_cast<std::size_t>(j)];
         const auto c = static_cast<std::size_t>(jt.child_link);
-        if (jt.type == JointType::Fixed) {
+        if (rigid(static_cast<std::size_t>(j))) {
           link_body[c] = link_body[static_cast<std::size_t>(l)];
           link_in_root[c] = link_in_root[static_cast<std::size_t>(l)] * jt.origin;
         } else {
@@ -416,6 +436,21 @@ struct Simulation::Impl {
           link_body[c] = static_cast<int>(bodies.size()) - 1;
         }
         stack.push_back(jt.child_link);
+      }
+    }
+    // initial joint angles: the arm at arm.q (checked against the joint limits), everything else at 0
+    joint_initial.assign(model.joints.size(), 0.0);
+    if (world.rover.has_arm_q) {
+      for (int i = 0; i < 5; ++i) {
+        const int aj = model.arm_joints[static_cast<std::size_t>(i)];
+        if (aj < 0) continue;
+        const Joint& jt = model.joints[static_cast<std::size_t>(aj)];
+        const double q = world.rover.arm_q[i];
+        if (jt.type != JointType::Continuous && jt.upper > jt.lower && (q < jt.lower || q > jt.upper))
+          throw InputError("option --set: arm.q: joint " + std::to_string(i + 1) + " (" + jt.name + ") = " +
+                           std::to_string(q) + " rad is outside its limits [" + std::to_string(jt.lower) + ", " +
+                           std::to_string(jt.upper) + "]");
+        joint_initial[static_cast<std::size_t>(aj)] = q;
       }
     }
     // spawn: the body frame at the requested pose, lifted so the lowest wheel clears the terrain
@@ -537,7 +572,7 @@ struct Simulation::Impl {
     servo_integral.assign(model.joints.size(), 0.0);
     for (std::size_t j = 0; j < model.joints.size(); ++j) {
       const Joint& jt = model.joints[j];
-      if (jt.type == JointType::Fixed) continue;
+      if (rigid(j)) continue;
       dBodyID parent = bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(jt.parent_link)])].id;
       dBodyID child = bodies[static_cast<std::size_t>(link_body[static_cast<std::size_t>(jt.child_link)])].id;
       const Frame& Tp = T[static_cast<std::size_t>(jt.parent_link)];
@@ -548,21 +583,22 @@ struct Simulation::Impl {
         id = dJointCreateSlider(ode_world, nullptr);
         dJointAttach(id, child, parent);
         dJointSetSliderAxis(id, axis.x(), axis.y(), axis.z());
-        if (jt.upper > jt.lower) {
-          dJointSetSliderParam(id, dParamLoStop, jt.lower);
-          dJointSetSliderParam(id, dParamHiStop, jt.upper);
+        if (jt.upper > jt.lower) {  // ODE measures from the spawn position (joint_initial)
+          dJointSetSliderParam(id, dParamLoStop, jt.lower - joint_initial[j]);
+          dJointSetSliderParam(id, dParamHiStop, jt.upper - joint_initial[j]);
         }
       } else {
         id = dJointCreateHinge(ode_world, nullptr);
         dJointAttach(id, child, parent);  // body1 = child: angle and rate are the child's about the axis
         dJointSetHingeAnchor(id, Tj.translation.x(), Tj.translation.y(), Tj.translation.z());
         dJointSetHingeAxis(id, axis.x(), axis.y(), axis.z());
-        if (jt.type == JointType::Revolute && jt.upper > jt.lower) {
-          dJointSetHingeParam(id, dParamLoStop, std::max(jt.lower, -kPiD));
-          dJointSetHingeParam(id, dParamHiStop, std::min(jt.upper, kPiD));
+        if (jt.type == JointType::Revolute && jt.upper > jt.lower) {  // ODE measures from the spawn angle
+          dJointSetHingeParam(id, dParamLoStop, std::max(jt.lower - joint_initial[j], -kPiD));
+          dJointSetHingeParam(id, dParamHiStop, std::min(jt.upper - joint_initial[j], kPiD));
         }
       }
       joint_ids[j] = id;
+      joint_unwrapped[j] = joint_initial[j];
     }
     for (int i = 0; i < kWheelCount; ++i) {
       wheel_joint[static_cast<std::size_t>(i)] =
@@ -578,7 +614,7 @@ struct Simulation::Impl {
       dJointSetHingeParam(joint_ids[j], dParamVel, 0.0);
       dJointSetHingeParam(joint_ids[j], dParamFMax, world.rover.passive_friction);
     }
-    build_differential(T);
+    build_differential(T);  // not when the suspension is locked: the rockers are then part of the chassis
   }
 
   // The rocker differential: a bar hinged to the body about the body x axis, above and ahead of the rocker
@@ -884,6 +920,11 @@ struct Simulation::Impl {
     s.roll = rpy.x();
     s.pitch = rpy.y();
     s.yaw = rpy.z();
+    if (sloped) {  // on a slope: roll and pitch against the tilted gravity; yaw stays the heading on the ground
+      const Eigen::Vector3d level_rpy = roll_pitch_yaw(level * s.body.rotation);
+      s.roll = level_rpy.x();
+      s.pitch = level_rpy.y();
+    }
     const dBodyID rb = bodies[static_cast<std::size_t>(root_body)].id;
     dVector3 v;
     dBodyGetPointVel(rb, s.body.translation.x(), s.body.translation.y(), s.body.translation.z(), v);
@@ -941,7 +982,10 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
   m.apply_model_overrides();
   const auto& ph = world.physics;
   m.ode_world = dWorldCreate();
-  dWorldSetGravity(m.ode_world, ph.gravity.x(), ph.gravity.y(), ph.gravity.z());
+  m.sloped = ph.slope != 0.0;
+  m.level = slope_rotation(ph);
+  const Eigen::Vector3d g = effective_gravity(ph);
+  dWorldSetGravity(m.ode_world, g.x(), g.y(), g.z());
   dWorldSetERP(m.ode_world, ph.erp);
   dWorldSetCFM(m.ode_world, ph.cfm);
   dWorldSetQuickStepNumIterations(m.ode_world, ph.iterations);

@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -561,6 +563,12 @@ const std::vector<OverrideKey>& override_table() {
        [](WorldDescription& w, double v) {
          for (auto& h : w.heightfields) h.amplitude = v;
        }},
+      {"suspension.locked", "1: rocker and bogie joints held rigid at their spawn angles (0: free)", 0, 1,
+       [](WorldDescription& w, double v) { w.rover.suspension_locked = v != 0.0; }},
+      {"slope_deg", "ground slope (deg): gravity tilted, as on a uniform slope of the ground", 0.0, 89.0,
+       [](WorldDescription& w, double v) { w.physics.slope = v * kDeg; }},
+      {"slope_dir_deg", "uphill direction of slope_deg (deg from world +x towards +y; default 0)", -360, 360,
+       [](WorldDescription& w, double v) { w.physics.slope_dir = v * kDeg; }},
       {"telemetry.rate", "telemetry rows per second (Hz)", 0.1, 10000.0,
        [](WorldDescription& w, double v) { w.telemetry_rate = v; }},
       {"outcome.tip_angle_deg", "tip-over angle (deg)", 1.0, 180.0,
@@ -571,15 +579,53 @@ const std::vector<OverrideKey>& override_table() {
   return table;
 }
 
+constexpr const char* kArmQKey = "arm.q";
+constexpr const char* kArmQHelp = "initial arm joints a,b,c,d,e (rad), within the joint limits; the servos hold them";
+
+// arm.q=a,b,c,d,e: five finite numbers (the joint limits are checked when the rover model is loaded)
+void apply_arm_q(WorldDescription& world, const std::string& value) {
+  std::vector<double> q;
+  std::string tok;
+  std::istringstream in(value);
+  while (std::getline(in, tok, ',')) {
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(tok.c_str(), &end);
+    if (tok.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+      throw InputError("option --set: arm.q: bad number '" + tok + "' (expected five angles in rad: a,b,c,d,e)");
+    q.push_back(x);
+  }
+  if (q.size() != 5 || (!value.empty() && value.back() == ','))
+    throw InputError("option --set: arm.q=" + value + ": expected five angles in rad, a,b,c,d,e");
+  for (int i = 0; i < 5; ++i) world.rover.arm_q[i] = q[static_cast<std::size_t>(i)];
+  world.rover.has_arm_q = true;
+}
+
 }  // namespace
+
+Eigen::Matrix3d slope_rotation(const PhysicsSettings& p) {
+  if (p.slope == 0.0) return Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(p.slope_dir, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return rz * Eigen::AngleAxisd(-p.slope, Eigen::Vector3d::UnitY()).toRotationMatrix() * rz.transpose();
+}
+
+Eigen::Vector3d effective_gravity(const PhysicsSettings& p) {
+  if (p.slope == 0.0) return p.gravity;
+  return slope_rotation(p).transpose() * p.gravity;
+}
 
 std::vector<std::pair<std::string, std::string>> world_override_keys() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& k : override_table()) out.emplace_back(k.key, k.help);
+  out.emplace_back(kArmQKey, kArmQHelp);
   return out;
 }
 
 void apply_world_override(WorldDescription& world, const std::string& key, const std::string& value) {
+  if (key == kArmQKey) {
+    apply_arm_q(world, value);
+    return;
+  }
   for (const auto& k : override_table()) {
     if (key != k.key) continue;
     char* end = nullptr;
@@ -590,13 +636,14 @@ void apply_world_override(WorldDescription& world, const std::string& key, const
     if (v < k.lo || v > k.hi)
       throw InputError("option --set: " + key + "=" + value + " is out of range [" + Element::fmt(k.lo) + ", " +
                        Element::fmt(k.hi) + "]");
-    if ((key == "physics.iterations" || key == "rocks.count") && v != std::floor(v))
+    if ((key == "physics.iterations" || key == "rocks.count" || key == "suspension.locked") && v != std::floor(v))
       throw InputError("option --set: " + key + "=" + value + " is not an integer");
     k.apply(world, v);
     return;
   }
   std::string list;
   for (const auto& k : override_table()) list += (list.empty() ? "" : ", ") + std::string(k.key);
+  list += std::string(", ") + kArmQKey;
   throw InputError("option --set: unknown key '" + key + "' (known: " + list + ")");
 }
 

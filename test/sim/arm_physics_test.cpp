@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
+#include "mobmanip/sim/error.hpp"
 #include "sim_test_util.hpp"
 
 namespace mobmanip::sim::test {
@@ -96,6 +99,58 @@ TEST(ArmInPhysics, ReachWorldTargetWithin1cm) {
   ASSERT_GE(s.goals.size(), 1u);
   EXPECT_TRUE(s.goals[0].reached);
   std::printf("reach: final tool error %.2f mm after driving %.2f m\n", 1e3 * err, s.distance_m);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+// --set arm.q=...: the arm starts at those joint angles (telemetry's first row) and the servos hold them.
+TEST(SetKeys, ArmQSetsTheInitialArmJoints) {
+  const double q[5] = {0.4, 0.7, -1.1, 0.25, -0.3};
+  RunOptions o;
+  o.world_path = temp_file("armq.world", "<world name=\"armq\" duration=\"2\"><rover urdf=\"" +
+                                             source_path("urdf/rover.urdf") +
+                                             "\"/><ground/><mission><wait duration=\"2\"/></mission></world>");
+  o.overrides = {{"arm.q", "0.4,0.7,-1.1,0.25,-0.3"}};
+  o.telemetry_path = temp_file("armq.csv", "");
+  run_simulation(o);
+  std::ifstream in(o.telemetry_path);
+  std::string header, first, line, last;
+  std::getline(in, header);
+  std::getline(in, first);
+  while (std::getline(in, line)) last = line;
+  auto column = [&](const std::string& row, const std::string& name) {
+    std::stringstream h(header), r(row);
+    std::string hn, v;
+    while (std::getline(h, hn, ',')) {
+      std::getline(r, v, ',');
+      if (hn == name) return std::stod(v);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  for (int i = 0; i < 5; ++i) {
+    const std::string col = "arm_q" + std::to_string(i + 1) + "_rad";
+    EXPECT_NEAR(column(first, col), q[i], 1e-6) << col;
+    EXPECT_NEAR(column(last, col), q[i], 0.01) << col << " held after 2 s";
+  }
+  // the tool is where forward kinematics puts it for that q (not the zero pose)
+  WorldDescription world = load_world(o.world_path);
+  apply_world_override(world, "arm.q", "0.4,0.7,-1.1,0.25,-0.3");
+  const RoverModel model = load_rover_model(world.rover.urdf);
+  Simulation sim(world, model);
+  Eigen::Matrix<double, 5, 1> qv;
+  for (int i = 0; i < 5; ++i) qv[i] = q[i];
+  const Frame expected = sim.state().body * model.arm_base * model.arm.tool_pose(qv);
+  EXPECT_LT((sim.state().tool - expected.translation).norm(), 1e-3);
+  // bad values: not five numbers, or outside the joint limits (+-2.6 rad)
+  EXPECT_THROW(apply_world_override(world, "arm.q", "0.1,0.2"), InputError);
+  EXPECT_THROW(apply_world_override(world, "arm.q", "0.1,0.2,x,0,0"), InputError);
+  apply_world_override(world, "arm.q", "0,3.0,0,0,0");
+  EXPECT_THROW(Simulation(world, model), InputError);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "mobmanip/icr.hpp"
 #include "mobmanip/rocker_bogie.hpp"
+#include "mobmanip/sim/error.hpp"
 #include "sim_test_util.hpp"
 
 namespace mobmanip::sim::test {
@@ -227,6 +228,92 @@ TEST(Outcomes, RoverDrivingIntoAWallIsStuck) {
   EXPECT_EQ(s.outcome, "stuck");
   EXPECT_LT(s.final_x, 1.0);
   EXPECT_LT(s.sim_time_s, 15.0);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+// the angle (rad) of a link relative to the chassis, from the link poses (not the joint read-out)
+double relative_angle(const Simulation& sim, int link) {
+  const Eigen::Matrix3d r = sim.link_pose(0).rotation.transpose() * sim.link_pose(link).rotation;
+  return Eigen::AngleAxisd(r).angle();
+}
+
+// --set suspension.locked=1: over rocks.world the rockers and bogies stay at their spawn angles (the free
+// rover's rockers turn by degrees on the same rocks).
+TEST(SetKeys, LockedSuspensionHoldsTheRockersOnRocks) {
+  double free_worst = 0.0, locked_worst = 0.0, locked_felt = 0.0, locked_x = 0.0;
+  for (const bool locked : {false, true}) {
+    WorldDescription world = load_world(source_path("worlds/rocks.world"));
+    apply_world_override(world, "suspension.locked", locked ? "1" : "0");
+    Simulation sim(world, load_rover_model(world.rover.urdf));
+    const RoverModel& m = sim.model();
+    std::vector<int> links;
+    for (int j : {m.rocker_joints[0], m.rocker_joints[1], m.bogie_joints[0], m.bogie_joints[1]})
+      links.push_back(m.joints[static_cast<std::size_t>(j)].child_link);
+    MissionController ctl;
+    ctl.start(sim.model(), sim.world());
+    double worst = 0.0, felt = 0.0;
+    run_steps(sim, ctl, 14.0, [&](const RoverState& s) {
+      for (std::size_t k = 0; k < 2; ++k) worst = std::max(worst, relative_angle(sim, links[k]));
+      for (std::size_t k = 2; k < 4; ++k) worst = std::max(worst, relative_angle(sim, links[k]));
+      felt = std::max(felt, std::max(std::fabs(s.roll), std::fabs(s.pitch)));
+    });
+    (locked ? locked_worst : free_worst) = worst;
+    if (locked) {
+      locked_felt = felt;
+      locked_x = sim.state().body.translation.x();
+      EXPECT_DOUBLE_EQ(sim.state().rocker[0], 0.0);
+    }
+  }
+  std::printf("suspension: largest rocker/bogie angle %.3f deg free, %.4f deg locked; locked body tilt %.2f deg\n",
+              free_worst / kDeg, locked_worst / kDeg, locked_felt / kDeg);
+  EXPECT_GT(free_worst, 2.0 * kDeg);    // not vacuous: the free suspension works on these rocks
+  EXPECT_LT(locked_worst, 0.2 * kDeg);  // the locked one does not move
+  EXPECT_GT(locked_felt, 1.0 * kDeg);   // the locked rover met the rocks (its body tilts instead)
+  EXPECT_GT(locked_x, 2.5);
+  WorldDescription w = load_world(source_path("worlds/rocks.world"));
+  EXPECT_THROW(apply_world_override(w, "suspension.locked", "0.5"), InputError);
+  EXPECT_THROW(apply_world_override(w, "suspension.locked", "2"), InputError);
+}
+
+// --set slope_deg=10: a rover standing on flat ground with gravity tilted by 10 deg reports the attitude
+// it would have on a 10 deg slope: facing uphill its nose is up by 10 deg (pitch -10 deg: positive pitch
+// turns the nose down), across the slope its left side is up (roll +10 deg), and it does not slide
+// (mu = 1 > tan 10 deg).
+TEST(SetKeys, SlopeTiltsGravityAndTheReportedAttitude) {
+  struct Case {
+    const char* dir;
+    double roll_deg, pitch_deg;
+  };
+  for (const Case& c : {Case{"0", 0.0, -10.0}, Case{"90", 10.0, 0.0}, Case{"180", 0.0, 10.0}}) {
+    WorldDescription world = world_from_text(rover_line() + "<ground/>");
+    apply_world_override(world, "slope_deg", "10");
+    apply_world_override(world, "slope_dir_deg", c.dir);
+    Simulation sim(world, load_rover_model(world.rover.urdf));
+    FixedCommand ctl;
+    ctl.command.arm_q = sim.state().arm_q;
+    run_steps(sim, ctl, 0.5, [](const RoverState&) {});
+    const Eigen::Vector3d p0 = sim.state().body.translation;
+    run_steps(sim, ctl, 1.5, [](const RoverState&) {});
+    const RoverState& s = sim.state();
+    EXPECT_NEAR(s.pitch / kDeg, c.pitch_deg, 0.3) << "slope_dir_deg " << c.dir;
+    EXPECT_NEAR(s.roll / kDeg, c.roll_deg, 0.3) << "slope_dir_deg " << c.dir;
+    EXPECT_NEAR(s.yaw, 0.0, 0.01);                      // the heading on the ground barely changes
+    EXPECT_LT((s.body.translation - p0).norm(), 0.01);  // standing, not sliding
+    std::printf("slope 10 deg towards %s deg: roll %.3f pitch %.3f deg\n", c.dir, s.roll / kDeg, s.pitch / kDeg);
+  }
+  // the tilted gravity keeps its magnitude and points downhill
+  WorldDescription w = world_from_text(rover_line() + "<ground/>");
+  apply_world_override(w, "slope_deg", "10");
+  const Eigen::Vector3d g = effective_gravity(w.physics);
+  EXPECT_NEAR(g.norm(), 9.81, 1e-12);
+  EXPECT_NEAR(g.x(), -9.81 * std::sin(10.0 * kDeg), 1e-9);
+  EXPECT_NEAR(g.z(), -9.81 * std::cos(10.0 * kDeg), 1e-9);
+  EXPECT_THROW(apply_world_override(w, "slope_deg", "95"), InputError);
 }
 
 }  // namespace

@@ -22,7 +22,18 @@ struct PhysicsSettings {
   double erp = 0.2;                          ///< joint error reduction (world ERP)
   double cfm = 1e-7;                         ///< joint constraint force mixing (world CFM)
   std::string space = "grid";                ///< static broad phase: grid (ours) | quadtree | hash (ODE's)
+  /// rad, `--set slope_deg`: the ground stands for a uniform slope this steep: gravity is tilted by it
+  /// (see slope_rotation()), and the reported roll and pitch are measured against the tilted gravity
+  double slope = 0.0;
+  double slope_dir = 0.0;  ///< rad, `--set slope_dir_deg`: the uphill direction, from world +x towards +y
 };
+
+/// \brief The rotation from the simulated frame (ground level, z up) to the level frame of a slope of
+/// `p.slope` rising towards `p.slope_dir`: Rz(dir) Ry(-slope) Rz(-dir). Identity when slope = 0.
+Eigen::Matrix3d slope_rotation(const PhysicsSettings& p);
+/// The gravity the simulation applies: `p.gravity` (level frame) turned into the simulated frame,
+/// slope_rotation(p)^T * gravity.
+Eigen::Vector3d effective_gravity(const PhysicsSettings& p);
 
 /// Contact model (<contact>): friction pyramid (dContactApprox1) with the rolling direction as fdir1.
 struct ContactSettings {
@@ -51,6 +62,9 @@ struct RoverSpawn {
   double arm_gain = 20.0;         ///< 1/s, arm servo proportional gain
   double passive_friction = 0.2;  ///< N m, Coulomb friction of the passive rocker and bogie hinges
   double control_rate = 100.0;    ///< Hz, how often the controller runs
+  bool suspension_locked = false;  ///< `--set suspension.locked=1`: rockers and bogies held rigid at spawn
+  bool has_arm_q = false;          ///< `--set arm.q=...` given: the arm starts at arm_q
+  Eigen::Matrix<double, 5, 1> arm_q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad, initial arm joints
 };
 
 /// An infinite ground plane (<ground>).
