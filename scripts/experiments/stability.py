@@ -2,15 +2,15 @@
 """Experiment 5, stability: the force-angle stability margin (Papadopoulos-Rey, stability.hpp) against
 arm pose and slope, and the slope at which the rover tips over with the arm stowed and extended.
 
-rover_sim has no slope key, and a <ramp> can only be driven onto up to the slope where the wheels slip.
-A planar slope of angle s is the same physics as flat ground with gravity turned by s, so each run here is
-worlds/flat.world with <physics gravity = 9.81 (sin s d - cos s z)>, d the downhill direction: -y
-("lateral": the rover stands across the slope, its right side downhill) or -x ("longitudinal": facing
-uphill). The mission moves the arm to the pose in 3 s and holds it 6 s; wheel friction is 3 (--set
-friction=3) so that the rover tips before it slides. The margin is the telemetry's mean over the last 2 s
-of the hold; a run that ends tipped_over has no margin.
+A <ramp> can only be driven onto up to the slope where the wheels slip, so the slope is rover_sim's
+--set slope_deg=s (gravity tilted by s, the same physics as a planar slope) with --set slope_dir_deg, the
+uphill direction: 90 ("lateral": the rover stands across the slope, its right side downhill) or 0
+("longitudinal": facing uphill). The arm starts in the pose (--set arm.q) and the mission holds it 6 s;
+wheel friction is 3 (--set friction=3) so that the rover tips before it slides. The margin is the
+telemetry's mean over the last 2 s of the hold; a run that ends tipped_over has no margin (rover_sim
+measures roll and pitch against the tilted gravity: tipped_over is |roll| or |pitch| > 60 deg on the slope).
 
-Grid A: 4 poses x 2 directions x slopes 0..56 deg. Grid B: the extended arm turned by q1 = -150..150 deg
+Grid A: 4 poses x 2 directions x slopes 0..56 deg. Grid B: the extended arm turned by q1 = -145..145 deg
 on 0 and 20 deg lateral slopes.
 
 usage: scripts/experiments/stability.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
@@ -34,25 +34,37 @@ POSES = {  # q1..q5 in degrees
     "right (downhill)": (-90, 0, 0, 0, 0),
 }
 SLOPES = list(range(0, 57, 2))
-DIRECTIONS = {"lateral": (0.0, -1.0), "longitudinal": (-1.0, 0.0)}
-YAWS = list(range(-150, 151, 30))
+DIRECTIONS = {"lateral": 90, "longitudinal": 0}  # slope_dir_deg: the uphill direction
+YAWS = [-145] + list(range(-120, 121, 30)) + [145]  # deg; the joint limit is 2.6 rad = 149 deg
 YAW_SLOPES = [0, 20]
-HOLD, MOVE = 6.0, 3.0
+HOLD = 6.0
 
 
-def gravity(slope_deg, direction):
-    s = math.radians(slope_deg)
-    dx, dy = DIRECTIONS[direction]
-    return "%.9f %.9f %.9f" % (9.81 * math.sin(s) * dx, 9.81 * math.sin(s) * dy, -9.81 * math.cos(s))
+def arm_q(q_deg):
+    """--set arm.q value (rad, comma-separated) of a pose in degrees."""
+    return ",".join("%.6f" % math.radians(v) for v in q_deg)
 
 
-def world_for(out, tag, slope, direction, q):
-    name = "stab_%s" % tag
-    return common.derive_world(
-        os.path.join(common.REPO, "worlds", "flat.world"), os.path.join(out, "worlds", name + ".world"), name=name,
-        edits={"physics": {"gravity": gravity(slope, direction)}},
-        mission=[("arm_joints", {"name": "pose", "q_deg": " ".join(str(v) for v in q), "duration": MOVE}),
-                 ("wait", {"name": "hold", "duration": HOLD})])
+def sweep(out, grid, slopes, directions, poses, jobs):
+    """One sweep.py grid (slope x direction x arm pose) into out/<grid>; rows keyed like analyse() wants."""
+    sub = os.path.join(out, grid)
+    os.makedirs(sub, exist_ok=True)
+    world = common.derive_world(
+        os.path.join(common.REPO, "worlds", "flat.world"), os.path.join(sub, "stab.world"), name="stab_" + grid,
+        mission=[("wait", {"name": "hold", "duration": HOLD})])
+    spec = os.path.join(sub, "spec.json")
+    with open(spec, "w") as f:
+        json.dump({"world": world, "duration": HOLD + 1, "seeds": [1], "telemetry": True, "set": {"friction": 3},
+                   "params": {"slope_deg": slopes, "slope_dir_deg": [DIRECTIONS[d] for d in directions],
+                              "arm.q": [arm_q(q) for q in poses.values()]}}, f, indent=1)
+    rows = common.run_sweep(sub, ["--spec", spec, "--quiet"], jobs=jobs, allow_failures=True)
+    by_dir = {str(v): k for k, v in DIRECTIONS.items()}
+    by_q = {arm_q(q): name for name, q in poses.items()}
+    keyed = []
+    for r in rows:
+        r["telemetry_path"] = os.path.join(sub, "runs", r["run_id"], "telemetry.csv")
+        keyed.append(((grid, by_dir[r["slope_dir_deg"]], by_q[r["arm.q"]], int(r["slope_deg"])), r))
+    return keyed
 
 
 def main():
@@ -60,22 +72,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
     out = common.out_dir("stability")
-    worlds = {}
-    for direction in DIRECTIONS:
-        for pose, q in POSES.items():
-            for slope in SLOPES:
-                tag = "A_%s_%s_%02d" % (direction, pose.split()[0], slope)
-                worlds[world_for(out, tag, slope, direction, q)] = ("A", direction, pose, slope)
-    for slope in YAW_SLOPES:
-        for yaw in YAWS:
-            tag = "B_lateral_yaw%+04d_%02d" % (yaw, slope)
-            worlds[world_for(out, tag, slope, "lateral", (yaw, 0, 0, 0, 0))] = ("B", "lateral", yaw, slope)
-    spec = os.path.join(out, "spec.json")
-    with open(spec, "w") as f:
-        json.dump({"duration": MOVE + HOLD + 1, "seeds": [1], "telemetry": True, "set": {"friction": 3},
-                   "params": {"world": sorted(worlds)}}, f, indent=1)
-    rows = common.run_sweep(out, ["--spec", spec, "--quiet"], jobs=args.jobs, allow_failures=True)
-    analyse(out, rows, worlds)
+    keyed = sweep(out, "A", SLOPES, list(DIRECTIONS), POSES, args.jobs)
+    keyed += sweep(out, "B", YAW_SLOPES, ["lateral"], {y: (y, 0, 0, 0, 0) for y in YAWS}, args.jobs)
+    analyse(keyed)
 
 
 def hold_margin(path):
@@ -85,22 +84,20 @@ def hold_margin(path):
     return math.degrees(statistics.fmean(vals)) if vals else math.nan
 
 
-def analyse(out, rows, worlds):
+def analyse(keyed):
     plt = common.pyplot()
     res = {}
-    for r in rows:
-        key = worlds[r["world"]]
+    for key, r in keyed:
         tipped = r["outcome"] == "tipped_over"
-        margin = math.nan if tipped else hold_margin(os.path.join(out, "runs", r["run_id"], "telemetry.csv"))
+        margin = math.nan if tipped else hold_margin(r["telemetry_path"])
         res[key] = {"tipped": tipped, "margin": margin, "outcome": r["outcome"], "slid": common.num(r, "distance_m"),
                     "min_run": math.degrees(common.num(r, "min_stability_margin"))}
 
-    # Every run starts with the arm stretched forward (q = 0: rover_sim has no initial arm pose) and the
-    # slope already there, so a pose is reached only if the rover survives the first 1-2 s in the forward
-    # pose: a tip-over slope above the forward pose's cannot be observed. Hence also the estimate from the
-    # margin held at moderate slopes: on the downhill edge the force angle falls one for one with the
-    # slope, so tip slope ~ s + margin(s), the median over the stable slopes 16..30 deg (below the
-    # slopes where the longitudinal runs creep downhill and unload their front wheels).
+    # Every run starts in its pose on its slope (--set arm.q, --set slope_deg), so the first slope that
+    # tips it is observed for every pose. The estimate from the margin held at moderate slopes is kept as
+    # a cross-check: on the downhill edge the force angle falls one for one with the slope, so tip slope
+    # ~ s + margin(s), the median over the stable slopes 16..30 deg (below the slopes where the
+    # longitudinal runs creep downhill and unload their front wheels).
     print("\ndirection     pose               margin(0)  first tipped  s + margin(s)  max slide when stable")
     tip, predicted = {}, {}
     for direction in DIRECTIONS:
@@ -143,7 +140,7 @@ def analyse(out, rows, worlds):
     a.legend(fontsize=8)
     common.save(fig, "stability_margin.png",
                 title="Force-angle stability margin against slope and arm pose "
-                      "(gravity tilted by the slope; friction 3)")
+                      "(--set slope_deg: gravity tilted by the slope; arm starting in the pose; friction 3)")
 
 
 if __name__ == "__main__":

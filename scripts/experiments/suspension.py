@@ -4,11 +4,9 @@ and the contact points while crossing worlds/rocks.world, with the rocker-bogie 
 with it locked, on the world's rocks (up to 0.22 m, about one wheel diameter) and on a rougher field
 (--set rocks.size_max=0.32).
 
-rover_sim has no key that locks the suspension. The locked rover here is worlds/rocks.world with
-<rover passive_friction="1000">: the rocker and bogie hinges get a zero-velocity motor of 1000 N m, about
-ten times the largest gravity torque the 28.9 kg rover can put on them. A velocity motor holds a rate, not
-an angle, so the joints still creep by a few degrees over a crossing (the printed rocker/bogie ranges).
-Seeds change the rock field.
+The locked rover is the same world with --set suspension.locked=1: the rockers and bogies are merged
+into the chassis at their spawn angle (0), perfectly rigid, and the differential is not built (the
+printed rocker/bogie ranges are 0). Seeds change the rock field.
 
 usage: scripts/experiments/suspension.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
@@ -24,7 +22,6 @@ import common  # noqa: E402
 
 SEEDS = "1:4"
 SIZES = ["0.22", "0.32"]  # m, largest rock diameter: the world's, and a rougher field
-LOCK_TORQUE = 1000.0  # N m
 
 
 def main():
@@ -32,11 +29,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
     out = common.out_dir("suspension")
-    base = os.path.join(common.REPO, "worlds", "rocks.world")
-    free = common.derive_world(base, os.path.join(out, "rocks_free.world"), name="rocks_free")
-    locked = common.derive_world(base, os.path.join(out, "rocks_locked.world"), name="rocks_locked",
-                                 edits={"rover": {"passive_friction": LOCK_TORQUE}})
-    rows = common.run_sweep(out, ["--param", "world=%s,%s" % (free, locked), "--param",
+    world = os.path.join(common.REPO, "worlds", "rocks.world")
+    rows = common.run_sweep(out, ["--world", world, "--param", "suspension.locked=0,1", "--param",
                                   "rocks.size_max=" + ",".join(SIZES), "--seeds", SEEDS, "--telemetry", "--quiet"],
                             jobs=args.jobs, allow_failures=True)
     analyse(out, rows)
@@ -66,7 +60,7 @@ def metrics(t):
 
 def analyse(out, rows):
     plt = common.pyplot()
-    label = lambda r: "locked" if "locked" in r["world"] else "free"
+    label = lambda r: "locked" if r["suspension.locked"] == "1" else "free"
     stats = {(k, size): [] for k in ("free", "locked") for size in SIZES}
     print("\nsuspension rocks<= seed outcome   max|roll| max|pitch| rms rate  >=6 contacts  min contacts"
           "  rocker/bogie range (deg)")
@@ -111,7 +105,7 @@ def analyse(out, rows):
     ax[1].set_ylabel("joint angle (deg)")
     ax[1].set_title("Rocker and bogie angles, suspension free")
     ax[2].set_ylabel("joint angle (deg)")
-    ax[2].set_title("Rocker and bogie angles, suspension locked (%g N m hold torque)" % LOCK_TORQUE)
+    ax[2].set_title("Rocker and bogie angles, suspension locked (--set suspension.locked=1: rigid)")
     ax[3].set_ylabel("contact points (-)")
     ax[3].set_title("Contact points with the world (one per wheel on flat ground; "
                     "a wheel on a rock and the ground counts 2)", fontsize=9)
