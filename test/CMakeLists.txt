@@ -1,14 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# mobmanip_add_test(<name> [LIBS ...]): test/<name>.cpp as one GoogleTest executable, discovered by ctest.
+# mobmanip_add_test(<name> [LIBS ...] [LABEL label]): <name>.cpp in the current test folder as one
+# GoogleTest executable, discovered by ctest under `label` (default: unit). test/sim and test/render use
+# it through their one-line wrappers.
 function(mobmanip_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "LIBS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE mobmanip::mobmanip GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE MOBMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   mobmanip_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
 # the kinematics library, one file per header

@@ -1,11 +1,7 @@
 # Tests of mobmanip_sim and rover_sim (model loading, worlds, physics validation).
 # mobmanip_add_sim_test(<name>): test/sim/<name>.cpp linked with mobmanip::sim.
 function(mobmanip_add_sim_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE mobmanip::sim GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE MOBMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  mobmanip_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS sim)
+  mobmanip_add_test(${name} LIBS mobmanip::sim LABEL sim)
 endfunction()
 mobmanip_add_sim_test(model_loader_test)
 
