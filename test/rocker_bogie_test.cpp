@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -291,6 +292,24 @@ TEST(RockerBogie, InverseAndForwardDoNotAllocate) {
   volatile double* escape = probe->data();
   *escape = 1.0;
   EXPECT_EQ(g_allocations.load(), before + 1);
+}
+
+TEST(RockerBogieModel, InvalidGeometryIsReportedNotComputed) {
+  const Eigen::Vector3d twist(0.3, 0.0, 0.2);
+  for (int k = 0; k < 5; ++k) {
+    mobmanip::RockerBogieGeometry g;
+    if (k == 0) g.b = 0.0;
+    if (k == 1) g.a = -0.4;
+    if (k == 2) g.wheel_radius[3] = 0.0;
+    if (k == 3) g.c = std::numeric_limits<double>::quiet_NaN();
+    if (k == 4) g.steer_min = g.steer_max;
+    const mobmanip::RockerBogieModel model(g);
+    EXPECT_FALSE(model.valid()) << k;
+    EXPECT_EQ(mobmanip::wheel_commands_from_twist(model, twist).status, mobmanip::WheelStatus::InvalidInput) << k;
+    std::array<double, mobmanip::kWheelCount> zero{};
+    EXPECT_TRUE(std::isnan(mobmanip::twist_from_wheels(model, zero, zero).twist.x())) << k;
+  }
+  EXPECT_TRUE(mobmanip::RockerBogieModel(mobmanip::RockerBogieGeometry{}).valid());
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "mobmanip/constants.hpp"
 #include "mobmanip/detail/sincos.hpp"
@@ -100,6 +101,10 @@ struct WheelOdometry {
 class RockerBogieModel {
  public:
   explicit RockerBogieModel(const RockerBogieGeometry& geometry) : geometry_(geometry) {
+    valid_ = std::isfinite(geometry.a) && std::isfinite(geometry.b) && std::isfinite(geometry.c) && geometry.a > 0.0 &&
+             geometry.b > 0.0 && geometry.c > 0.0 && std::isfinite(geometry.steer_min) &&
+             std::isfinite(geometry.steer_max) && geometry.steer_min < geometry.steer_max;
+    for (double r : geometry.wheel_radius) valid_ = valid_ && std::isfinite(r) && r > 0.0;
     Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
     for (int i = 0; i < kWheelCount; ++i) {
       position_[i] = geometry.wheel_position(i);
@@ -119,6 +124,9 @@ class RockerBogieModel {
   }
 
   const RockerBogieGeometry& geometry() const { return geometry_; }
+  /// False when the geometry cannot describe a platform (a, b, c or a wheel radius not positive and
+  /// finite, or steer_min >= steer_max): the models then report InvalidInput (inverse) or NaN (forward).
+  bool valid() const { return valid_; }
   /// Body-frame position (m) of wheel `index` (0-based).
   const Eigen::Vector2d& position(int index) const { return position_[index]; }
   /// 1 / r_i (1/m).
@@ -134,6 +142,7 @@ class RockerBogieModel {
   std::array<double, kWheelCount> inv_radius_{};
   double reach_ = 0.0;
   Eigen::Matrix3d normal_inverse_ = Eigen::Matrix3d::Identity();
+  bool valid_ = false;
 };
 
 /// \brief Body twist from the world-frame rate xi_dot = (x_dot, y_dot, theta_dot) and heading theta:
@@ -169,7 +178,7 @@ inline Eigen::Vector3d world_twist_from_body(const Eigen::Vector3d& twist_body, 
 ///         Never allocates.
 inline WheelCommand wheel_commands_from_twist(const RockerBogieModel& model, const Eigen::Vector3d& twist) {
   WheelCommand out;
-  if (!twist.allFinite()) return out;
+  if (!twist.allFinite() || !model.valid()) return out;
   const RockerBogieGeometry& g = model.geometry();
   const double vx = twist.x(), vy = twist.y(), w = twist.z();
   const double tol = 1e-9 * (std::fabs(vx) + std::fabs(vy) + std::fabs(w) * model.reach());
@@ -244,6 +253,12 @@ inline WheelCommand wheel_commands_from_world_twist(const RockerBogieModel& mode
 /// \return Body twist (vx, vy, omega), the per-wheel slip (m/s) and its RMS. Never allocates.
 inline WheelOdometry twist_from_wheels(const RockerBogieModel& model, const std::array<double, kWheelCount>& steering,
                                        const std::array<double, kWheelCount>& rate) {
+  if (!model.valid()) {
+    WheelOdometry bad;
+    bad.twist.setConstant(std::numeric_limits<double>::quiet_NaN());
+    bad.slip_rms = std::numeric_limits<double>::quiet_NaN();
+    return bad;
+  }
   const RockerBogieGeometry& g = model.geometry();
   std::array<Eigen::Vector2d, kWheelCount> dir;
   std::array<Eigen::Vector2d, kWheelCount> claimed;
