@@ -7,8 +7,8 @@
 #include <Eigen/LU>
 #include <atomic>
 #include <cmath>
-#include <limits>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <new>
 
