@@ -82,11 +82,8 @@ void run_kdl_ik(benchmark::State& state, Solver& solver, bool orientation) {
 
 void BM_KDL_IkNRJL(benchmark::State& state) {
   const KDL::Chain chain = kdl_chain();
-  KDL::JntArray lo(5), hi(5);
-  for (unsigned i = 0; i < 5; ++i) {
-    lo(i) = -2.6;
-    hi(i) = 2.6;
-  }
+  // the same limits as our solver gets
+  const KDL::JntArray lo = to_kdl(targets().arm.lower_limits()), hi = to_kdl(targets().arm.upper_limits());
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainIkSolverVel_pinv vel(chain);
   KDL::ChainIkSolverPos_NR_JL solver(chain, lo, hi, fk, vel, 100, mobmanip::bench::kTolerance);
@@ -94,21 +91,20 @@ void BM_KDL_IkNRJL(benchmark::State& state) {
 }
 BENCHMARK(BM_KDL_IkNRJL)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
-void BM_KDL_IkLMA(benchmark::State& state) {
+// KDL's Levenberg-Marquardt with task weights L (rows x y z rx ry rz).
+void run_kdl_lma(benchmark::State& state, const Eigen::Matrix<double, 6, 1>& L, bool orientation) {
   const KDL::Chain chain = kdl_chain();
-  Eigen::Matrix<double, 6, 1> L;
-  L << 1, 1, 1, 1, 1, 1;
   KDL::ChainIkSolverPos_LMA solver(chain, L, mobmanip::bench::kTolerance);
-  run_kdl_ik(state, solver, true);
+  run_kdl_ik(state, solver, orientation);
+}
+
+void BM_KDL_IkLMA(benchmark::State& state) {
+  run_kdl_lma(state, (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, 1, 1, 1).finished(), true);
 }
 BENCHMARK(BM_KDL_IkLMA)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_KDL_IkLMAPosition(benchmark::State& state) {
-  const KDL::Chain chain = kdl_chain();
-  Eigen::Matrix<double, 6, 1> L;
-  L << 1, 1, 1, 0, 0, 0;
-  KDL::ChainIkSolverPos_LMA solver(chain, L, mobmanip::bench::kTolerance);
-  run_kdl_ik(state, solver, false);
+  run_kdl_lma(state, (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, 0, 0, 0).finished(), false);
 }
 BENCHMARK(BM_KDL_IkLMAPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
