@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, the Debian packages mobmanip needs that are not installed yet.
-# Usage: scripts/install_deps.sh [--with-video] [--with-kdl]
+# Usage: scripts/install_deps.sh [--with-video] [--with-kdl] [--with-plots]
+#   --with-video  ffmpeg (rover_sim --video)
+#   --with-kdl    Orocos KDL (the benchmark baselines)
+#   --with-plots  matplotlib, numpy and Pillow for Python 3 (scripts/experiments/, scripts/render_arm_line.py;
+#                 pip users: pip install -r scripts/requirements.txt)
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config python3
@@ -11,6 +15,7 @@ for arg in "$@"; do
   case "$arg" in
     --with-video) packages+=(ffmpeg) ;;
     --with-kdl) packages+=(liborocos-kdl-dev) ;;
+    --with-plots) packages+=(python3-matplotlib python3-numpy python3-pil) ;;
     *) echo "install_deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done

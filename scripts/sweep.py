@@ -10,6 +10,7 @@ too, with its exit code and the tail of its stderr. Python 3 standard library on
 import argparse
 import concurrent.futures
 import csv
+import glob
 import hashlib
 import itertools
 import json
@@ -17,6 +18,7 @@ import math
 import os
 import re
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -29,6 +31,7 @@ SUMMARY_FILE = "summary.json"
 TELEMETRY_FILE = "telemetry.csv"
 STDERR_FILE = "stderr.txt"
 STDERR_TAIL_CHARS = 400
+INTERRUPTED_ERROR = 'rover_sim was interrupted ("interrupted": true in its summary)'
 # Keys a grid may vary that are rover_sim options rather than --set keys.
 OPTION_KEYS = ("world", "duration", "dt")
 
@@ -60,9 +63,22 @@ spec file (TOML, same keys):
 
 grid keys: any rover_sim --set key (rover_sim --set help), or world, duration, dt. A range
 start:stop:step includes stop when it lies on the grid. Seeds: a list 1,2,3 or a range 1:5 (inclusive).
-Runs whose summary exists are skipped (resume); --force runs them again.
-exit status: 0 every run succeeded; 1 some runs failed (they are rows of the CSV); 2 bad spec or options.
+Runs whose summary exists are skipped (resume); --force runs them again. A run rover_sim ended early
+("interrupted": true in its summary) counts as failed and runs again.
+SIGTERM, SIGINT (Ctrl-C) or SIGHUP stops the sweep: no new run starts, each running rover_sim gets
+SIGTERM (SIGKILL after 10 s or at a second signal), the stopped runs become rows with status
+interrupted, the CSV is written, and the same command resumes.
+rover_sim: --rover-sim, else $ROVER_SIM, else the most recently built of the repository's builds
+(build/*/apps/rover_sim/rover_sim: build/release from scripts/demo.sh, build/test from scripts/test.sh,
+build/ci from .ci/run; also build/, build-release/, out/build/), else rover_sim on PATH.
+exit status: 0 every run succeeded; 1 some runs failed (they are rows of the CSV); 2 bad spec or options;
+128+N stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP).
 """
+
+
+def repo_root():
+    """The repository this script belongs to (scripts/..)."""
+    return os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 class SpecError(Exception):
@@ -295,7 +311,7 @@ def build_grid(args, set_keys):
 def resolve_world(world, base_dir):
     """The absolute path of a world, looked up as rover_sim does: as given (relative to base_dir), then in
     base_dir/worlds/, then in this repository's worlds/. Runs then work from any directory (cluster nodes)."""
-    repo_worlds = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "worlds")
+    repo_worlds = os.path.join(repo_root(), "worlds")
     candidates = [world] if os.path.isabs(world) else [
         os.path.join(base_dir, world), os.path.join(base_dir, "worlds", world), os.path.join(repo_worlds, world)]
     for candidate in candidates:
@@ -360,25 +376,48 @@ def rover_sim_set_keys(rover_sim):
     return keys
 
 
-def find_rover_sim(explicit):
-    """--rover-sim, $ROVER_SIM, rover_sim on PATH, or a build next to the repository."""
-    candidates = [explicit] if explicit else []
-    if os.environ.get("ROVER_SIM"):
-        candidates.append(os.environ["ROVER_SIM"])
-    if not candidates:
-        from shutil import which
-        on_path = which("rover_sim")
-        if on_path:
-            candidates.append(on_path)
-        repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        for build in ("build", "build-release", "out/build"):
-            candidates.append(os.path.join(repo, build, "apps", "rover_sim", "rover_sim"))
-    for c in candidates:
-        if c and os.path.isfile(c) and os.access(c, os.X_OK):
-            return os.path.abspath(c)
-    if explicit or os.environ.get("ROVER_SIM"):
-        raise SpecError("rover_sim '%s' is not an executable file" % candidates[0])
-    raise SpecError("cannot find rover_sim: give --rover-sim PATH or set ROVER_SIM")
+def build_candidates(repo):
+    """The rover_sim executables of the builds inside the repository: build/<any>/ (scripts/demo.sh
+    makes build/release, scripts/test.sh build/test, .ci/run build/ci), build/ itself, build-release/ and
+    out/build/. One entry per executable, symlinks resolved."""
+    tail = os.path.join("apps", "rover_sim", "rover_sim")
+    paths = [os.path.join(repo, d, tail) for d in ("build", "build-release", os.path.join("out", "build"))]
+    paths += sorted(glob.glob(os.path.join(glob.escape(repo), "build", "*", tail)))
+    found, seen = [], set()
+    for p in paths:
+        real = os.path.realpath(p)
+        if real not in seen and os.path.isfile(p) and os.access(p, os.X_OK):
+            seen.add(real)
+            found.append(p)
+    return found
+
+
+def find_rover_sim(explicit, quiet=False):
+    """--rover-sim, else $ROVER_SIM, else the most recently built rover_sim of the repository's builds
+    (build_candidates), else rover_sim on PATH. Says on stderr which one it chose unless it was given."""
+    given = explicit or os.environ.get("ROVER_SIM")
+    if given:
+        if not (os.path.isfile(given) and os.access(given, os.X_OK)):
+            raise SpecError("rover_sim '%s' (%s) is not an executable file"
+                            % (given, "--rover-sim" if explicit else "ROVER_SIM"))
+        if not explicit and not quiet:
+            sys.stderr.write("sweep: rover_sim: %s (from ROVER_SIM)\n" % given)
+        return os.path.abspath(given)
+    repo = repo_root()
+    builds = build_candidates(repo)
+    if builds:
+        chosen = max(builds, key=lambda p: os.stat(p).st_mtime)
+        how = "the only build found" if len(builds) == 1 else "newest of %d builds" % len(builds)
+    else:
+        chosen = shutil.which("rover_sim")
+        how = "on PATH, no build in the repository"
+    if chosen is None:
+        raise SpecError("cannot find rover_sim: no build under build/ (./scripts/demo.sh or ./scripts/test.sh "
+                        "make one) and none on PATH; give --rover-sim PATH or set ROVER_SIM")
+    if not quiet:
+        shown = os.path.relpath(chosen, repo) if chosen.startswith(repo + os.sep) else chosen
+        sys.stderr.write("sweep: rover_sim: %s (%s; set ROVER_SIM to choose)\n" % (shown, how))
+    return os.path.abspath(chosen)
 
 
 # ----------------------------------------------------------------------------------------------- runs
@@ -425,15 +464,89 @@ def made_by_other_build(out_dir, run):
     return recorded is not None and recorded != fingerprint(run["argv"][0])
 
 
+def was_interrupted(summary):
+    """True when rover_sim ended the run early on a signal (its summary says "interrupted": true)."""
+    return summary is not None and summary.get("interrupted") is True
+
+
 def is_done(out_dir, run):
+    """A run resume skips: its summary exists and the run was not interrupted."""
     summary, _ = read_summary(os.path.join(out_dir, "runs", run["id"], SUMMARY_FILE))
-    return summary is not None
+    return summary is not None and not was_interrupted(summary)
+
+
+class StopRequest:
+    """The signal that stops the sweep (SIGTERM, SIGINT or SIGHUP). The handler only records it; the
+    threads waiting for the rover_sim children read it, pass SIGTERM to their child's process group and,
+    after STOP_GRACE_S or at a second signal, SIGKILL."""
+
+    SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+
+    def __init__(self):
+        self.signum = 0
+        self.count = 0
+
+    def install(self):
+        for s in self.SIGNALS:
+            signal.signal(s, self.handler)
+
+    def handler(self, signum, frame):
+        self.signum = self.signum or signum
+        self.count += 1
+
+    def name(self):
+        return signal.Signals(self.signum).name
+
+    def exit_status(self):
+        return 128 + self.signum
+
+
+STOP = StopRequest()
+STOP_GRACE_S = 10.0  # how long a child may take to write its outputs after SIGTERM
+POLL_S = 0.2
+
+
+def kill_group(proc, sig):
+    try:
+        os.killpg(proc.pid, sig)
+    except ProcessLookupError:
+        pass
+
+
+def wait_child(proc, timeout):
+    """Waits for a rover_sim child (the leader of its own process group). Returns (status, error):
+    ok; timeout after `timeout` s (the group is killed); interrupted when the sweep is stopped (the group
+    gets SIGTERM, so rover_sim writes its outputs and exits, then SIGKILL after STOP_GRACE_S or when a
+    second signal arrives)."""
+    deadline = time.monotonic() + timeout
+    status, error, term_at = "ok", "", None
+    while True:
+        try:
+            proc.wait(timeout=POLL_S)
+            return status, error
+        except subprocess.TimeoutExpired:
+            pass
+        now = time.monotonic()
+        if term_at is not None:
+            if STOP.count > 1 or now - term_at > STOP_GRACE_S:
+                kill_group(proc, signal.SIGKILL)
+        elif STOP.signum and status == "ok":
+            kill_group(proc, signal.SIGTERM)
+            term_at = now
+            status, error = "interrupted", "the sweep was stopped by %s" % STOP.name()
+        elif now > deadline and status == "ok":
+            kill_group(proc, signal.SIGKILL)
+            status, error = "timeout", "killed after the %g s timeout" % timeout
 
 
 def execute_run(out_dir, run, timeout):
-    """Runs one rover_sim process; writes runs/<id>/{summary.json, stderr.txt, result.json}.
-    The summary is written to summary.json.part and renamed once the process has exited, so a summary
-    that exists is always complete (this is what resume checks)."""
+    """Runs one rover_sim process in its own process group (so that a timeout or a stop reaches whatever
+    it started); writes runs/<id>/{summary.json, stderr.txt, result.json} and returns the result, or None
+    when the sweep was stopped before the run started. The summary is written to summary.json.part and
+    renamed once the process has exited, so a summary that exists is always complete; one that says
+    "interrupted": true is kept, but the run counts as failed and resume runs it again."""
+    if STOP.signum:
+        return None
     run_dir = os.path.join(out_dir, "runs", run["id"])
     os.makedirs(run_dir, exist_ok=True)
     part = os.path.join(run_dir, SUMMARY_FILE + ".part")
@@ -441,46 +554,35 @@ def execute_run(out_dir, run, timeout):
     for stale in (part, final):
         if os.path.exists(stale):
             os.remove(stale)
+    log_path = os.path.join(run_dir, STDERR_FILE)
     start = time.monotonic()
-    status, exit_code, stderr = "ok", None, ""
-    try:
-        # its own process group, so that a timeout also ends whatever the process started
-        proc = subprocess.Popen(run["argv"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
-                                start_new_session=True)
-    except OSError as e:
-        status, stderr = "failed", "cannot start rover_sim: %s" % e.strerror
-    else:
+    exit_code = None
+    with open(log_path, "wb") as log:
         try:
-            out, err = proc.communicate(timeout=timeout)
-            exit_code = proc.returncode
-        except subprocess.TimeoutExpired:
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            out, err = proc.communicate()
-            exit_code = proc.returncode
-            status = "timeout"
-        stderr = (err or b"").decode("utf-8", "replace") + (out or b"").decode("utf-8", "replace")
+            proc = subprocess.Popen(run["argv"], stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    start_new_session=True)
+        except OSError as e:
+            proc = None
+            status, error = "failed", "cannot start rover_sim: %s" % e.strerror
+            log.write(error.encode("utf-8"))
+    if proc is not None:
+        status, error = wait_child(proc, timeout)
+        exit_code = proc.returncode
     wall = time.monotonic() - start
-    with open(os.path.join(run_dir, STDERR_FILE), "w") as f:
-        f.write(stderr)
-    error = ""
-    if status == "timeout":
-        error = "killed after the %g s timeout" % timeout
-    elif exit_code is not None and exit_code != 0:
+    if status == "ok" and exit_code != 0:
         status = "failed"
         error = "exit status %d" % exit_code if exit_code > 0 else "killed by signal %d" % -exit_code
-    if os.path.exists(part):
-        summary, reason = read_summary(part)
-        if summary is not None:
-            os.replace(part, final)
-        elif status == "ok":
-            status, error = "failed", reason
+    summary, reason = read_summary(part)
+    if summary is not None:
+        os.replace(part, final)
+        if status == "ok" and was_interrupted(summary):
+            status, error = "interrupted", INTERRUPTED_ERROR
     elif status == "ok":
-        status, error = "failed", "no summary written"
+        status, error = "failed", reason
+    with open(log_path, "rb") as f:
+        output = f.read().decode("utf-8", "replace")
     result = {"id": run["id"], "status": status, "exit_code": exit_code, "error": error,
-              "run_wall_s": round(wall, 3), "stderr_tail": tail(stderr), "argv": run["argv"],
+              "run_wall_s": round(wall, 3), "stderr_tail": tail(output), "argv": run["argv"],
               "rover_sim": fingerprint(run["argv"][0])}
     write_json_atomic(os.path.join(run_dir, RESULT_FILE), result)
     return result
@@ -545,7 +647,8 @@ def clock(seconds):
 
 
 def run_local(out_dir, runs, jobs, timeout, force, quiet):
-    """Runs every run not done yet, `jobs` processes at a time; returns (ran, failed, wall seconds)."""
+    """Runs every run not done yet, `jobs` processes at a time; returns (ran, failed, wall seconds).
+    When STOP is set, no further run starts, the running ones are stopped (wait_child) and recorded."""
     todo = [r for r in runs if force or not is_done(out_dir, r)]
     progress = Progress(len(runs), len(runs) - len(todo), quiet)
     if len(todo) < len(runs):
@@ -558,22 +661,29 @@ def run_local(out_dir, runs, jobs, timeout, force, quiet):
             sys.stderr.write("sweep: warning: %d of the skipped runs were made by another rover_sim build "
                              "(its path, size or time differ); --force reruns them\n" % stale)
     progress.show()
-    failed = 0
+    ran = failed = 0
     start = time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = [pool.submit(execute_run, out_dir, r, timeout) for r in todo]
-        try:
-            for fut in concurrent.futures.as_completed(futures):
-                ok = fut.result()["status"] == "ok"
-                failed += 0 if ok else 1
-                progress.update(ok)
-        except KeyboardInterrupt:
-            for fut in futures:
-                fut.cancel()
-            raise
+        pending = {pool.submit(execute_run, out_dir, r, timeout) for r in todo}
+        cancelled = False
+        while pending:
+            # a timed wait, so that a signal is seen within POLL_S
+            done, pending = concurrent.futures.wait(pending, timeout=POLL_S,
+                                                    return_when=concurrent.futures.FIRST_COMPLETED)
+            for fut in done:
+                result = None if fut.cancelled() else fut.result()
+                if result is not None:
+                    ok = result["status"] == "ok"
+                    ran += 1
+                    failed += 0 if ok else 1
+                    progress.update(ok)
+            if STOP.signum and not cancelled:
+                cancelled = True
+                for fut in pending:
+                    fut.cancel()
     wall = time.monotonic() - start
     progress.show(final=True)
-    return len(todo), failed, wall
+    return ran, failed, wall
 
 
 # ------------------------------------------------------------------------------------------ aggregate
@@ -640,6 +750,8 @@ def aggregate(out_dir, manifest, csv_path):
             row["outcome"] = ""
             if row["status"] == "ok":
                 row.update(status="failed", error=reason)
+        if row["status"] == "ok" and was_interrupted(summary):
+            row.update(status="interrupted", error=INTERRUPTED_ERROR)
         rows.append(row)
     fixed_front = ["run_id", "status", "exit_code", "outcome", "world", "world_name", "duration", "seed"]
     columns = fixed_front + [k for k in param_keys if k != "world"]
@@ -783,10 +895,13 @@ def run_main(args):
             raise SpecError("run '%s' is not in %s" % (args.run_one, os.path.join(out_dir, MANIFEST)))
         if not args.force and is_done(out_dir, run):
             return 0
+        STOP.install()
         result = execute_run(out_dir, run, manifest["timeout"])
-        if result["status"] != "ok":
+        if result is not None and result["status"] != "ok":
             sys.stderr.write("sweep.py: run %s %s: %s %s\n" % (run["id"], result["status"], result["error"],
                                                                result["stderr_tail"]))
+        if STOP.signum:
+            return STOP.exit_status()
         return 0 if result["status"] == "ok" else 1
 
     if args.aggregate and not grid_given:
@@ -800,7 +915,7 @@ def run_main(args):
         raise SpecError("--jobs must be at least 1")
     if args.slurm_per_task < 1 or args.slurm_throttle < 0:
         raise SpecError("--slurm-per-task must be >= 1 and --slurm-throttle >= 0")
-    rover_sim = find_rover_sim(args.rover_sim)
+    rover_sim = find_rover_sim(args.rover_sim, args.quiet)
     grid = build_grid(args, rover_sim_set_keys(rover_sim))
     runs = expand_runs(grid, rover_sim, out_dir, os.getcwd())
     if args.dry_run:
@@ -824,11 +939,16 @@ def run_main(args):
         print("sweep: afterwards: %s --out %s --aggregate" % (os.path.relpath(os.path.abspath(__file__)), args.out))
         return 0
 
+    STOP.install()
     ran, failed, wall = run_local(out_dir, runs, args.jobs, grid["timeout"], args.force, args.quiet)
     rows = aggregate(out_dir, manifest, csv_path)
     bad = sum(1 for r in rows if r["status"] != "ok")
     rate = "" if ran == 0 or wall <= 0 else ", %.1f runs/min with --jobs %d" % (ran / wall * 60.0, args.jobs)
     print("sweep: %d runs (%d ran now in %.1f s%s), %d not ok -> %s" % (len(rows), ran, wall, rate, bad, csv_path))
+    if STOP.signum:
+        sys.stderr.write("sweep.py: stopped by %s: the runs it stopped are rows with status interrupted; "
+                         "rerun the same command to resume\n" % STOP.name())
+        return STOP.exit_status()
     return 0 if bad == 0 else 1
 
 

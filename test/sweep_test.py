@@ -8,10 +8,12 @@ import csv
 import json
 import os
 import shutil
+import signal
 import stat
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -35,6 +37,70 @@ def sweep(*args, cwd=None):
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def processes_mentioning(text, exclude=()):
+    """Pids of the live processes whose command line contains `text`."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit() or int(entry) in exclude:
+            continue
+        try:
+            with open(os.path.join("/proc", entry, "cmdline"), "rb") as f:
+                cmdline = f.read().decode("utf-8", "replace")
+        except OSError:
+            continue
+        if text in cmdline:
+            pids.append(int(entry))
+    return pids
+
+
+def wait_for(predicate, seconds):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.1)
+    return predicate()
+
+
+def process_group(pid):
+    """The process group of a live process, or None (no such process, or a zombie: dead, not reaped yet)."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            state, _, group = f.read().rsplit(")", 1)[1].split()[:3]
+        return None if state in ("Z", "X") else int(group)
+    except (OSError, ValueError):
+        return None
+
+
+def stop_sweep(argv, children, signals):
+    """Starts a sweep, waits until `children` rover_sim processes of it run, sends it `signals` (one a
+    second). Returns (exit status, stderr, seconds from the first signal to its exit, pids still alive
+    afterwards of its children's process groups)."""
+    out = argv[argv.index("--out") + 1]
+    proc = subprocess.Popen([sys.executable, SWEEP] + argv, cwd=REPO, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        def started():  # the children lead their own process groups
+            leaders = [p for p in processes_mentioning(out, exclude=(proc.pid,)) if process_group(p) == p]
+            return leaders if len(leaders) >= children else None
+        groups = wait_for(started, 60)
+        if not groups:
+            raise AssertionError("the sweep did not start %d runs" % children)
+        start = time.monotonic()
+        for i, sig in enumerate(signals):
+            if i:
+                time.sleep(1.0)
+            proc.send_signal(sig)
+        _, err = proc.communicate(timeout=60)
+        took = time.monotonic() - start
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    alive = [int(e) for e in os.listdir("/proc") if e.isdigit() and process_group(int(e)) in groups]
+    return proc.returncode, err, took, alive
 
 
 def grid_args(out):
@@ -111,6 +177,20 @@ class SweepTest(unittest.TestCase):
             self.assertEqual(os.stat(os.path.join(out, "runs", r, "summary.json")).st_mtime_ns, mtimes[r])
         self.assertTrue(os.path.isfile(os.path.join(out, "runs", runs[0], "summary.json")))
         self.assertEqual(len(read_csv(os.path.join(out, "results.csv"))), 4)
+
+    def test_sigterm_stops_every_rover_sim_and_records_its_runs_as_interrupted(self):
+        out = os.path.join(self.tmp, "stopped")
+        rc, err, _, alive = stop_sweep(["--rover-sim", ROVER_SIM, "--world", "flat.world", "--duration", "3600",
+                                        "--out", out, "--jobs", "2", "--quiet", "--param", "speed=0.1,0.2,0.3"],
+                                       2, [signal.SIGTERM])
+        self.assertEqual(rc, 128 + signal.SIGTERM, err)
+        self.assertEqual(alive, [], "rover_sim processes outlived the sweep")
+        self.assertIn("stopped by SIGTERM", err)
+        rows = read_csv(os.path.join(out, "results.csv"))
+        self.assertEqual(sorted(r["status"] for r in rows), ["interrupted", "interrupted", "missing"])
+        for row in rows:
+            if row["status"] == "interrupted":
+                self.assertIn("stopped by SIGTERM", row["error"])
 
     def test_invalid_set_value_is_a_failed_row_with_exit_code_2(self):
         out = os.path.join(self.tmp, "fail")
@@ -244,6 +324,8 @@ while [ $# -gt 0 ]; do
 done
 case "$mode" in
   sleep) sleep 30 ;;
+  stubborn) trap '' TERM; sleep 30 ;;
+  interrupted) echo '{"outcome": "timeout", "interrupted": true, "distance_m": 0.5}' > "$summary" ;;
   nosummary) echo "finished without a summary" >&2 ;;
   badjson) echo '{"outcome": "completed", ' > "$summary" ;;
   crash) echo '{"outcome": "diverged", "distance_m": 1.5}' > "$summary"; echo "NaN in body 3" >&2; exit 1 ;;
@@ -280,6 +362,44 @@ esac
         self.assertEqual(float(rows["crash"]["distance_m"]), 1.5)
         self.assertIn("NaN in body 3", rows["crash"]["stderr_tail"])
 
+    def test_an_interrupted_run_is_a_failure_and_runs_again_on_resume(self):
+        out = os.path.join(self.tmp, "interrupted")
+        args = [sys.executable, SWEEP, "--rover-sim", self.fake, "--world", self.world, "--out", out, "--quiet",
+                "--param", "mode=ok,interrupted"]
+        first = subprocess.run(args, capture_output=True, text=True, timeout=60)
+        self.assertEqual(first.returncode, 1, first.stderr)
+        rows = {r["mode"]: r for r in read_csv(os.path.join(out, "results.csv"))}
+        self.assertEqual(rows["ok"]["status"], "ok")
+        self.assertEqual(rows["interrupted"]["status"], "interrupted")
+        self.assertIn('"interrupted": true', rows["interrupted"]["error"])
+        self.assertEqual(float(rows["interrupted"]["distance_m"]), 0.5, "the summary is kept in the row")
+        ok_summary = os.path.join(out, "runs", rows["ok"]["run_id"], "summary.json")
+        ok_mtime = os.stat(ok_summary).st_mtime_ns
+        again = subprocess.run(args, capture_output=True, text=True, timeout=60)
+        self.assertEqual(again.returncode, 1, again.stderr)
+        self.assertIn("1 ran now", again.stdout)
+        self.assertEqual(os.stat(ok_summary).st_mtime_ns, ok_mtime)
+        # without the run's result (a cluster run that died), the summary alone makes the row interrupted
+        os.remove(os.path.join(out, "runs", rows["interrupted"]["run_id"], "result.json"))
+        agg = subprocess.run([sys.executable, SWEEP, "--out", out, "--aggregate"], capture_output=True, text=True,
+                             timeout=60)
+        self.assertEqual(agg.returncode, 1, agg.stderr)
+        rows = {r["mode"]: r for r in read_csv(os.path.join(out, "results.csv"))}
+        self.assertEqual(rows["interrupted"]["status"], "interrupted")
+
+    def test_a_second_signal_kills_runs_that_ignore_sigterm(self):
+        out = os.path.join(self.tmp, "stubborn")
+        rc, err, took, alive = stop_sweep(["--rover-sim", self.fake, "--world", self.world, "--out", out, "--quiet",
+                                           "--jobs", "2", "--param", "mode=stubborn,sleep"], 2,
+                                          [signal.SIGTERM, signal.SIGTERM])
+        self.assertEqual(rc, 128 + signal.SIGTERM, err)
+        self.assertEqual(alive, [])
+        self.assertLess(took, 8.0, "the second signal must not wait for the 10 s grace")
+        rows = {r["mode"]: r for r in read_csv(os.path.join(out, "results.csv"))}
+        self.assertEqual(rows["stubborn"]["status"], "interrupted")
+        self.assertEqual(rows["stubborn"]["exit_code"], str(-signal.SIGKILL))
+        self.assertEqual(rows["sleep"]["status"], "interrupted")
+
     def test_resume_warns_when_the_summaries_come_from_another_build(self):
         out = os.path.join(self.tmp, "stale")
         args = [sys.executable, SWEEP, "--world", self.world, "--out", out, "--quiet", "--param", "mode=ok,other"]
@@ -295,6 +415,71 @@ esac
         again = subprocess.run(args + ["--rover-sim", rebuilt], capture_output=True, text=True, timeout=60)
         self.assertEqual(again.returncode, 0, again.stderr)
         self.assertIn("2 of the skipped runs were made by another rover_sim build", again.stderr)
+
+
+class FindRoverSimTest(unittest.TestCase):
+    """sweep.py without --rover-sim or ROVER_SIM, run from a copy of the repository's layout with the
+    builds that scripts/demo.sh (build/release), scripts/test.sh (build/test) and .ci/run (build/ci) make."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="sweep_find_")
+        os.makedirs(os.path.join(self.tmp, "scripts"))
+        self.sweep = os.path.join(self.tmp, "scripts", "sweep.py")
+        shutil.copy(SWEEP, self.sweep)
+        os.makedirs(os.path.join(self.tmp, "empty_path"))
+        # no rover_sim on PATH either
+        self.env = {k: v for k, v in os.environ.items() if k != "ROVER_SIM"}
+        self.env["PATH"] = os.path.join(self.tmp, "empty_path")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def build(self, name):
+        path = os.path.join(self.tmp, "build", name, "apps", "rover_sim", "rover_sim")
+        os.makedirs(os.path.dirname(path))
+        return path
+
+    def dry_run(self, env=None):
+        return subprocess.run([sys.executable, self.sweep, "--world", os.path.join(REPO, "worlds", "flat.world"),
+                               "--out", os.path.join(self.tmp, "out"), "--dry-run", "--param", "speed=0.1,0.2"],
+                              capture_output=True, text=True, cwd=self.tmp, env=env or self.env, timeout=60)
+
+    def test_finds_the_build_of_scripts_test_sh(self):
+        path = self.build("test")
+        os.symlink(ROVER_SIM, path)
+        proc = self.dry_run()
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        commands = proc.stdout.splitlines()
+        self.assertEqual(len(commands), 2)
+        for command in commands:
+            self.assertEqual(command.split()[0], path)
+        self.assertIn("sweep: rover_sim: build/test/apps/rover_sim/rover_sim (the only build found; "
+                      "set ROVER_SIM to choose)", proc.stderr)
+
+    def test_the_newest_build_wins_and_rover_sim_chooses(self):
+        fake = "#!/bin/sh\nprintf '  speed                    cruise speed\\n'\n"
+        now = time.time()
+        paths = {}
+        for name, age in (("release", 100), ("ci", 0), ("test", 50)):
+            paths[name] = self.build(name)
+            with open(paths[name], "w") as f:
+                f.write(fake)
+            os.chmod(paths[name], 0o755)
+            os.utime(paths[name], (now - age, now - age))
+        proc = self.dry_run()
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        self.assertEqual(proc.stdout.split()[0], paths["ci"])
+        self.assertIn("sweep: rover_sim: build/ci/apps/rover_sim/rover_sim (newest of 3 builds", proc.stderr)
+        proc = self.dry_run(env=dict(self.env, ROVER_SIM=paths["release"]))
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        self.assertEqual(proc.stdout.split()[0], paths["release"])
+        self.assertIn("(from ROVER_SIM)", proc.stderr)
+
+    def test_no_build_is_an_error_naming_the_ways_to_give_one(self):
+        proc = self.dry_run()
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("cannot find rover_sim", proc.stderr)
+        self.assertIn("ROVER_SIM", proc.stderr)
 
 
 if __name__ == "__main__":

@@ -40,6 +40,7 @@ def main():
     ap.add_argument("--line-experiment")
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
+    common.check_plotting()
     out = common.out_dir("arm_line")
 
     kin_csv = os.path.join(out, "kinematics.csv")

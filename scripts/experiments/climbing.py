@@ -28,6 +28,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
+    common.check_plotting()
     out = common.out_dir("climbing")
     world = common.derive_world(
         os.path.join(common.REPO, "worlds", "stairs.world"), os.path.join(out, "step.world"), name="step",

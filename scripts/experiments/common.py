@@ -1,7 +1,11 @@
 """Shared helpers of the experiment scripts: find rover_sim, run scripts/sweep.py, derive world files,
-read results and telemetry, and load matplotlib (installed from PyPI when missing)."""
+read results and telemetry, and load matplotlib.
+
+The plots need matplotlib (with numpy); nothing is installed from here. Install them with
+scripts/install_deps.sh --with-plots (Debian packages) or pip install -r scripts/requirements.txt."""
 
 import csv
+import functools
 import math
 import os
 import subprocess
@@ -11,16 +15,20 @@ import xml.etree.ElementTree as ET
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SWEEP = os.path.join(REPO, "scripts", "sweep.py")
 IMG_DIR = os.path.join(REPO, "docs", "img")
+PLOT_DEPS_HINT = ("install them with scripts/install_deps.sh --with-plots (Debian: python3-matplotlib, "
+                  "python3-numpy) or pip install -r scripts/requirements.txt")
+
+sys.path.insert(0, os.path.dirname(SWEEP))
+import sweep  # noqa: E402  (the rover_sim look-up)
 
 
+@functools.lru_cache(maxsize=None)
 def rover_sim():
-    """$ROVER_SIM, else the usual build directories of this repository."""
-    candidates = [os.environ.get("ROVER_SIM", "")]
-    candidates += [os.path.join(REPO, b, "apps", "rover_sim", "rover_sim") for b in ("build", "build-release")]
-    for c in candidates:
-        if c and os.access(c, os.X_OK):
-            return os.path.abspath(c)
-    sys.exit("set ROVER_SIM to the rover_sim executable (e.g. build/apps/rover_sim/rover_sim)")
+    """The rover_sim sweep.py would choose: $ROVER_SIM, else the newest build of this repository."""
+    try:
+        return sweep.find_rover_sim(None)
+    except sweep.SpecError as e:
+        sys.exit("experiments: %s" % e)
 
 
 def out_dir(name):
@@ -96,16 +104,21 @@ def derive_world(base, path, edits=None, mission=None, extra=None, name=None):
 
 
 def pyplot():
-    """matplotlib.pyplot with the Agg backend; pip-installs matplotlib when it is missing."""
+    """matplotlib.pyplot with the Agg backend; exits with one line saying how to install it when missing."""
     try:
         import matplotlib
     except ImportError:
-        subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", "matplotlib"])
-        import matplotlib
+        sys.exit("experiments: the plots need matplotlib and numpy, not installed for %s; %s"
+                 % (sys.executable, PLOT_DEPS_HINT))
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     plt.rcParams.update({"figure.dpi": 110, "font.size": 10, "axes.grid": True, "grid.alpha": 0.3})
     return plt
+
+
+def check_plotting():
+    """Exits now, not after a long sweep, when matplotlib is missing."""
+    pyplot()
 
 
 def save(fig, name, title=None):
@@ -123,3 +136,7 @@ def save(fig, name, title=None):
 def num(row, key):
     v = row.get(key, "")
     return float(v) if v not in ("", None) else math.nan
+
+
+if __name__ == "__main__":
+    check_plotting()  # scripts/experiments/run_all.sh: fails before building when the plots cannot be made

@@ -111,6 +111,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
+    common.check_plotting()
     out = common.out_dir("kinematics_vs_physics")
     rows = common.run_sweep(out, ["--world", "terrain.world", "--duration", "40", "--seeds", "1:2", "--telemetry",
                                   "--quiet", "--param", "terrain.amplitude=" + ",".join(map(str, AMPLITUDES)),

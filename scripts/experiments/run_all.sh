@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Builds rover_sim and the line_experiment example, then runs every experiment of docs/validation.md:
-# sweeps under out/experiments/, plots into docs/img/.
-#   scripts/experiments/run_all.sh [BUILD_DIR]          (default: build; JOBS=N to limit parallel runs)
+# sweeps under out/experiments/, plots into docs/img/. The plots need matplotlib and numpy
+# (scripts/install_deps.sh --with-plots, or pip install -r scripts/requirements.txt).
+#   scripts/experiments/run_all.sh [BUILD_DIR]   (default: build/release, the build of scripts/demo.sh;
+#                                                 JOBS=N to limit parallel runs)
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${1:-$repo/build}"
+build="${1:-$repo/build/release}"
+python3 "$repo/scripts/experiments/common.py"  # fails now, with how to install them, when the plots cannot be made
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMOBMANIP_BUILD_SIM=ON -DMOBMANIP_BUILD_EXAMPLES=ON
 fi

@@ -71,6 +71,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
+    common.check_plotting()
     out = common.out_dir("stability")
     keyed = sweep(out, "A", SLOPES, list(DIRECTIONS), POSES, args.jobs)
     keyed += sweep(out, "B", YAW_SLOPES, ["lateral"], {y: (y, 0, 0, 0, 0) for y in YAWS}, args.jobs)

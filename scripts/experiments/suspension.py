@@ -28,6 +28,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
+    common.check_plotting()
     out = common.out_dir("suspension")
     world = os.path.join(common.REPO, "worlds", "rocks.world")
     rows = common.run_sweep(out, ["--world", world, "--param", "suspension.locked=0,1", "--param",
