@@ -1,5 +1,5 @@
-# mobmanip_bench: Google Benchmark suite (names and protocol in DESIGN.md). Off in a plain build:
-# configure with -DMOBMANIP_BUILD_BENCHMARKS=ON.
+# mobmanip_bench: Google Benchmark suite (names and protocol: docs/performance.md, "Benchmark protocol").
+# Off in a plain build: configure with -DMOBMANIP_BUILD_BENCHMARKS=ON.
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl QUIET)
 

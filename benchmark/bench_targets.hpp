@@ -1,7 +1,8 @@
 #pragma once
-// The benchmark protocol of DESIGN.md: the reference chain (Table 1, l = 0.15 0.35 0.30 0.08 0.12 m,
-// limits +-2.6 rad), 10,000 random configurations within the limits (fixed seed), their FK poses as
-// targets, each solved from q = 0 with tolerance 1e-6. Shared by our benchmarks and KDL's.
+// The benchmark protocol of docs/performance.md ("Benchmark protocol"): the reference chain (Table 1,
+// l = 0.15 0.35 0.30 0.08 0.12 m, limits +-2.6 rad), 10,000 random configurations within the limits (fixed
+// seed), their FK poses as targets, each solved from q = 0 with tolerance 1e-6. Shared by our benchmarks
+// and KDL's.
 
 #include <algorithm>
 #include <chrono>

@@ -61,7 +61,9 @@ spec file (TOML, same keys):
   speed = [0.1, 0.3]
   step_height = "0.10:0.20:0.05"
 
-grid keys: any rover_sim --set key (rover_sim --set help), or world, duration, dt. A range
+grid keys: any rover_sim --set key (rover_sim --set help), or world, duration, dt. Every value is
+checked before any run against rover_sim's parameter schema (rover_sim --set help --json: type, range,
+list length; dt against physics.dt); a value it refuses is a spec error. A range
 start:stop:step includes stop when it lies on the grid. Seeds: a list 1,2,3 or a range 1:5 (inclusive).
 Runs whose summary exists are skipped (resume); --force runs them again. A run rover_sim ended early
 ("interrupted": true in its summary) counts as failed and runs again.
@@ -230,9 +232,10 @@ def split_assignment(text, option):
     return key, value.strip()
 
 
-def build_grid(args, set_keys):
+def build_grid(args, schema):
     """The sweep from the spec file and the command line (the command line wins): a dict with world,
-    duration, dt, seeds, params (ordered key -> value strings), fixed sets, telemetry, timeout."""
+    duration, dt, seeds, params (ordered key -> value strings), fixed sets, telemetry, timeout. `schema`
+    (rover_sim_parameters) decides which keys exist and which values rover_sim takes."""
     spec = load_spec_file(args.spec) if args.spec else {}
     where = args.spec or "command line"
     params = {}
@@ -260,9 +263,13 @@ def build_grid(args, set_keys):
     for key in list(params) + list(fixed):
         if key == "seed" or key == "seeds":
             raise SpecError("'%s' is not a grid key: give seeds with --seeds or the spec's 'seeds'" % key)
-        if key not in OPTION_KEYS and set_keys is not None and key not in set_keys:
+        if key not in OPTION_KEYS and schema is not None and key not in schema:
             raise SpecError("unknown grid key '%s': not a rover_sim --set key (known: %s) nor one of %s"
-                            % (key, ", ".join(sorted(set_keys)), ", ".join(OPTION_KEYS)))
+                            % (key, ", ".join(sorted(schema)), ", ".join(OPTION_KEYS)))
+    if schema is not None:
+        for key, values in list(params.items()) + [(k, [v]) for k, v in fixed.items()]:
+            # --dt takes the range of physics.dt
+            check_values(key, values, schema.get("physics.dt" if key == "dt" else key))
     both = sorted(set(params) & set(fixed))
     if both:
         raise SpecError("key '%s' is both a grid parameter and a fixed --set" % both[0])
@@ -286,6 +293,8 @@ def build_grid(args, set_keys):
                 ok = False
             if not ok:
                 raise SpecError("%s must be a positive number of seconds, got %r" % (name, v))
+    if dt is not None and schema is not None:
+        check_values("dt", [scalar_text(dt)], schema.get("physics.dt"))
     seeds_value = args.seeds if args.seeds is not None else spec.get("seeds", [1])
     seeds = parse_seeds(seeds_value, "--seeds" if args.seeds is not None else where)
     telemetry = args.telemetry or bool(spec.get("telemetry", False))
@@ -358,22 +367,64 @@ def expand_runs(grid, rover_sim, out_dir, base_dir):
     return runs
 
 
-def rover_sim_set_keys(rover_sim):
-    """The --set keys rover_sim knows (from `rover_sim --set help`)."""
+def rover_sim_parameters(rover_sim):
+    """The --set parameters rover_sim knows, as {key: schema row}: the rows of `rover_sim --set help
+    --json` (docs/simulator.md, "Command line"), each with type, min, max (and count for a list). A
+    rover_sim without --json prints its text listing instead; then the keys come from that text and
+    their rows are None (values are left for rover_sim to check)."""
     try:
-        proc = subprocess.run([rover_sim, "--set", "help"], capture_output=True, text=True, timeout=30)
+        proc = subprocess.run([rover_sim, "--set", "help", "--json"], capture_output=True, text=True, timeout=30)
     except OSError as e:
         raise SpecError("cannot run rover_sim '%s' (%s)" % (rover_sim, e.strerror)) from None
     except subprocess.TimeoutExpired:
         raise SpecError("rover_sim '%s' --set help did not answer in 30 s" % rover_sim) from None
-    keys = set()
-    for line in (proc.stdout + proc.stderr).splitlines():
-        m = re.match(r"\s+([A-Za-z_][A-Za-z0-9_.]*)\s{2,}\S", line)
-        if m:
-            keys.add(m.group(1))
-    if not keys:
+    try:
+        rows = json.loads(proc.stdout)["parameters"]
+        schema = {row["key"]: row for row in rows}
+    except (ValueError, KeyError, TypeError):
+        schema = {}
+        for line in (proc.stdout + proc.stderr).splitlines():
+            m = re.match(r"\s+([A-Za-z_][A-Za-z0-9_.]*)\s{2,}\S", line)
+            if m:
+                schema[m.group(1)] = None
+    if not schema:
         raise SpecError("rover_sim '%s' --set help listed no keys (exit %d)" % (rover_sim, proc.returncode))
-    return keys
+    return schema
+
+
+# A number as rover_sim reads one (a whole decimal text; no hex, inf or nan).
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+def value_problem(text, row):
+    """Why rover_sim would refuse `text` for the parameter of schema `row`, or None when it takes it:
+    a number (integer, boolean: 0 or 1) within [min, max]; a list: `count` such numbers, comma-separated."""
+    kind = row.get("type", "number")
+    parts = text.split(",") if kind == "list" else [text]
+    if kind == "list" and len(parts) != row.get("count", len(parts)):
+        return "expected %d comma-separated numbers, got %d" % (row["count"], len(parts))
+    for part in parts:
+        v = float(part) if NUMBER.fullmatch(part) else math.nan
+        if not math.isfinite(v):
+            return "'%s' is not a number" % part
+        if kind in ("integer", "boolean") and v != math.floor(v):
+            return "'%s' is not %s" % (part, "0 or 1" if kind == "boolean" else "an integer")
+        lo, hi = row.get("min"), row.get("max")
+        if (lo is not None and v < lo) or (hi is not None and v > hi):
+            return "%s is out of range [%s, %s]" % (part, format_number(lo), format_number(hi))
+    return None
+
+
+def check_values(key, values, row):
+    """SpecError for the first value of grid key `key` that rover_sim would refuse (rows: value_problem)."""
+    if row is None:
+        return
+    for text in values:
+        problem = value_problem(text, row)
+        if problem:
+            about = ", ".join(str(x) for x in (row.get("type", "number"), row.get("unit"), row.get("help")) if x)
+            raise SpecError("%s=%s: %s (%s: %s; rover_sim --set help lists every key)"
+                            % (key, text, problem, row.get("key", key), about))
 
 
 def build_candidates(repo):
@@ -575,7 +626,7 @@ def execute_run(out_dir, run, timeout):
     summary, reason = read_summary(part)
     if summary is not None:
         os.replace(part, final)
-        if status == "ok" and was_interrupted(summary):
+        if status in ("ok", "failed") and was_interrupted(summary):  # rover_sim exits 128+N when interrupted
             status, error = "interrupted", INTERRUPTED_ERROR
     elif status == "ok":
         status, error = "failed", reason
@@ -916,7 +967,7 @@ def run_main(args):
     if args.slurm_per_task < 1 or args.slurm_throttle < 0:
         raise SpecError("--slurm-per-task must be >= 1 and --slurm-throttle >= 0")
     rover_sim = find_rover_sim(args.rover_sim, args.quiet)
-    grid = build_grid(args, rover_sim_set_keys(rover_sim))
+    grid = build_grid(args, rover_sim_parameters(rover_sim))
     runs = expand_runs(grid, rover_sim, out_dir, os.getcwd())
     if args.dry_run:
         for run in runs:

@@ -20,6 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 SWEEP = os.path.join(REPO, "scripts", "sweep.py")
 ROVER_SIM = None  # set from argv
+HAS_SCHEMA = False  # whether ROVER_SIM prints its parameter schema (--set help --json)
 # Columns that measure the machine rather than the simulation.
 TIMING_COLUMNS = {"wall_time_s", "real_time_factor", "mean_step_us", "run_wall_s"}
 SPEEDS = ["0.2", "0.4"]
@@ -63,6 +64,15 @@ def wait_for(predicate, seconds):
             return value
         time.sleep(0.1)
     return predicate()
+
+
+def assert_spec_errors(test, run, cases):
+    """Each (extra arguments, message) case: run(*extra) exits 2 with the message in one line on stderr."""
+    for extra, message in cases:
+        rc, _, err = run(*extra)
+        test.assertEqual(rc, 2, "%s: %s" % (extra, err))
+        test.assertIn(message, err, extra)
+        test.assertEqual(len(err.strip().splitlines()), 1, err)
 
 
 def process_group(pid):
@@ -192,19 +202,37 @@ class SweepTest(unittest.TestCase):
             if row["status"] == "interrupted":
                 self.assertIn("stopped by SIGTERM", row["error"])
 
-    def test_invalid_set_value_is_a_failed_row_with_exit_code_2(self):
+    def test_a_value_rover_sim_refuses_is_a_failed_row_with_exit_code_2(self):
+        # with a parameter schema: a value within its range that this world cannot take (flat.world has no
+        # <stairs>); without one, a value out of range, which only rover_sim checks then
+        key, good, bad = ("step_height", None, "0.1") if HAS_SCHEMA else ("friction", "1.0", "-3")
         out = os.path.join(self.tmp, "fail")
         rc, _, err = sweep("--world", "flat.world", "--duration", "0.5", "--out", out, "--quiet",
-                           "--param", "friction=1.0,-3")
+                           "--param", "%s=%s" % (key, ",".join(v for v in (good, bad) if v)))
         self.assertEqual(rc, 1, "a sweep with a failed run exits 1: " + err)
-        rows = {r["friction"]: r for r in read_csv(os.path.join(out, "results.csv"))}
-        self.assertEqual(set(rows), {"1.0", "-3"})
-        self.assertEqual(rows["1.0"]["status"], "ok")
-        self.assertEqual(rows["-3"]["status"], "failed")
-        self.assertEqual(rows["-3"]["exit_code"], "2")
-        self.assertEqual(rows["-3"]["outcome"], "")
-        self.assertIn("friction", rows["-3"]["stderr_tail"])
-        self.assertIn("-3", rows["-3"]["stderr_tail"])
+        rows = {r[key]: r for r in read_csv(os.path.join(out, "results.csv"))}
+        self.assertEqual(set(rows), {v for v in (good, bad) if v})
+        if good:
+            self.assertEqual(rows[good]["status"], "ok")
+        self.assertEqual(rows[bad]["status"], "failed")
+        self.assertEqual(rows[bad]["exit_code"], "2")
+        self.assertEqual(rows[bad]["outcome"], "")
+        self.assertIn(key, rows[bad]["stderr_tail"])
+
+    def test_a_value_out_of_the_schema_is_a_spec_error_before_any_run(self):
+        if not HAS_SCHEMA:
+            self.skipTest("this rover_sim has no --set help --json")
+        out = os.path.join(self.tmp, "out_of_range")
+        rc, _, err = sweep("--world", "flat.world", "--out", out, "--param", "friction=1.0,-3",
+                           "--param", "physics.iterations=10,20")
+        self.assertEqual(rc, 2, err)
+        self.assertIn("friction=-3: -3 is out of range [0, 100]", err)
+        self.assertFalse(os.path.exists(out))
+        assert_spec_errors(self, lambda *extra: sweep("--world", "flat.world", "--out", out, "--dry-run", *extra),
+                           [(["--param", "physics.iterations=10.5"], "is not an integer"),
+                            (["--set", "suspension.locked=2"], "out of range [0, 1]"),
+                            (["--set", "arm.q=0,0,0"], "expected 5 comma-separated numbers"),
+                            (["--param", "dt=0.001,0.05"], "(physics.dt: number, s,")])
 
     def test_emitted_parallel_and_slurm_files_have_one_valid_command_per_run(self):
         out = os.path.join(self.tmp, "cluster")
@@ -299,13 +327,10 @@ class SweepTest(unittest.TestCase):
             (["--spec", bad_json], "bad.json:2: invalid JSON"),
             (["--param", "seed=1,2"], "--seeds"),
         ]
-        for extra, message in cases:
-            args = ["--out", os.path.join(self.tmp, "bad"), "--dry-run"] + extra
-            if "--world" not in extra and "--spec" not in extra:
-                args += ["--world", "flat.world"]
-            rc, _, err = sweep(*args)
-            self.assertEqual(rc, 2, "%s: %s" % (extra, err))
-            self.assertIn(message, err, extra)
+        def run(*extra):
+            world = [] if "--world" in extra or "--spec" in extra else ["--world", "flat.world"]
+            return sweep("--out", os.path.join(self.tmp, "bad"), "--dry-run", *extra, *world)
+        assert_spec_errors(self, run, cases)
 
 
 class FailureModesTest(unittest.TestCase):
@@ -325,7 +350,7 @@ done
 case "$mode" in
   sleep) sleep 30 ;;
   stubborn) trap '' TERM; sleep 30 ;;
-  interrupted) echo '{"outcome": "timeout", "interrupted": true, "distance_m": 0.5}' > "$summary" ;;
+  interrupted) echo '{"outcome": "timeout", "interrupted": true, "distance_m": 0.5}' > "$summary"; exit 130 ;;
   nosummary) echo "finished without a summary" >&2 ;;
   badjson) echo '{"outcome": "completed", ' > "$summary" ;;
   crash) echo '{"outcome": "diverged", "distance_m": 1.5}' > "$summary"; echo "NaN in body 3" >&2; exit 1 ;;
@@ -417,6 +442,74 @@ esac
         self.assertIn("2 of the skipped runs were made by another rover_sim build", again.stderr)
 
 
+class SchemaTest(unittest.TestCase):
+    """Grid values checked against the parameter schema of `rover_sim --set help --json`, from a fake
+    rover_sim that prints one row of each type."""
+
+    SCHEMA = {"parameters": [
+        {"key": "physics.dt", "type": "number", "unit": "s", "default": 0.001, "min": 1e-05, "max": 0.002,
+         "applies_to": "", "help": "physics step"},
+        {"key": "friction", "type": "number", "unit": "", "default": 1.0, "min": 0.0, "max": 10.0,
+         "applies_to": "", "help": "wheel friction"},
+        {"key": "rocks.count", "type": "integer", "unit": "", "default": None, "min": 0, "max": 1000,
+         "applies_to": "rocks", "help": "number of rocks"},
+        {"key": "suspension.locked", "type": "boolean", "unit": "", "default": 0, "min": 0, "max": 1,
+         "applies_to": "", "help": "rigid suspension"},
+        {"key": "arm.q", "type": "list", "unit": "rad", "default": 0, "min": -2.6, "max": 2.6, "count": 5,
+         "applies_to": "", "help": "initial arm joints"}]}
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="sweep_schema_")
+        self.fake = os.path.join(self.tmp, "fake_rover_sim")
+        with open(os.path.join(self.tmp, "schema.json"), "w") as f:
+            json.dump(self.SCHEMA, f)
+        with open(self.fake, "w") as f:
+            f.write('#!/bin/sh\n[ "$1 $2 $3" = "--set help --json" ] && exec cat "$(dirname "$0")/schema.json"\n'
+                    'exit 3\n')
+        os.chmod(self.fake, 0o755)
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def dry_run(self, *args):
+        proc = subprocess.run([sys.executable, SWEEP, "--rover-sim", self.fake, "--world", "flat.world", "--out",
+                               os.path.join(self.tmp, "out"), "--dry-run"] + list(args),
+                              capture_output=True, text=True, cwd=REPO, timeout=60)
+        return proc.returncode, proc.stdout, proc.stderr
+
+    def test_values_within_the_schema_pass(self):
+        rc, stdout, err = self.dry_run("--range", "friction=0:10:5", "--param", "rocks.count=0,1000",
+                                       "--param", "suspension.locked=0,1", "--set", "arm.q=0,-2.6,2.6,0.5,1e-3",
+                                       "--set", "physics.dt=0.002", "--param", "dt=1e-5,0.001")
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(len(stdout.splitlines()), 3 * 2 * 2 * 2)
+
+    def test_values_outside_the_schema_are_spec_errors(self):
+        cases = [
+            (["--param", "friction=1,-3"], "friction=-3: -3 is out of range [0, 10] (friction: number, wheel friction"),
+            (["--param", "friction=1e400"], "not a number"),
+            (["--param", "friction=nan"], "not a number"),
+            (["--range", "friction=8:12:2"], "friction=12: 12 is out of range [0, 10]"),
+            (["--param", "rocks.count=2.5"], "rocks.count=2.5: '2.5' is not an integer"),
+            (["--param", "rocks.count=1001"], "out of range [0, 1000]"),
+            (["--param", "suspension.locked=0,2"], "suspension.locked=2"),
+            (["--param", "suspension.locked=0.5"], "'0.5' is not 0 or 1"),
+            (["--set", "arm.q=0,0,0,0"], "arm.q=0,0,0,0: expected 5 comma-separated numbers, got 4"),
+            (["--set", "arm.q=0,0,0,0,3"], "3 is out of range [-2.6, 2.6] (arm.q: list, rad, initial arm joints"),
+            (["--set", "arm.q=0,0,x,0,0"], "'x' is not a number"),
+            (["--set", "physics.dt=0.01"], "physics.dt=0.01: 0.01 is out of range [1e-05, 0.002]"),
+            (["--param", "dt=0.001,0.01"], "dt=0.01: 0.01 is out of range [1e-05, 0.002] (physics.dt"),
+        ]
+        assert_spec_errors(self, self.dry_run, cases)
+
+    def test_a_bad_value_stops_the_sweep_before_any_run(self):
+        out = os.path.join(self.tmp, "not_run")
+        proc = subprocess.run([sys.executable, SWEEP, "--rover-sim", self.fake, "--world", "flat.world", "--out", out,
+                               "--param", "friction=0.5,11"], capture_output=True, text=True, cwd=REPO, timeout=60)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertFalse(os.path.exists(out), "nothing is written for a bad spec")
+
+
 class FindRoverSimTest(unittest.TestCase):
     """sweep.py without --rover-sim or ROVER_SIM, run from a copy of the repository's layout with the
     builds that scripts/demo.sh (build/release), scripts/test.sh (build/test) and .ci/run (build/ci) make."""
@@ -487,4 +580,10 @@ if __name__ == "__main__":
         sys.stderr.write("usage: sweep_test.py PATH/TO/rover_sim\n")
         sys.exit(2)
     ROVER_SIM = os.path.abspath(sys.argv.pop(1))
+    try:
+        json.loads(subprocess.run([ROVER_SIM, "--set", "help", "--json"], capture_output=True, text=True,
+                                  timeout=60).stdout)["parameters"]
+        HAS_SCHEMA = True
+    except (ValueError, KeyError, TypeError):
+        pass
     unittest.main(verbosity=2)

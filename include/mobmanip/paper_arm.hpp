@@ -24,7 +24,8 @@
 
 namespace mobmanip {
 
-/// Link lengths and limits of the paper's arm. Defaults: the project's reference arm (DESIGN.md).
+/// Link lengths and limits of the paper's arm. Defaults: the project's reference arm (the reference chain of
+/// docs/performance.md, "Benchmark protocol").
 struct PaperArmParameters {
   double l1 = 0.15;                                               ///< m, shoulder height above the base (d1)
   double l2 = 0.35;                                               ///< m, upper arm (a2)
