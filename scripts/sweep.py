@@ -466,7 +466,8 @@ def find_rover_sim(explicit, quiet=False):
         raise SpecError("cannot find rover_sim: no build under build/ (./scripts/demo.sh or ./scripts/test.sh "
                         "make one) and none on PATH; give --rover-sim PATH or set ROVER_SIM")
     if not quiet:
-        shown = os.path.relpath(chosen, repo) if chosen.startswith(repo + os.sep) else chosen
+        here = os.path.realpath(os.getcwd()) == os.path.realpath(repo)  # relative only from the repository root
+        shown = os.path.relpath(chosen, repo) if here and chosen.startswith(repo + os.sep) else chosen
         sys.stderr.write("sweep: rover_sim: %s (%s; set ROVER_SIM to choose)\n" % (shown, how))
     return os.path.abspath(chosen)
 
