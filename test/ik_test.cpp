@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "mobmanip/paper_arm.hpp"
 #include "test_util.hpp"
 
@@ -69,6 +72,73 @@ INSTANTIATE_TEST_SUITE_P(Tasks, IkRoundTrip,
                                            // corrected: no damping, but restarts; less robust
                                            Case{IkTask::Position, IkMethod::NewtonRaphson, 0.95},
                                            Case{IkTask::Pose, IkMethod::NewtonRaphson, 0.9}));
+
+// Configurations at or near the arm's singularities, each the source of one reachable target. The offset
+// from the singular configuration is log-uniform in [1e-12, 1e-2] rad, and exactly 0 for every 7th.
+enum class Singularity {
+  Stretched,     // q3 = 0 and the last link (l4, l5) in line with the arm: the tool on its reach sphere
+  ElbowOnly,     // q3 = 0: upper arm and forearm in line
+  VerticalAxis,  // q2 + q3 + q4 = 0: the tool axis parallel to the base axis (roll and yaw aligned)
+};
+
+std::vector<Q> near_singular(const PaperArm& arm, Singularity kind, int n, std::uint64_t seed) {
+  const auto& p = arm.parameters();
+  mobmanip::detail::SplitMix64 rng(seed);
+  std::vector<Q> out;
+  while (static_cast<int>(out.size()) < n) {
+    Q q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    const double d = out.size() % 7 == 0 ? 0.0 : std::pow(10.0, -rng.uniform(2.0, 12.0));
+    switch (kind) {
+      case Singularity::Stretched:
+        q[2] = rng.uniform(-d, d);
+        q[3] = -std::atan2(p.l5, p.l4) + rng.uniform(-d, d);  // l4 e(q234) + l5 e(q234 + pi/2) along e(q23)
+        break;
+      case Singularity::ElbowOnly: q[2] = rng.uniform(-d, d); break;
+      case Singularity::VerticalAxis: q[3] = -q[1] - q[2] + rng.uniform(-d, d); break;
+    }
+    if (arm.within_limits(q)) out.push_back(q);
+  }
+  return out;
+}
+
+// The default Levenberg-Marquardt reaches a tight tolerance on targets whose solution is (near) singular,
+// where the Jacobian's smallest singular value vanishes with the distance to the singular configuration.
+TEST(IkSingularTest, LevenbergMarquardtReachesATightToleranceNearSingularities) {
+  const PaperArm arm;
+  constexpr double kTol = 1e-10;
+  // FK of the answer is evaluated by the general DH chain, which agrees with the solver's closed form to
+  // 1e-14 (rounding); that much is added to the solver's tolerance in the independent check
+  constexpr double kFkAgreement = 1e-14;
+  const IkTask tasks[] = {IkTask::Position, IkTask::PositionAxis, IkTask::Pose};
+  const Singularity kinds[] = {Singularity::Stretched, Singularity::ElbowOnly, Singularity::VerticalAxis};
+  for (const IkTask task : tasks) {
+    for (const Singularity kind : kinds) {
+      IkOptions o;
+      o.task = task;
+      o.tolerance = kTol;
+      const std::vector<Q> qs = near_singular(arm, kind, 300, 61 + static_cast<std::uint64_t>(kind));
+      int ok = 0;
+      for (const Q& q : qs) {
+        const Frame target = arm.tool_pose(q);
+        const auto r = mobmanip::solve_ik(arm, target, Q::Zero(), o);
+        if (!r.ok()) continue;
+        const Frame f = arm.chain().tool_pose(r.q);
+        const bool position_ok = (f.translation - target.translation).norm() <= kTol + kFkAgreement;
+        double angle = 0.0;
+        if (task == IkTask::PositionAxis) {
+          angle = std::atan2(f.rotation.col(2).cross(target.rotation.col(2)).norm(),
+                             f.rotation.col(2).dot(target.rotation.col(2)));
+        } else if (task == IkTask::Pose) {
+          angle = Eigen::AngleAxisd(target.rotation * f.rotation.transpose()).angle();
+        }
+        EXPECT_TRUE(position_ok && angle <= kTol + kFkAgreement) << q.transpose();
+        ok += position_ok && angle <= kTol + kFkAgreement && arm.within_limits(r.q);
+      }
+      EXPECT_GE(static_cast<double>(ok) / static_cast<double>(qs.size()), 0.99)
+          << "task " << static_cast<int>(task) << ", singularity " << static_cast<int>(kind);
+    }
+  }
+}
 
 TEST(IkStatusTest, BeyondTheReachSphereIsUnreachable) {
   const PaperArm arm;
@@ -138,6 +208,9 @@ TEST(IkStatusTest, NonFiniteInputIsInvalid) {
   Frame mirror = good;
   mirror.rotation.col(2) *= -1.0;
   EXPECT_EQ(mobmanip::solve_ik(arm, mirror, Q::Zero()).status, IkStatus::InvalidInput);
+  Frame scaled = good;
+  scaled.rotation *= 3.0;
+  EXPECT_EQ(mobmanip::solve_ik(arm, scaled, Q::Zero()).status, IkStatus::InvalidInput);
   // nothing weighted: nothing to solve
   o = IkOptions{};
   o.weights.setZero();

@@ -30,6 +30,7 @@
 
 #include "mobmanip/detail/cholesky.hpp"
 #include "mobmanip/detail/random.hpp"
+#include "mobmanip/detail/rotation_check.hpp"
 #include "mobmanip/dh.hpp"
 #include "mobmanip/rotation.hpp"
 
@@ -175,9 +176,7 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
     return result;
   }
 
-  if (options.task != IkTask::Position &&
-      !((target.rotation.transpose() * target.rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
-        target.rotation.determinant() > 0.0)) {
+  if (options.task != IkTask::Position && !detail::is_rotation(target.rotation)) {
     result.status = IkStatus::InvalidInput;  // not a rotation matrix
     return result;
   }
@@ -373,7 +372,10 @@ IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Ei
         if (cand->cost < cur->cost) {
           q = qn;
           std::swap(cur, cand);
-          lambda = std::max(lambda * 0.2, 1e-9);
+          // no damping floor above rounding: near a singular solution the smallest singular value of J
+          // shrinks with the error, and any fixed damping would end up dominating it (linear convergence
+          // that the stall test then abandons), so lambda may fall to pure Gauss-Newton
+          lambda = std::max(lambda * 0.2, std::numeric_limits<double>::epsilon());
           break;
         }
         lambda *= 10.0;
