@@ -1,9 +1,7 @@
 # rover_sim: the command-line simulator (thin: argument parsing and wiring).
 add_executable(rover_sim main.cpp)
 target_link_libraries(rover_sim PRIVATE mobmanip::sim)
-target_compile_definitions(rover_sim PRIVATE
-  MOBMANIP_VERSION="${PROJECT_VERSION}"
-  MOBMANIP_INSTALL_WORLDS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mobmanip/worlds")
+target_compile_definitions(rover_sim PRIVATE MOBMANIP_VERSION="${PROJECT_VERSION}")
 # the renderer is optional at build time: without it --frames / --video are refused with a clear error
 if(TARGET mobmanip_render)
   target_link_libraries(rover_sim PRIVATE mobmanip::render)

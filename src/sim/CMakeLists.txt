@@ -19,10 +19,13 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 # sources, one per line
 target_sources(mobmanip_sim PRIVATE
   model_loader.cpp
+  output_file.cpp
+  package_path.cpp
   mission_controller.cpp
   runner.cpp
   simulation.cpp
   teleop.cpp
+  world_parameters.cpp
   terrain.cpp
   world_loader.cpp
 )
@@ -39,3 +42,8 @@ mobmanip_set_warnings(mobmanip_sim)
 # world heightmaps (PNG) for the simulator
 find_package(PNG REQUIRED)
 target_link_libraries(mobmanip_sim PRIVATE PNG::PNG)
+
+# package://mobmanip/ paths: the source tree and the install prefix are data folders (package_path.hpp)
+include(GNUInstallDirs)
+set_source_files_properties(package_path.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MOBMANIP_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\";MOBMANIP_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mobmanip\"")
