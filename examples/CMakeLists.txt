@@ -1,7 +1,7 @@
 # Small programs that show the library in use; each is also run as a test.
 
 # mobmanip_add_example(<name> LIB <target> [LABEL label]): <name>.cpp linked with LIB, run as the test
-# example_<name>.
+# example_<name>, and with --help as example_<name>_help.
 function(mobmanip_add_example name)
   cmake_parse_arguments(ARG "" "LIB;LABEL" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
@@ -10,8 +10,11 @@ function(mobmanip_add_example name)
   mobmanip_set_warnings(${name})
   if(MOBMANIP_BUILD_TESTS)
     add_test(NAME example_${name} COMMAND ${name})
+    # every example says how it is used
+    add_test(NAME example_${name}_help COMMAND ${name} --help)
+    set_tests_properties(example_${name}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${name}")
     if(ARG_LABEL)
-      set_tests_properties(example_${name} PROPERTIES LABELS ${ARG_LABEL})
+      set_tests_properties(example_${name} example_${name}_help PROPERTIES LABELS ${ARG_LABEL})
     endif()
   endif()
 endfunction()

@@ -9,12 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "mobmanip/icr.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/sim/controller.hpp"
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/run.hpp"
 
 namespace {
@@ -64,8 +66,21 @@ class FigureEight : public mobmanip::sim::Controller {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 || (argc == 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")))) {
+    const bool help = argc == 2;
+    std::fprintf(help ? stdout : stderr,
+                 "usage: custom_controller [WORLD]\n"
+                 "Drives a figure eight (two circles of 1.2 m radius) with a user controller in the simulator;\n"
+                 "exits 0 when the rover is back at its start. WORLD defaults to the project's flat.world\n"
+                 "(package://mobmanip/worlds/flat.world, from the source tree or the installed data).\n");
+    return help ? 0 : 2;
+  }
   mobmanip::sim::RunOptions options;
-  options.world_path = argc > 1 ? argv[1] : std::string(MOBMANIP_SOURCE_DIR) + "/worlds/flat.world";
+  options.world_path = argc > 1 ? argv[1] : mobmanip::sim::resolve_package_uri("package://mobmanip/worlds/flat.world");
+  if (options.world_path.empty()) {
+    std::fprintf(stderr, "custom_controller: no data folder holds worlds/flat.world; give a WORLD (see --help)\n");
+    return 2;
+  }
   options.duration = 60.0;
   FigureEight eight(1.2, 0.3);
   options.controller = &eight;

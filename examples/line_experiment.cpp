@@ -38,9 +38,17 @@ int main(int argc, char** argv) {
   CartesianLineOptions options;
   options.max_tool_speed = 0.05;
   std::string csv_path;
+  const char* usage =
+      "usage: line_experiment [--csv FILE] [--q q1 q2 q3 q4 q5] [--delta dx dy dz] [--speed V]\n"
+      "Plans the Fig. 12 straight tool line of the paper's arm: from the joints --q (rad, default\n"
+      "-0.5 0.6 -1.2 0.3 0) along --delta (m, default 0 0.3 0) at --speed (m/s, default 0.05); prints the\n"
+      "deviation from the line and, with --csv, writes the samples (scripts/experiments/arm_line.py plots them).\n";
   for (int i = 1; i < argc; ++i) {
     bool ok = true;
-    if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(usage, stdout);
+      return 0;
+    } else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {
       csv_path = argv[++i];
     } else if (!std::strcmp(argv[i], "--q")) {
       ok = read_numbers(argc, argv, i, 5, q_start.data());
@@ -52,8 +60,7 @@ int main(int argc, char** argv) {
       ok = false;
     }
     if (!ok) {
-      std::fprintf(stderr, "line_experiment: bad argument '%s'\nusage: line_experiment [--csv FILE] "
-                           "[--q q1 q2 q3 q4 q5] [--delta dx dy dz] [--speed V]\n", argv[i]);
+      std::fprintf(stderr, "line_experiment: bad argument '%s' (see --help)\n", argv[i]);
       return 2;
     }
   }
@@ -75,8 +82,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "line_experiment: cannot write %s\n", csv_path.c_str());
       return 2;
     }
-    std::fprintf(f, "time_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,qd1_rad_s,qd2_rad_s,qd3_rad_s,qd4_rad_s,qd5_rad_s,"
-                    "cmd_x_m,cmd_y_m,cmd_z_m,tool_x_m,tool_y_m,tool_z_m,deviation_m\n");
+    std::fprintf(f,
+                 "time_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,qd1_rad_s,qd2_rad_s,qd3_rad_s,qd4_rad_s,qd5_rad_s,"
+                 "cmd_x_m,cmd_y_m,cmd_z_m,tool_x_m,tool_y_m,tool_z_m,deviation_m\n");
     for (const auto& s : line.samples) {
       std::fprintf(f, "%.4f", s.time);
       for (int k = 0; k < 5; ++k) std::fprintf(f, ",%.9f", s.q[k]);

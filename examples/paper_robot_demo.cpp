@@ -2,6 +2,7 @@
 // the straight-line arm motion (Fig. 12), the 6-wheel model (eqs. 7-10), the ICR (eqs. 11-12) and the
 // tip-over stability measure. Exits non-zero if any round trip fails.
 #include <cstdio>
+#include <cstring>
 
 #include "mobmanip/mobmanip.hpp"
 
@@ -14,12 +15,22 @@ bool check(bool ok, const char* what) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   using namespace mobmanip;
+  if (argc > 1) {
+    const bool help = !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h");
+    std::fprintf(help ? stdout : stderr,
+                 "%susage: paper_robot_demo\n"
+                 "Prints FK, IK (iterative and closed form), a straight line, wheel, ICR and stability results for\n"
+                 "the paper's robot (Table 1 arm, Table 2 platform); exits 1 if a round trip fails.\n",
+                 help ? "" : "paper_robot_demo: takes no arguments\n");
+    return help ? 0 : 2;
+  }
   bool ok = true;
   const PaperArm arm;
   const auto& p = arm.parameters();
-  std::printf("arm (Table 1): l1..l5 = %.2f %.2f %.2f %.2f %.2f m\n", p.l1, p.l2, p.l3, p.l4, p.l5);
+  std::printf("arm (Table 1, as in urdf/rover.urdf): l1..l5 = %.2f %.2f %.2f %.2f %.2f m\n", p.l1, p.l2, p.l3, p.l4,
+              p.l5);
 
   PaperArm::JointVector q;
   q << 0.4, 0.5, -1.0, 0.3, 0.2;
@@ -59,7 +70,11 @@ int main() {
 
   const RockerBogieGeometry g;
   const RockerBogieModel wheels(g);
-  std::printf("platform (Table 2): a = %.2f m, c = %.2f m, b = %.2f m, r = %.2f m\n", g.a, g.c, g.b, g.wheel_radius[0]);
+  std::printf(
+      "platform (the paper's Table 2, RockerBogieGeometry's defaults): a = %.2f m, c = %.2f m, b = %.2f m, "
+      "r = %.2f m\n"
+      "         (the simulated rover of urdf/rover.urdf has its own geometry, c = 0.38 m: docs/robot.md)\n",
+      g.a, g.c, g.b, g.wheel_radius[0]);
   const Eigen::Vector3d twist(0.3, 0.0, 0.25);
   const auto cmd = wheel_commands_from_twist(wheels, twist);
   std::printf("Wheels twist (vx %.2f m/s, vy %.2f, omega %.2f rad/s): %s\n", twist[0], twist[1], twist[2],

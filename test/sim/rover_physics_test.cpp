@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "mobmanip/icr.hpp"
 #include "mobmanip/rocker_bogie.hpp"
@@ -19,12 +21,14 @@ double wrap(double a) {
   return std::atan2(std::sin(a), std::cos(a));
 }
 
-// Flat ground: the wheel commands of the inverse model for (vx, omega) give the body that twist.
-class FlatTwist : public ::testing::TestWithParam<std::pair<double, double>> {};
+// Flat ground: the wheel commands of the inverse model for (vx, omega) give the body that twist, at the
+// default step and at the largest step the world files accept (kMaxDt), where the body stays level too.
+class FlatTwist : public ::testing::TestWithParam<std::tuple<double, double, double>> {};
 
 TEST_P(FlatTwist, MeasuredTwistMatchesInverseWheelModelWithin3Percent) {
-  const auto [vx, omega] = GetParam();
-  const WorldDescription world = world_from_text(rover_line() + "<ground/>");
+  const auto [vx, omega, dt] = GetParam();
+  const WorldDescription world =
+      world_from_text("<physics dt=\"" + std::to_string(dt) + "\"/>" + rover_line() + "<ground/>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   const RockerBogieModel wheels(sim.model().geometry);
   const WheelCommand w = wheel_commands_from_twist(wheels, Eigen::Vector3d(vx, 0.0, omega));
@@ -42,7 +46,9 @@ TEST_P(FlatTwist, MeasuredTwistMatchesInverseWheelModelWithin3Percent) {
   const double t0 = s0.time;
   double forward = 0.0, lateral = 0.0, yaw_change = 0.0, prev_yaw = s0.yaw;
   Eigen::Vector2d prev = s0.body.translation.head<2>();
+  double max_tilt = 0.0;
   run_steps(sim, ctl, 2.0, [&](const RoverState& s) {
+    max_tilt = std::max({max_tilt, std::fabs(s.roll), std::fabs(s.pitch)});
     const Eigen::Vector2d d = s.body.translation.head<2>() - prev;
     const double h = 0.5 * (s.yaw + prev_yaw);
     forward += std::cos(h) * d.x() + std::sin(h) * d.y();
@@ -62,13 +68,16 @@ TEST_P(FlatTwist, MeasuredTwistMatchesInverseWheelModelWithin3Percent) {
   else
     EXPECT_NEAR(omega_meas, 0.0, 0.005);
   EXPECT_NEAR(vy_meas, 0.0, 0.03 * (std::fabs(vx) + 0.5 * std::fabs(omega)));
-  std::printf("twist (%.2f, %.2f): measured vx %.4f m/s, vy %.4f m/s, omega %.4f rad/s\n", vx, omega, vx_meas, vy_meas,
-              omega_meas);
+  EXPECT_LT(max_tilt, 0.5 * kDeg) << "flat ground, dt " << dt;
+  std::printf("twist (%.2f, %.2f) at dt %.4f s: measured vx %.4f m/s, vy %.4f m/s, omega %.4f rad/s, tilt %.3f deg\n",
+              vx, omega, dt, vx_meas, vy_meas, omega_meas, max_tilt / kDeg);
 }
 
 INSTANTIATE_TEST_SUITE_P(Twists, FlatTwist,
-                         ::testing::Values(std::make_pair(0.3, 0.0), std::make_pair(0.25, 0.3),
-                                           std::make_pair(0.3, -0.3), std::make_pair(0.0, 0.5)));
+                         ::testing::Values(std::make_tuple(0.3, 0.0, 0.001), std::make_tuple(0.25, 0.3, 0.001),
+                                           std::make_tuple(0.3, -0.3, 0.001), std::make_tuple(0.0, 0.5, 0.001),
+                                           std::make_tuple(0.3, 0.0, kMaxDt), std::make_tuple(0.25, 0.3, kMaxDt),
+                                           std::make_tuple(0.0, 0.5, kMaxDt)));
 
 // ICR: driving to a goal point stays on the circle solve_icr plans from the start pose, and arrives.
 TEST(Icr, DriveToGoalStaysOnPlannedCircleAndArrives) {

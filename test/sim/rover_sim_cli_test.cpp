@@ -1,7 +1,8 @@
-// The rover_sim command line (DESIGN.md): exit codes, one-line errors naming the option or FILE:LINE,
-// and byte-identical telemetry for the same world, seed and options.
+// The rover_sim command line (docs/simulator.md): exit codes, one-line errors naming the option or FILE:LINE,
+// outputs complete or absent, signals, and byte-identical telemetry for the same world, seed and options.
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -84,16 +85,19 @@ TEST(RoverSimCli, BadOptionsExit2NamingTheOption) {
   expect_bad_input(run_cli(flat + " --set speed=fast"), "option --set");
   expect_bad_input(run_cli(flat + " --camera drone"), "option --camera");
   // a world with its own cameras: an unknown name lists the built-in ones and the world's
-  const std::string cams = temp_file("cams.world", "<world>\n<ground/>\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
-                                                       "\"/>\n<camera name=\"overview\" eye=\"-3 -3 2\" "
-                                                       "target=\"0 0 0.3\"/>\n</world>");
+  const std::string cams =
+      temp_file("cams.world", "<world>\n<ground/>\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                  "\"/>\n<camera name=\"overview\" eye=\"-3 -3 2\" "
+                                  "target=\"0 0 0.3\"/>\n</world>");
   const Result drone = run_cli("--quiet --duration 0.01 --world " + cams + " --camera drone");
   expect_bad_input(drone, "option --camera: 'drone' is not one of chase, side, top, overview");
-  EXPECT_EQ(run_cli("--quiet --duration 0.01 --world " + cams + " --camera overview --summary " +
-                    temp_file("cams.json", ""))
-                .status,
-            0);
-  expect_bad_input(run_cli(flat + " --summary /no/such/dir/s.json"), "option --summary");
+  EXPECT_EQ(
+      run_cli("--quiet --duration 0.01 --world " + cams + " --camera overview --summary " + temp_file("cams.json", ""))
+          .status,
+      0);
+  const std::string plain = temp_file("plain.txt", "a file, not a folder");
+  expect_bad_input(run_cli(flat + " --summary " + plain + "/s.json"), "option --summary");
+  expect_bad_input(run_cli(flat + " --telemetry " + plain + "/t.csv"), "option --telemetry");
   expect_bad_input(run_cli("--world no_such_world.world"), "option --world");
   expect_bad_input(run_cli("--duration 1"), "option --world");
   expect_bad_input(run_cli(flat + " --bogus"), "--bogus");
@@ -136,32 +140,263 @@ TEST(RoverSimCli, SameWorldSeedAndOptionsGiveByteIdenticalTelemetry) {
 namespace mobmanip::sim::test {
 namespace {
 
-// SIGINT ends the run cleanly: exit 0, the summary says interrupted, the telemetry is complete rows.
-TEST(RoverSimCli, SigintEndsTheRunCleanly) {
-  const std::string summary = temp_file("int.json", ""), telemetry = temp_file("int.csv", "");
-  const std::string cmd = "sh -c '" + std::string(ROVER_SIM_EXE) + " --quiet --world " +
-                          source_path("worlds/terrain.world") + " --duration 100000 --summary " + summary +
-                          " --telemetry " + telemetry + " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
-  const int st = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(st));
-  EXPECT_EQ(WEXITSTATUS(st), 0);
-  const std::string json = read_file(summary);
-  EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
-  const std::string csv = read_file(telemetry);
-  ASSERT_FALSE(csv.empty());
-  EXPECT_EQ(csv.back(), '\n');
-  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 5);
+// SIGINT, SIGTERM and SIGHUP end the run cleanly: exit 128 + the signal, the summary says interrupted,
+// the telemetry is whole rows, no temporary file is left.
+TEST(RoverSimCli, StopSignalsEndTheRunCleanly) {
+  for (const auto& [name, number] : {std::pair<const char*, int>{"INT", 2}, {"TERM", 15}, {"HUP", 1}}) {
+    const std::string summary = temp_file(std::string("int_") + name + ".json", "");
+    const std::string telemetry = temp_file(std::string("int_") + name + ".csv", "");
+    const std::string cmd = "sh -c '" + std::string(ROVER_SIM_EXE) + " --quiet --world " +
+                            source_path("worlds/terrain.world") + " --duration 100000 --summary " + summary +
+                            " --telemetry " + telemetry + " & pid=$!; sleep 1; kill -" + name +
+                            " $pid; wait $pid; exit $?'";
+    const int st = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(st)) << name;
+    EXPECT_EQ(WEXITSTATUS(st), 128 + number) << name;
+    const std::string json = read_file(summary);
+    EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << name << json;
+    const std::string csv = read_file(telemetry);
+    ASSERT_FALSE(csv.empty()) << name;
+    EXPECT_EQ(csv.back(), '\n') << name;
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 5) << name;
+    EXPECT_FALSE(std::filesystem::exists(summary + ".part")) << name;
+    EXPECT_FALSE(std::filesystem::exists(telemetry + ".part")) << name;
+  }
 }
 
-// A simulation that blows up ends as diverged with exit status 1, and its outputs are written.
+// A run killed outright leaves the previous summary at its path untouched (it writes FILE.part).
+TEST(RoverSimCli, KilledRunKeepsThePreviousOutputs) {
+  const std::string previous = "{\"a previous run\": true}\n";
+  const std::string summary = temp_file("kill9.json", previous), telemetry = temp_file("kill9.csv", "old,rows\n");
+  const std::string cmd = "sh -c '" + std::string(ROVER_SIM_EXE) + " --quiet --world " +
+                          source_path("worlds/terrain.world") + " --duration 100000 --summary " + summary +
+                          " --telemetry " + telemetry + " & pid=$!; sleep 1; kill -KILL $pid; wait $pid'";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 128 + 9);
+  EXPECT_EQ(read_file(summary), previous);
+  EXPECT_EQ(read_file(telemetry), "old,rows\n");
+}
+
+// A simulation that blows up (here: a body faster than the world's limit, falling from 0.5 m) ends as diverged with
+// exit status 1, and its outputs are written.
 TEST(RoverSimCli, DivergenceExits1WithASummary) {
   const std::string world =
-      temp_file("boom.world", "<world duration=\"5\"><physics gravity=\"0 0 -1e7\"/><rover urdf=\"" +
-                                  source_path("urdf/rover.urdf") + "\"/><ground/></world>");
+      temp_file("boom.world", "<world duration=\"5\"><outcome max_linear_speed=\"0.1\"/><rover urdf=\"" +
+                                  source_path("urdf/rover.urdf") +
+                                  "\" clearance=\"0.5\"/><ground/><mission><wait duration=\"2\"/></mission></world>");
   const std::string summary = temp_file("boom.json", "");
   const Result r = run_cli("--quiet --world " + world + " --summary " + summary);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(read_file(summary).find("\"outcome\": \"diverged\""), std::string::npos) << read_file(summary);
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(temp_file("x", "")).parent_path() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+// README's simulator command, as written, from a folder without out/: the folders are created.
+TEST(RoverSimCli, ReadmeCommandCreatesTheOutputFolders) {
+  const std::string dir = fresh_dir("readme_run");
+  const Result r = run_cli("--quiet --world " + source_path("worlds/flat.world") +
+                           " --duration 0.5 --summary out/summary.json --telemetry out/telemetry.csv; cd " + dir +
+                           " && " + ROVER_SIM_EXE + " --quiet --world " + source_path("worlds/flat.world") +
+                           " --duration 0.5 --summary out/summary.json --telemetry out/telemetry.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_file(dir + "/out/summary.json").find("\"outcome\""), std::string::npos);
+  EXPECT_EQ(read_file(dir + "/out/telemetry.csv").rfind(telemetry_header(), 0), 0u);
+  EXPECT_FALSE(fs::exists(dir + "/out/summary.json.part"));
+  fs::remove_all("out");  // the first command ran in the test's working folder
+}
+
+// A write that fails (a full disk) exits 1 naming the output, for the files and for stdout.
+TEST(RoverSimCli, WriteErrorsExit1NamingTheOutput) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string flat = "--quiet --world " + source_path("worlds/flat.world") + " --duration 0.5";
+  const Result summary = run_cli(flat + " --summary /dev/full");
+  EXPECT_EQ(summary.status, 1) << summary.err;
+  EXPECT_NE(summary.err.find("/dev/full"), std::string::npos) << summary.err;
+  EXPECT_NE(summary.err.find("--summary"), std::string::npos) << summary.err;
+  const Result telemetry = run_cli(flat + " --summary /dev/null --telemetry /dev/full");
+  EXPECT_EQ(telemetry.status, 1) << telemetry.err;
+  EXPECT_NE(telemetry.err.find("--telemetry"), std::string::npos) << telemetry.err;
+  const Result out = run_cli(flat + " >/dev/full");
+  EXPECT_EQ(out.status, 1) << out.err;
+  EXPECT_NE(out.err.find("stdout"), std::string::npos) << out.err;
+  EXPECT_TRUE(fs::exists("/dev/full") && !fs::is_regular_file("/dev/full"));  // written in place, not replaced
+}
+
+// --frames and --video folders are checked before the run: bad ones are bad input.
+TEST(RoverSimCli, BadFramesFolderIsBadInputBeforeTheRun) {
+  const std::string flat = "--quiet --world " + source_path("worlds/flat.world") + " --duration 0.5";
+  const std::string plain = temp_file("plain_frames.txt", "a file");
+  expect_bad_input(run_cli(flat + " --frames " + plain + "/frames"), "option --frames");
+  expect_bad_input(run_cli(flat + " --frames /proc/mobmanip_frames"), "option --frames");
+  expect_bad_input(run_cli(flat + " --video " + plain + "/v.mp4"), "option --video");
+}
+
+// A teleop task with no input device says so and exits 2; device="none" skips the task.
+TEST(RoverSimCli, TeleopWithoutAnInputDeviceIsBadInput) {
+  const Result r = run_cli("--quiet --world " + source_path("worlds/teleop.world") + " --duration 2 </dev/null");
+  expect_bad_input(r, "teleop.world:13: <teleop> 'operator' needs an input device");
+  const std::string none = temp_file("teleop_none.world", "<world>\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                                              "\"/>\n<ground/>\n<mission><teleop name=\"op\" "
+                                                              "device=\"none\"/></mission>\n</world>\n");
+  const Result skipped = run_cli("--quiet --world " + none + " --duration 2 </dev/null");
+  ASSERT_EQ(skipped.status, 0) << skipped.err;
+  EXPECT_NE(skipped.out.find("{\"name\": \"op\", \"reached\": false"), std::string::npos) << skipped.out;
+}
+
+// --set help lists every key with its type, unit, default and range; --json is the same schema.
+TEST(RoverSimCli, SetHelpShowsUnitsDefaultsAndRanges) {
+  const Result text = run_cli("--set help");
+  ASSERT_EQ(text.status, 0);
+  const Result json = run_cli("--set help --json");
+  ASSERT_EQ(json.status, 0);
+  ASSERT_EQ(json.out.rfind("{\"parameters\": [", 0), 0u) << json.out;
+  for (const ParameterInfo& p : world_parameters()) {
+    const auto at = text.out.find("\n  " + p.key + " ");
+    ASSERT_NE(at, std::string::npos) << p.key;
+    const std::string line = text.out.substr(at + 1, text.out.find('\n', at + 1) - at - 1);
+    EXPECT_NE(line.find(to_string(p.type)), std::string::npos) << line;
+    if (!p.unit.empty()) {
+      EXPECT_NE(line.find(" " + p.unit + " "), std::string::npos) << line;
+    }
+    EXPECT_NE(line.find("["), std::string::npos) << line;
+    EXPECT_NE(json.out.find("{\"key\": \"" + p.key + "\", \"type\": \"" + to_string(p.type) + "\""), std::string::npos)
+        << p.key;
+  }
+  // a few rows against the documented values
+  EXPECT_NE(text.out.find("physics.dt             number   s        0.001        [1e-05, 0.002]"), std::string::npos)
+      << text.out;
+  EXPECT_NE(json.out.find("\"key\": \"arm.q\", \"type\": \"list\", \"unit\": \"rad\""), std::string::npos);
+  EXPECT_NE(json.out.find("\"key\": \"wheel_radius\", \"type\": \"number\", \"unit\": \"m\", \"default\": null"),
+            std::string::npos);
+}
+
+// A world outside worlds/ names the rover as package://mobmanip/urdf/rover.urdf.
+TEST(RoverSimCli, PackageUriNamesTheRoverFromAnyFolder) {
+  const std::string dir = fresh_dir("pkg_world");
+  const std::string world = dir + "/mine.world";
+  std::ofstream(world) << "<world>\n<rover urdf=\"package://mobmanip/urdf/rover.urdf\"/>\n<ground/>\n</world>\n";
+  const Result r = run_cli("--quiet --duration 0.2 --world " + world);
+  EXPECT_EQ(r.status, 0) << r.err;
+  // an installed tree: <prefix>/bin/rover_sim finds <prefix>/share/mobmanip first (here it holds the URDF
+  // without its meshes, so the error names the installed copy)
+  const std::string prefix = fresh_dir("pkg_prefix");
+  fs::create_directories(prefix + "/bin");
+  fs::create_directories(prefix + "/share/mobmanip/urdf");
+  fs::copy_file(ROVER_SIM_EXE, prefix + "/bin/rover_sim");
+  fs::copy_file(source_path("urdf/rover.urdf"), prefix + "/share/mobmanip/urdf/rover.urdf");
+  const Result installed = run_cli("--quiet --duration 0.2 --world " + world + "; " + prefix +
+                                   "/bin/rover_sim --quiet --duration 0.2 --world " + world);
+  EXPECT_EQ(installed.status, 2) << installed.err;
+  EXPECT_NE(installed.err.find(prefix + "/share/mobmanip/"), std::string::npos) << installed.err;
+  expect_bad_input(run_cli("--quiet --world " + bad_world("pkg_bad.world",
+                                                          "<ground/>\n<heightfield png=\"package://"
+                                                          "mobmanip/no/such.png\"/>")),
+                   "pkg_bad.world:4: file not found: 'package://mobmanip/no/such.png' (looked in ");
+}
+
+// Bad input found by probing: one line each, integers printed as integers, no parser internals, sizes
+// and positions within the documented limits, duplicate names, --set keys the world cannot take.
+TEST(RoverSimCli, ProbedBadInputsExit2WithOneLine) {
+  const std::string urdf = source_path("urdf/rover.urdf");
+  expect_bad_input(run_cli("--quiet --world " + temp_file("nl.world", "<world>\n<rover urdf=\"x\ny\"/></world>")),
+                   "nl.world:2: file not found: 'x\\ny'");
+  expect_bad_input(run_cli("--quiet --world " + temp_file("seed.world", "<world seed=\"2147483648\"><rover urdf=\"" +
+                                                                            urdf + "\"/><ground/></world>")),
+                   "2147483648 is out of range [0, 2147483647]");
+  const Result xml = run_cli("--quiet --world " + temp_file("mis.world", "<world>\n<ground>\n</world>\n"));
+  expect_bad_input(xml, "mis.world:2: malformed XML: an element is closed by the wrong end tag");
+  EXPECT_EQ(xml.err.find("XML_"), std::string::npos) << xml.err;
+  EXPECT_EQ(xml.err.find("ErrorID"), std::string::npos) << xml.err;
+  expect_bad_input(run_cli("--quiet --world " + bad_world("hugebox.world", "<ground/>\n<box size=\"1e200 1 1\"/>")),
+                   "hugebox.world:4: attribute 'size' of <box>: extents are in [0.001, 10000] m");
+  expect_bad_input(run_cli("--quiet --world " + bad_world("far.world", "<ground/>\n<box position=\"2e5 0 0\"/>")),
+                   "far.world:4: attribute 'position' of <box>: 200000 is beyond the limit of +-100000");
+  expect_bad_input(run_cli("--quiet --world " + bad_world("tinyhf.world", "<heightfield size=\"1e-9 1e-9\"/>")),
+                   "tinyhf.world:3: attribute 'size' of <heightfield>: extents are in [0.1, 10000] m");
+  expect_bad_input(run_cli("--quiet --world " + bad_world("dyn.world",
+                                                          "<ground/>\n<rocks count=\"1001\" "
+                                                          "dynamic=\"true\"/>")),
+                   "dyn.world:4: attribute 'count' of <rocks>: 1001 is out of range [0, 1000]");
+  expect_bad_input(
+      run_cli("--quiet --world " + bad_world("dup.world", "<ground/>\n<box name=\"b\"/>\n<box name=\"b\"/>")),
+      "dup.world:5: <box> name 'b' is already used on line 4");
+  expect_bad_input(
+      run_cli("--quiet --world " + bad_world("dupm.world", "<ground/>\n<marker name=\"m\"/>\n<marker name=\"m\"/>")),
+      "dupm.world:5: <marker> name 'm' is already used on line 4");
+  expect_bad_input(run_cli("--quiet --world " + bad_world("dupt.world",
+                                                          "<ground/>\n<mission>\n<wait name=\"w\" "
+                                                          "duration=\"1\"/>\n<drive_to name=\"w\" "
+                                                          "position=\"1 0\"/>\n</mission>")),
+                   "dupt.world:6: <drive_to> name 'w' is already used on line 5");
+  expect_bad_input(run_cli("--quiet --world " + source_path("worlds/flat.world") + " --set rocks.count=3"),
+                   "option --set: rocks.count: the world has no <rocks>");
+  expect_bad_input(run_cli("--quiet --world " + source_path("worlds/flat.world") + " --dt 0.01"),
+                   "option --dt: 0.01 is out of range [1e-05, 0.002]");
+  expect_bad_input(run_cli("--quiet --world " + source_path("worlds/flat.world") + " --set physics.dt=0.05"),
+                   "option --set: physics.dt=0.05 is out of range [1e-05, 0.002]");
+}
+
+// Memory follows what is simulated, not the world's extent: two small boxes 100 km apart.
+TEST(RoverSimCli, FarApartObstaclesTakeLittleMemory) {
+  const std::string world = bad_world("wide.world",
+                                      "<ground/>\n<box name=\"a\" position=\"-50000 0 0.1\"/>\n"
+                                      "<box name=\"b\" position=\"50000 40000 0.1\"/>\n"
+                                      "<rocks count=\"2\" region=\"-90000 -90000 90000 90000\"/>");
+  const Result r = run_cli("--quiet --duration 0.2 --summary /dev/null --world " + world);
+  ASSERT_EQ(r.status, 0) << r.err;
+  rusage usage{};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, 400 * 1024) << "KB, the largest child so far";  // the rovers of other tests: ~80 MB
+}
+
+// A <wait> runs for its whole duration (no 60 s default timeout cuts it short).
+TEST(RoverSimCli, LongWaitRunsItsWholeDuration) {
+  const std::string world =
+      bad_world("wait.world", "<ground/>\n<mission><wait name=\"long\" duration=\"75\"/></mission>");
+  const Result r = run_cli("--quiet --duration 100 --world " + world);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("{\"name\": \"long\", \"reached\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"outcome\": \"completed\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"sim_time_s\": 75.0"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+namespace mobmanip::sim::test {
+namespace {
+
+// The largest worlds the limits allow run to their end: a dynamic rock field of kMaxDynamicRocks rocks
+// and kMaxMarkers markers (one shared sphere mesh per radius).
+TEST(RoverSimCli, TheLargestAllowedFieldsRun) {
+  const std::string rocks =
+      bad_world("maxdyn.world", "<ground/>\n<rocks count=\"" + std::to_string(kMaxDynamicRocks) +
+                                    "\" dynamic=\"true\" region=\"-20 -20 20 20\"/>\n<mission><wait "
+                                    "duration=\"1\"/></mission>");
+  const Result r = run_cli("--quiet --duration 0.3 --world " + rocks);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"steps\": 300"), std::string::npos) << r.out;
+  std::string markers = "<ground/>\n";
+  for (int i = 0; i < kMaxMarkers; ++i) markers += "<marker position=\"" + std::to_string(i % 100) + " 3 0\"/>\n";
+  const Result m = run_cli("--quiet --duration 0.1 --world " + bad_world("maxmarkers.world", markers));
+  EXPECT_EQ(m.status, 0) << m.err;
+  expect_bad_input(run_cli("--quiet --world " + bad_world("toomany.world", markers + "<marker/>")),
+                   "more than 10000 markers");
 }
 
 }  // namespace
