@@ -1,5 +1,5 @@
-// rover_sim: the command line of DESIGN.md. Parses arguments, wires the simulator (and the renderer when
-// it is built), writes the outputs. All the logic is in mobmanip_sim.
+// rover_sim: the command line of docs/simulator.md. Parses arguments, wires the simulator (and the renderer
+// when it is built), writes the outputs. All the logic is in mobmanip_sim.
 
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -17,6 +18,8 @@
 #include <vector>
 
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/output_file.hpp"
+#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/run.hpp"
 #include "mobmanip/sim/world.hpp"
 
@@ -27,19 +30,20 @@
 #ifndef MOBMANIP_VERSION
 #define MOBMANIP_VERSION "unknown"
 #endif
-#ifndef MOBMANIP_INSTALL_WORLDS_DIR
-#define MOBMANIP_INSTALL_WORLDS_DIR ""
-#endif
 
 namespace {
 
 using mobmanip::sim::InputError;
+using mobmanip::sim::OutputError;
 
 std::atomic<bool> g_interrupt{false};
+volatile std::sig_atomic_t g_signal = 0;
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};  // Ctrl-C, schedulers and `timeout`, a closed terminal
 
-extern "C" void on_sigint(int) {
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
   g_interrupt.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills
+  for (int s : kStopSignals) std::signal(s, SIG_DFL);  // a second signal kills
 }
 
 const char* kUsage =
@@ -57,17 +61,21 @@ const char* kUsage =
     "  --frames DIR          write PNG frames            (needs the renderer)\n"
     "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
     "  --fps N               frames per simulated second (default 30)\n"
-    "  --width W --height H  frame size in pixels (default 1280x720)\n"
+    "  --width W --height H  frame size in pixels (default 640x480, which renders in real time on one core)\n"
     "  --camera NAME         chase (default), side, top, or a <camera name> of the world file\n"
     "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
+    "                        with units, defaults and ranges (--set help --json: the same as JSON)\n"
     "  --quiet               no progress line and no closing message\n"
     "  --help, --version\n"
     "\n"
-    "Ctrl-C ends the run cleanly: outcome timeout with \"interrupted\": true, every output written.\n"
+    "Outputs are written under a temporary name (FILE.part) and renamed when complete; missing folders are\n"
+    "created. Ctrl-C, SIGTERM or SIGHUP end the run cleanly: outcome timeout with \"interrupted\": true, every\n"
+    "output written, exit 128 + the signal number; a second signal kills.\n"
     "World files: docs/world-format.md; the simulator: docs/simulator.md.\n"
     "\n"
     "exit status: 0 the run finished (whatever its outcome), 1 the simulation failed (diverged, internal\n"
-    "error), 2 bad input (the message names the option or FILE:LINE).\n";
+    "error, an output that could not be written), 2 bad input (the message names the option or FILE:LINE),\n"
+    "128 + N interrupted by signal N (outputs complete).\n";
 
 struct Args {
   mobmanip::sim::RunOptions run;
@@ -82,9 +90,11 @@ double parse_number(const std::string& option, const std::string& v, double lo, 
   const double x = std::strtod(v.c_str(), &end);
   if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
     throw InputError("option " + option + ": bad number '" + v + "'");
-  if (x < lo || x > hi)
-    throw InputError("option " + option + ": " + v + " is out of range [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+  if (x < lo || x > hi) {
+    char range[96];
+    std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+    throw InputError("option " + option + ": " + v + " is out of range " + range);
+  }
   return x;
 }
 
@@ -138,7 +148,7 @@ bool parse_args(int argc, char** argv, Args& a) {
     } else if (opt == "--seed") {
       a.run.seed = parse_integer(opt, take(), 0, std::numeric_limits<int>::max());
     } else if (opt == "--dt") {
-      a.run.dt = parse_number(opt, take(), 1e-5, 0.05);
+      a.run.dt = parse_number(opt, take(), mobmanip::sim::kMinDt, mobmanip::sim::kMaxDt);
     } else if (opt == "--summary") {
       a.run.summary_path = take();
     } else if (opt == "--telemetry") {
@@ -159,8 +169,9 @@ bool parse_args(int argc, char** argv, Args& a) {
     } else if (opt == "--set") {
       const std::string kv = take();
       if (kv == "help") {
-        for (const auto& k : mobmanip::sim::world_override_keys())
-          std::printf("  %-24s %s\n", k.first.c_str(), k.second.c_str());
+        const bool json = i + 1 < args.size() && args[i + 1] == "--json";
+        const std::string text = json ? mobmanip::sim::world_parameters_json() : mobmanip::sim::world_parameters_text();
+        std::fputs(text.c_str(), stdout);
         return false;
       }
       const auto eq = kv.find('=');
@@ -174,14 +185,31 @@ bool parse_args(int argc, char** argv, Args& a) {
   return true;
 }
 
-std::string installed_worlds_dir(const char* argv0) {
-  // relocatable: <prefix>/bin/rover_sim -> <prefix>/share/mobmanip/worlds; else the configured prefix
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::filesystem::path base = ec ? std::filesystem::path(argv0) : exe;
-  const std::filesystem::path rel = base.parent_path().parent_path() / "share" / "mobmanip" / "worlds";
-  if (std::filesystem::is_directory(rel, ec)) return rel.string();
-  return MOBMANIP_INSTALL_WORLDS_DIR;
+// --world NAME: as given, in ./worlds/, then in the worlds/ of every data folder (package_path.hpp)
+std::string find_world(const std::string& name) {
+  std::string found = mobmanip::sim::find_world_file(name, "");
+  std::string searched = "as given, in ./worlds/";
+  for (const auto& dir : mobmanip::sim::data_directories()) {
+    if (!found.empty()) break;
+    const std::string worlds = (std::filesystem::path(dir) / "worlds").string();
+    found = mobmanip::sim::find_world_file(name, worlds);
+    searched += ", in " + worlds;
+  }
+  if (found.empty()) throw InputError("option --world: no world file '" + name + "' (looked " + searched + ")");
+  return found;
+}
+
+// the outputs' folders exist and take files before the run starts: a bad path is bad input (exit 2)
+void prepare_outputs(const Args& a) {
+  mobmanip::sim::prepare_output_folder(a.render.frames_dir, "--frames");
+  if (!a.render.video_path.empty()) mobmanip::sim::prepare_output_parent(a.render.video_path, "--video");
+}
+
+// the summary on stdout, checked: a full disk or a closed pipe is an error, not a silent exit 0
+void print_summary(const std::string& text) {
+  errno = 0;
+  if (std::fputs(text.c_str(), stdout) < 0 || std::fflush(stdout) != 0)
+    throw OutputError(std::string("stdout: cannot write the summary: ") + std::strerror(errno ? errno : EIO));
 }
 
 // --camera: a built-in mode, else a <camera> of the world file (its eye, target and field of view)
@@ -246,10 +274,7 @@ int main(int argc, char** argv) {
   Args a;
   try {
     if (!parse_args(argc, argv, a)) return 0;
-    const std::string found = mobmanip::sim::find_world_file(a.world, installed_worlds_dir(argv[0]));
-    if (found.empty())
-      throw InputError("option --world: no world file '" + a.world + "' (looked as given, in ./worlds/ and in " +
-                       installed_worlds_dir(argv[0]) + ")");
+    const std::string found = find_world(a.world);
     a.run.world_path = found;
     select_camera(found, a.render);
     a.run.progress = !a.quiet;
@@ -265,9 +290,10 @@ int main(int argc, char** argv) {
                        ": this rover_sim was built without the renderer (mobmanip_render)");
 #endif
     }
-    std::signal(SIGINT, on_sigint);
+    prepare_outputs(a);
+    for (int sig : kStopSignals) std::signal(sig, on_stop_signal);
     const mobmanip::sim::RunSummary s = mobmanip::sim::run_simulation(a.run);
-    if (a.run.summary_path.empty()) std::fputs(mobmanip::sim::summary_json(s).c_str(), stdout);
+    if (a.run.summary_path.empty()) print_summary(mobmanip::sim::summary_json(s));
     if (!a.quiet)
       std::fprintf(stderr,
                    "rover_sim: %s: %s after %.2f s simulated, %.2f m driven%s%s\n"
@@ -277,10 +303,14 @@ int main(int argc, char** argv) {
                    a.run.summary_path.empty() ? "" : ", summary ", a.run.summary_path.c_str(), s.steps,
                    s.real_time_factor, s.cpu_real_time_factor, s.mean_step_us, s.mean_collide_us, s.mean_solve_us,
                    s.mean_contacts);
+    if (s.interrupted && g_signal != 0) return 128 + g_signal;
     return s.outcome == "diverged" ? 1 : 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "rover_sim: %s\n", e.what());
     return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "rover_sim: cannot write an output: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rover_sim: internal error: %s\n", e.what());
     return 1;

@@ -8,6 +8,7 @@
 #include "mobmanip/ik.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/sim/controller.hpp"
+#include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/teleop.hpp"
 
 namespace mobmanip::sim {
@@ -33,7 +34,8 @@ double min_jerk_rate(double tau) {
 }
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
-constexpr double kApproachHeight = 0.08;  // m, reach: the tool comes onto the target along its axis from this far
+constexpr double kApproachHeight = 0.08;   // m, reach: the tool comes onto the target along its axis from this far
+constexpr double kMaxArmLineLength = 2.0;  // m, longer than any line the arm can follow (twice its reach)
 
 }  // namespace
 
@@ -135,8 +137,13 @@ struct MissionController::Impl {
       }
       case MissionTask::Type::TurnInPlace: return 2.0 * kPiD / t.rate + 10.0;
       case MissionTask::Type::Reach: return 120.0;
-      default: return 60.0;
+      // tasks of a given length never time out before it has passed
+      case MissionTask::Type::Wait:
+      case MissionTask::Type::Teleop: return t.duration + 1.0;
+      case MissionTask::Type::ArmJoints: return t.duration + 30.0;
+      case MissionTask::Type::ArmLine: return kMaxArmLineLength / t.speed + 60.0;
     }
+    return 60.0;
   }
 
   // ---- drive towards a point; returns true when within tolerance ----
@@ -283,7 +290,12 @@ struct MissionController::Impl {
   void teleop_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
     if (phase == Phase::Start) {
       device = TeleopDevice::open(t.device);
-      if (!device) {
+      if (!device && t.device != "none")  // never a silent "completed" without an operator
+        throw InputError(world.path + ":" + std::to_string(t.line) + ": <teleop> '" + t.name +
+                         "' needs an input device (device=\"" + t.device +
+                         "\"): " + teleop_unavailable_reason(t.device) +
+                         "; run rover_sim in a terminal, plug in a joystick, or give device=\"none\" to skip the task");
+      if (!device) {  // device="none": the task is skipped, its goal not reached
         stop_wheels(c);
         next_task(false, kNaN);
         return;

@@ -12,36 +12,19 @@
 
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/model_loader.hpp"
+#include "mobmanip/sim/output_file.hpp"
 #include "mobmanip/sim/run.hpp"
 #include "mobmanip/sim/simulation.hpp"
 #include "mobmanip/stability.hpp"
+#include "text.hpp"
 
 namespace mobmanip::sim {
 namespace {
 
+using detail::json_number;
+using detail::json_string;
+
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-
-// a FILE* that is always closed; rows go into a large stdio buffer, flushed at the end
-class OutputFile {
- public:
-  OutputFile(const std::string& path, const char* what) {
-    if (path.empty()) return;
-    f_ = std::fopen(path.c_str(), "wb");
-    if (!f_) throw InputError("option --" + std::string(what) + ": cannot write '" + path + "'");
-    std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);
-  }
-  ~OutputFile() { close(); }
-  OutputFile(const OutputFile&) = delete;
-  OutputFile& operator=(const OutputFile&) = delete;
-  std::FILE* get() const { return f_; }
-  void close() {
-    if (f_) std::fclose(f_);
-    f_ = nullptr;
-  }
-
- private:
-  std::FILE* f_ = nullptr;
-};
 
 // force-angle margin (rad) of the support polygon of the wheels in contact (all six when fewer than 3)
 double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity) {
@@ -62,7 +45,7 @@ double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d&
   return r.status == StabilityStatus::Ok ? r.min_force_angle : std::numeric_limits<double>::quiet_NaN();
 }
 
-void write_row(std::FILE* f, const RoverState& s, const Eigen::Vector3d& tool_cmd, double margin) {
+void write_row(OutputFile& f, const RoverState& s, const Eigen::Vector3d& tool_cmd, double margin) {
   char buf[1024];
   int n = std::snprintf(buf, sizeof buf, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", s.time,
                         s.body.translation.x(), s.body.translation.y(), s.body.translation.z(), s.roll, s.pitch, s.yaw,
@@ -88,31 +71,7 @@ void write_row(std::FILE* f, const RoverState& s, const Eigen::Vector3d& tool_cm
   else
     n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",");
   n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%d\n", s.contacts);
-  std::fwrite(buf, 1, static_cast<std::size_t>(n), f);
-}
-
-std::string json_number(double x, const char* fmt = "%.9g") {
-  if (!std::isfinite(x)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, x);
-  return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  f.write(buf, static_cast<std::size_t>(n));
 }
 
 }  // namespace
@@ -176,9 +135,10 @@ RunSummary run_simulation(const RunOptions& opt) {
   Controller& controller = opt.controller ? *opt.controller : static_cast<Controller&>(mission);
   controller.start(sim.model(), sim.world());
 
-  OutputFile telemetry(opt.telemetry_path, "telemetry");
-  OutputFile summary_file(opt.summary_path, "summary");  // opened now: a bad path fails before the run
-  if (telemetry.get()) std::fprintf(telemetry.get(), "%s\n", telemetry_header().c_str());
+  // both opened now, under temporary names: a bad path fails before the run, a killed run leaves no torn file
+  OutputFile telemetry(opt.telemetry_path, "--telemetry");
+  OutputFile summary_file(opt.summary_path, "--summary");
+  telemetry.write(telemetry_header() + "\n");
 
   RunSummary sum;
   sum.world = world.name;
@@ -231,8 +191,8 @@ RunSummary run_simulation(const RunOptions& opt) {
       margin = stability_margin(s, total_mass, gravity);
       if (std::isfinite(margin)) sum.min_stability_margin = std::min(sum.min_stability_margin, margin);
     }
-    if (telemetry.get() && step % telemetry_every == 0) {
-      write_row(telemetry.get(), s, controller.tool_target(), margin);
+    if (telemetry.is_open() && step % telemetry_every == 0) {
+      write_row(telemetry, s, controller.tool_target(), margin);
       ++sum.telemetry_rows;
     }
     if (opt.frame_sink && frame_every > 0 && step % frame_every == 0) {
@@ -330,7 +290,11 @@ RunSummary run_simulation(const RunOptions& opt) {
     if (outcome.empty()) outcome = world.mission.empty() ? "completed" : "timeout";
     sum.steps = sim.steps();
   } catch (...) {
-    if (telemetry.get()) std::fflush(telemetry.get());
+    // a run that fails midway keeps what it wrote: the telemetry rows so far, the frames so far
+    try {
+      telemetry.commit();
+    } catch (const OutputError&) {  // the failure being reported may be this very file's
+    }
     if (opt.frame_sink) opt.frame_sink->end();
     throw;
   }
@@ -360,12 +324,10 @@ RunSummary run_simulation(const RunOptions& opt) {
   sum.final_yaw = s.yaw * kRadToDeg;
   sum.goals = controller.goals();
   if (opt.frame_sink) sum.frames_written = opt.frame_sink->end();
-  telemetry.close();
-
-  if (summary_file.get()) {
-    const std::string text = summary_json(sum);
-    std::fwrite(text.data(), 1, text.size(), summary_file.get());
-    summary_file.close();
+  telemetry.commit();
+  if (summary_file.is_open()) {
+    summary_file.write(summary_json(sum));
+    summary_file.commit();
   }
   return sum;
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <map>
 #include <mutex>
 
 #include "mobmanip/sim/error.hpp"
@@ -29,15 +30,19 @@ enum GeomTag : std::intptr_t { kTagWheel0 = 0, kTagRover = 16, kTagStatic = 32, 
 // that bounds it (micrometres, the bits above; 0 = unbounded: planes, heightfields). The broad phase
 // tests bounding boxes; the spheres reject most of the pairs whose boxes overlap only by their corners
 // before the (costly, for convex rocks: libccd) narrow phase runs.
+// The radius is clamped to [0, kMaxBoundRadius] before the conversion (world limits keep real geoms far
+// inside it), and the bits are packed unsigned: no overflow, no shift of a negative value.
+constexpr double kMaxBoundRadius = 1e9;  // m: 1e15 micrometres, well within 55 bits
 void* tag_ptr(std::intptr_t tag, double bound_radius = 0.0) {
-  const auto r = static_cast<std::intptr_t>(std::llround(bound_radius * 1e6));
-  return reinterpret_cast<void*>((r << 8) | (tag + 1));
+  const double r_m = std::isfinite(bound_radius) ? std::clamp(bound_radius, 0.0, kMaxBoundRadius) : kMaxBoundRadius;
+  const auto r = static_cast<std::uintptr_t>(std::llround(r_m * 1e6));
+  return reinterpret_cast<void*>((r << 8) | static_cast<std::uintptr_t>(tag + 1));
 }
 std::intptr_t geom_tag(dGeomID g) {
   return (reinterpret_cast<std::intptr_t>(dGeomGetData(g)) & 0xff) - 1;
 }
 double geom_bound(dGeomID g) {
-  return static_cast<double>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)) >> 8) * 1e-6;
+  return static_cast<double>(reinterpret_cast<std::uintptr_t>(dGeomGetData(g)) >> 8) * 1e-6;
 }
 
 void ode_init_once() {
@@ -101,7 +106,7 @@ struct Simulation::Impl {
   std::vector<double> joint_initial;  // joint angle at spawn (arm.q; else 0): ODE's hinge angle reads 0 there
   Eigen::Matrix3d level = Eigen::Matrix3d::Identity();  // simulated frame -> level frame of a slope
   bool sloped = false;
-  std::vector<double> servo_integral;               // per joint, rad s
+  std::vector<double> servo_integral;  // per joint, rad s
   std::vector<dGeomID> rover_geoms;
   std::array<dJointID, kWheelCount> wheel_joint{}, steer_joint{};
   std::array<int, 5> arm_joint_index{};
@@ -196,7 +201,8 @@ struct Simulation::Impl {
         const auto p = static_cast<std::size_t>(j.parent_link), c = static_cast<std::size_t>(j.child_link);
         if (done[p] && !done[c]) {
           T[c] = T[p] * j.origin;
-          const double q0 = joint_initial.empty() ? 0.0 : joint_initial[static_cast<std::size_t>(&j - model.joints.data())];
+          const double q0 =
+              joint_initial.empty() ? 0.0 : joint_initial[static_cast<std::size_t>(&j - model.joints.data())];
           if (q0 != 0.0) {
             if (j.type == JointType::Prismatic)
               T[c].translation += T[c].rotation * (q0 * j.axis.normalized());
@@ -370,10 +376,15 @@ struct Simulation::Impl {
       }
       ++field;
     }
+    std::map<double, int> marker_mesh;  // one sphere mesh per radius, shared by the markers of that radius
     for (const auto& mk : world.markers) {
-      scene.meshes.push_back(detail::sphere_mesh(mk.radius));
+      auto it = marker_mesh.find(mk.radius);
+      if (it == marker_mesh.end()) {
+        scene.meshes.push_back(detail::sphere_mesh(mk.radius));
+        it = marker_mesh.emplace(mk.radius, static_cast<int>(scene.meshes.size()) - 1).first;
+      }
       SceneObject o;
-      o.mesh = static_cast<int>(scene.meshes.size()) - 1;
+      o.mesh = it->second;
       o.local.translation = mk.position;
       o.rgba = mk.rgba;
       o.cast_shadow = false;
@@ -447,9 +458,9 @@ struct Simulation::Impl {
         const Joint& jt = model.joints[static_cast<std::size_t>(aj)];
         const double q = world.rover.arm_q[i];
         if (jt.type != JointType::Continuous && jt.upper > jt.lower && (q < jt.lower || q > jt.upper))
-          throw InputError("option --set: arm.q: joint " + std::to_string(i + 1) + " (" + jt.name + ") = " +
-                           std::to_string(q) + " rad is outside its limits [" + std::to_string(jt.lower) + ", " +
-                           std::to_string(jt.upper) + "]");
+          throw InputError("option --set: arm.q: joint " + std::to_string(i + 1) + " (" + jt.name +
+                           ") = " + std::to_string(q) + " rad is outside its limits [" + std::to_string(jt.lower) +
+                           ", " + std::to_string(jt.upper) + "]");
         joint_initial[static_cast<std::size_t>(aj)] = q;
       }
     }

@@ -7,6 +7,8 @@
 // cells its bounding box covers; a query visits the cells of the moving geom's box, tests each candidate
 // box once (a stamp per geom) and calls back on overlaps. Geoms without a useful box (planes,
 // heightfields, boxes larger than `max_cells` cells) are always candidates. No allocation after build().
+// Memory is bounded whatever the world's extent: the cell grows (doubling from `cell`) until the grid has
+// at most kMaxGridCells cells and kMaxGridItems (geom, cell) entries.
 
 #include <ode/ode.h>
 
@@ -19,6 +21,9 @@ namespace mobmanip::sim::detail {
 
 class StaticGrid {
  public:
+  static constexpr double kMaxGridCells = 1 << 20;  // 4 MB of row starts
+  static constexpr double kMaxGridItems = 1 << 22;  // 16 MB of entries
+
   /// Lists the geoms (their boxes as they are now) in cells of `cell` metres.
   void build(const std::vector<dGeomID>& geoms, double cell = 0.5, int max_cells = 4096) {
     cell_ = cell;
@@ -52,8 +57,9 @@ class StaticGrid {
     if (bounded_.empty()) return;
     x0_ = lo_x;
     y0_ = lo_y;
-    nx_ = std::max(1, static_cast<int>(std::ceil((hi_x - lo_x) / cell)) + 1);
-    ny_ = std::max(1, static_cast<int>(std::ceil((hi_y - lo_y) / cell)) + 1);
+    while (grid_cells(hi_x - lo_x, hi_y - lo_y) > kMaxGridCells || grid_items() > kMaxGridItems) cell_ *= 2.0;
+    nx_ = static_cast<int>(std::ceil((hi_x - lo_x) / cell_)) + 1;
+    ny_ = static_cast<int>(std::ceil((hi_y - lo_y) / cell_)) + 1;
     // counting pass, then fill (compressed rows: cell c holds items_[start_[c] .. start_[c + 1]))
     std::vector<int> count(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
     for_each_cell_of(boxes_, [&](int, int c) { ++count[static_cast<std::size_t>(c)]; });
@@ -89,13 +95,30 @@ class StaticGrid {
   }
 
   std::size_t bounded_count() const { return bounded_.size(); }
+  /// The cell size the grid chose (m): `cell` of build(), or larger for a wide world.
+  double cell_size() const { return cell_; }
+  /// Cells of the grid.
+  std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }
 
  private:
   static bool overlap(const std::array<dReal, 6>& s, const std::array<dReal, 6>& b) {
     return !(s[0] > b[1] || s[1] < b[0] || s[2] > b[3] || s[3] < b[2] || s[4] > b[5] || s[5] < b[4]);
   }
-  int clamp_x(double x) const { return std::clamp(static_cast<int>(std::floor((x - x0_) / cell_)), 0, nx_ - 1); }
-  int clamp_y(double y) const { return std::clamp(static_cast<int>(std::floor((y - y0_) / cell_)), 0, ny_ - 1); }
+  // the cell index of a coordinate, clamped in floating point first: no out-of-range conversion to int
+  static int clamp_index(double u, int n) {
+    return static_cast<int>(std::clamp(std::floor(u), 0.0, static_cast<double>(n - 1)));
+  }
+  int clamp_x(double x) const { return clamp_index((x - x0_) / cell_, nx_); }
+  int clamp_y(double y) const { return clamp_index((y - y0_) / cell_, ny_); }
+  double grid_cells(double width, double height) const {
+    return (std::ceil(width / cell_) + 1.0) * (std::ceil(height / cell_) + 1.0);
+  }
+  double grid_items() const {  // (geom, cell) entries at the current cell size
+    double n = 0.0;
+    for (const auto& b : boxes_)
+      n += (std::floor((b[1] - b[0]) / cell_) + 2.0) * (std::floor((b[3] - b[2]) / cell_) + 2.0);
+    return n;
+  }
   template <class F>
   void for_each_cell_of(const std::vector<std::array<dReal, 6>>& boxes, F f) const {
     for (std::size_t n = 0; n < boxes.size(); ++n) {

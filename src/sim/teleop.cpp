@@ -140,4 +140,13 @@ std::unique_ptr<TeleopDevice> TeleopDevice::open(const std::string& kind) {
   return nullptr;
 }
 
+std::string teleop_unavailable_reason(const std::string& kind) {
+  if (kind == "none") return "the device is none";
+  const std::string joystick = "no joystick at /dev/input/js0..3";
+  const std::string keyboard = "stdin is not a terminal";
+  if (kind == "joystick") return joystick;
+  if (kind == "keyboard") return keyboard;
+  return joystick + " and " + keyboard;
+}
+
 }  // namespace mobmanip::sim

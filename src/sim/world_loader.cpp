@@ -3,7 +3,6 @@
 #include <tinyxml2.h>
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -16,12 +15,16 @@
 #include <sstream>
 
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/world.hpp"
+#include "text.hpp"
 
 namespace mobmanip::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::format_number;
+using detail::quote;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // One element being read: checks that only known attributes are present and parses them.
@@ -49,31 +52,34 @@ class Element {
     return v ? std::string(v) : fallback;
   }
 
-  // a list of finite numbers; exactly `n` of them when n > 0
-  std::vector<double> numbers(const char* name, int n) const {
+  // a list of finite numbers, each within +-bound; exactly `n` of them when n > 0
+  std::vector<double> numbers(const char* name, int n, double bound = HUGE_VAL) const {
     const char* v = e_->Attribute(name);
     std::vector<double> out;
     std::istringstream in(v ? v : "");
     std::string tok;
     while (in >> tok) {
-      char* end = nullptr;
-      errno = 0;
-      const double x = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-        fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: bad number '" + tok + "'");
+      double x = 0.0;
+      if (!detail::parse_finite(tok, x)) fail(attr(name) + ": bad number " + quote(tok));
+      if (std::fabs(x) > bound)
+        fail(attr(name) + ": " + format_number(x) + " is beyond the limit of +-" + format_number(bound) +
+             " (docs/world-format.md, limits)");
       out.push_back(x);
+      if (out.size() > 64) fail(attr(name) + ": too many numbers");
     }
     if (n > 0 && static_cast<int>(out.size()) != n)
-      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: expected " + std::to_string(n) +
-           " numbers, got " + std::to_string(out.size()) + " ('" + (v ? v : "") + "')");
+      fail(attr(name) + ": expected " + std::to_string(n) + " numbers, got " + std::to_string(out.size()) + " (" +
+           quote(v ? v : "") + ")");
     return out;
   }
+  // "attribute 'size' of <box>", the start of a message about an attribute
+  std::string attr(const char* name) const { return "attribute '" + std::string(name) + "' of <" + e_->Name() + ">"; }
   void number(const char* name, double& out, double lo = -HUGE_VAL, double hi = HUGE_VAL) const {
     if (!has(name)) return;
     const double x = numbers(name, 1)[0];
     if (x < lo || x > hi)
-      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: " + fmt(x) + " is out of range [" + fmt(lo) +
-           ", " + fmt(hi) + "]");
+      fail(attr(name) + ": " + format_number(x) + " is out of range [" + format_number(lo) + ", " + format_number(hi) +
+           "]");
     out = x;
   }
   void angle(const char* name, double& out_rad, double lo_deg = -HUGE_VAL, double hi_deg = HUGE_VAL) const {
@@ -84,8 +90,7 @@ class Element {
   void integer(const char* name, int& out, int lo, int hi) const {
     if (!has(name)) return;
     const double x = numbers(name, 1)[0];
-    if (x != std::floor(x))
-      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: '" + text(name) + "' is not an integer");
+    if (x != std::floor(x)) fail(attr(name) + ": " + quote(text(name)) + " is not an integer");
     double d = x;
     number(name, d, lo, hi);
     out = static_cast<int>(d);
@@ -96,14 +101,15 @@ class Element {
     integer(name, v, 0, 2147483647);
     out = static_cast<std::uint64_t>(v);
   }
-  void vec3(const char* name, Eigen::Vector3d& out) const {
+  // three numbers; a position (the default bound) lies within +-kMaxCoordinate of the origin
+  void vec3(const char* name, Eigen::Vector3d& out, double bound = kMaxCoordinate) const {
     if (!has(name)) return;
-    const auto v = numbers(name, 3);
+    const auto v = numbers(name, 3, bound);
     out = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   void angles3(const char* name, Eigen::Vector3d& out_rad) const {
     if (!has(name)) return;
-    const auto v = numbers(name, 3);
+    const auto v = numbers(name, 3, 360.0);
     out_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kDeg;
   }
   void rgba(const char* name, Eigen::Vector4f& out) const {
@@ -111,7 +117,7 @@ class Element {
     const auto v = numbers(name, 4);
     for (int i = 0; i < 4; ++i) {
       if (v[static_cast<std::size_t>(i)] < 0.0 || v[static_cast<std::size_t>(i)] > 1.0)
-        fail("attribute '" + std::string(name) + "': colour components are in [0, 1]");
+        fail(attr(name) + ": colour components are in [0, 1]");
       out[i] = static_cast<float>(v[static_cast<std::size_t>(i)]);
     }
   }
@@ -123,7 +129,7 @@ class Element {
     else if (v == "false" || v == "0")
       out = false;
     else
-      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: expected true or false, got '" + v + "'");
+      fail(attr(name) + ": expected true or false, got " + quote(v));
   }
   void choice(const char* name, std::string& out, const std::set<std::string>& options) const {
     if (!has(name)) return;
@@ -131,29 +137,33 @@ class Element {
     if (!options.count(v)) {
       std::string list;
       for (const auto& o : options) list += (list.empty() ? "" : "|") + o;
-      fail("attribute '" + std::string(name) + "' of <" + e_->Name() + ">: '" + v + "' is not one of " + list);
+      fail(attr(name) + ": " + quote(v) + " is not one of " + list);
     }
     out = v;
   }
-  // a file path relative to the world file, which must exist
+  // a file: a path relative to the world file, an absolute one, or package://mobmanip/... (the project's
+  // data folder: urdf/, meshes/, worlds/; see package_path.hpp); it must exist
   void path(const char* name, std::string& out, const std::string& world_dir) const {
     if (!has(name)) return;
     const std::string v = text(name);
-    if (v.empty()) fail("attribute '" + std::string(name) + "' of <" + e_->Name() + "> is empty");
-    fs::path p(v);
-    if (p.is_relative()) p = fs::path(world_dir) / p;
+    if (v.empty()) fail(attr(name) + " is empty");
+    fs::path p;
+    if (is_package_uri(v)) {
+      std::string searched;
+      p = resolve_package_uri(v, &searched);
+      if (p.empty()) fail("file not found: " + quote(v) + " (looked in " + searched + ")");
+    } else {
+      if (has_uri_scheme(v)) fail(attr(name) + ": " + quote(v) + ": only package://mobmanip/ paths are known");
+      p = fs::path(v);
+      if (p.is_relative()) p = fs::path(world_dir) / p;
+    }
     p = p.lexically_normal();
     std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) fail("file not found: '" + v + "' (" + p.string() + ")");
+    if (!fs::is_regular_file(p, ec)) fail("file not found: " + quote(v) + " (" + p.string() + ")");
     out = p.string();
   }
   void require(const char* name) const {
     if (!has(name)) fail("<" + std::string(e_->Name()) + "> needs the attribute '" + name + "'");
-  }
-  static std::string fmt(double x) {
-    std::ostringstream o;
-    o << x;
-    return o.str();
   }
 
  private:
@@ -167,9 +177,45 @@ void check_no_children(const tinyxml2::XMLElement* e, const std::string& file) {
                      e->Name() + "> (it takes no child elements)");
 }
 
+// tinyxml2's error in words, without its internal names (XML_ERROR_..., ErrorID=)
+std::string xml_error_text(const tinyxml2::XMLDocument& doc) {
+  using namespace tinyxml2;
+  std::string what;
+  switch (doc.ErrorID()) {
+    case XML_ERROR_PARSING_ELEMENT: what = "an element cannot be read"; break;
+    case XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute cannot be read (a missing quote or '=')"; break;
+    case XML_ERROR_PARSING_TEXT: what = "text cannot be read"; break;
+    case XML_ERROR_PARSING_CDATA: what = "a CDATA section cannot be read"; break;
+    case XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
+    case XML_ERROR_PARSING_DECLARATION: what = "the <?xml ...?> declaration cannot be read"; break;
+    case XML_ERROR_PARSING_UNKNOWN: what = "an unknown <!...> construct"; break;
+    case XML_ERROR_EMPTY_DOCUMENT: what = "the file is empty (no <world> element)"; break;
+    case XML_ERROR_MISMATCHED_ELEMENT: what = "an element is closed by the wrong end tag"; break;
+    case XML_ELEMENT_DEPTH_EXCEEDED: what = "elements nested too deeply"; break;
+    default: what = "the file is not well-formed XML"; break;
+  }
+  // tinyxml2 ends its message with the element concerned ("...: XMLElement name=rover")
+  const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
+  const auto at = full.find("name=");
+  if (at != std::string::npos) what += " (near <" + full.substr(at + 5, 40) + ">)";
+  return what;
+}
+
+// names of one kind must differ (a second "w" in the summary's goals could not be told apart)
+void unique_name(const std::string& file, int line, const std::string& kind, const std::string& name,
+                 std::map<std::string, int>& seen) {
+  const std::string where = file + ":" + std::to_string(line) + ": ";
+  if (name.empty()) throw InputError(where + "attribute 'name' of <" + kind + "> is empty");
+  const auto [it, fresh] = seen.emplace(name, line);
+  if (!fresh)
+    throw InputError(where + "<" + kind + "> name " + quote(name) + " is already used on line " +
+                     std::to_string(it->second));
+}
+
 void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldDescription& w) {
   Element(m, file, {});
   int index = 0;
+  std::map<std::string, int> task_names;  // the tasks are the summary's goals: one name each
   for (const tinyxml2::XMLElement* t = m->FirstChildElement(); t; t = t->NextSiblingElement(), ++index) {
     check_no_children(t, file);
     MissionTask task;
@@ -251,6 +297,7 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       throw InputError(file + ":" + std::to_string(t->GetLineNum()) + ": unknown element <" + kind +
                        "> in <mission> (allowed: drive_to, turn_in_place, arm_line, arm_joints, reach, wait, teleop)");
     }
+    unique_name(file, task.line, kind, task.name, task_names);
     w.mission.push_back(task);
   }
 }
@@ -260,11 +307,8 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
 WorldDescription parse_world(const std::string& xml, const std::string& path) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    const char* detail = doc.ErrorStr();
-    std::string msg = detail ? detail : "malformed XML";
-    for (char& ch : msg)
-      if (ch == '\n' || ch == '\r') ch = ' ';
-    throw InputError(path + ":" + std::to_string(std::max(1, doc.ErrorLineNum())) + ": XML error: " + msg);
+    throw InputError(path + ":" + std::to_string(std::max(1, doc.ErrorLineNum())) +
+                     ": malformed XML: " + xml_error_text(doc));
   }
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "world")
@@ -284,6 +328,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
 
   bool have_rover = false;
   std::set<std::string> singletons;
+  std::map<std::string, int> box_names, marker_names;
   for (const tinyxml2::XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string kind = c->Name();
     auto once = [&]() {
@@ -300,8 +345,8 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       once();
       Element e(c, path, {"dt", "gravity", "iterations", "sor", "erp", "cfm", "space"});
       auto& p = w.physics;
-      e.number("dt", p.dt, 1e-5, 0.05);
-      e.vec3("gravity", p.gravity);
+      e.number("dt", p.dt, kMinDt, kMaxDt);
+      e.vec3("gravity", p.gravity, kMaxGravity);
       e.integer("iterations", p.iterations, 1, 500);
       e.number("sor", p.sor, 0.1, 2.0);
       e.number("erp", p.erp, 0.0, 1.0);
@@ -355,7 +400,8 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       e.path("png", h.png, dir);
       if (e.has("size")) {
         const auto s = e.numbers("size", 2);
-        if (s[0] <= 0.0 || s[1] <= 0.0) e.fail("attribute 'size' of <heightfield>: extents must be positive");
+        if (s[0] < 0.1 || s[1] < 0.1 || s[0] > kMaxExtent || s[1] > kMaxExtent)
+          e.fail(e.attr("size") + ": extents are in [0.1, " + format_number(kMaxExtent) + "] m");
         h.size = Eigen::Vector2d(s[0], s[1]);
       }
       if (e.has("samples")) {
@@ -368,6 +414,11 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
         h.samples_x = static_cast<int>(s[0]);
         h.samples_y = static_cast<int>(s[1]);
       }
+      if (h.png.empty() && (h.size.x() / (h.samples_x - 1) < kMinHeightfieldCell ||
+                            h.size.y() / (h.samples_y - 1) < kMinHeightfieldCell))
+        e.fail("<heightfield>: cells of " + format_number(h.size.x() / (h.samples_x - 1)) + " x " +
+               format_number(h.size.y() / (h.samples_y - 1)) + " m are smaller than " +
+               format_number(kMinHeightfieldCell) + " m (fewer samples or a larger size)");
       e.vec3("position", h.position);
       e.number("amplitude", h.amplitude, 0.0, 100.0);
       e.number("feature", h.feature, 1e-3, 1e4);
@@ -379,22 +430,23 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       Element e(c, path, {"count", "seed", "size", "region", "density", "dynamic", "shape", "embed"});
       RockField r;
       r.line = e.line();
-      e.integer("count", r.count, 0, 100000);
+      e.boolean("dynamic", r.dynamic);
+      e.integer("count", r.count, 0, r.dynamic ? kMaxDynamicRocks : kMaxStaticRocks);
       e.seed("seed", r.seed);
       if (e.has("size")) {
         const auto s = e.numbers("size", 2);
-        if (s[0] <= 0.0 || s[1] < s[0]) e.fail("attribute 'size' of <rocks>: expected 0 < min <= max");
+        if (s[0] < kMinExtent || s[1] < s[0] || s[1] > 10.0)
+          e.fail(e.attr("size") + ": expected " + format_number(kMinExtent) + " <= min <= max <= 10 (m)");
         r.size_min = s[0];
         r.size_max = s[1];
       }
       if (e.has("region")) {
-        const auto g = e.numbers("region", 4);
+        const auto g = e.numbers("region", 4, kMaxCoordinate);
         if (g[2] <= g[0] || g[3] <= g[1])
           e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
         r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
       }
       e.number("density", r.density, 1.0, 1e5);
-      e.boolean("dynamic", r.dynamic);
       e.choice("shape", r.shape, {"convex", "trimesh"});
       e.number("embed", r.embed, 0.0, 0.9);
       w.rocks.push_back(r);
@@ -405,7 +457,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       e.vec3("position", s.position);
       e.angle("yaw_deg", s.yaw, -360.0, 360.0);
       e.integer("steps", s.steps, 1, 200);
-      e.number("rise", s.rise, 0.001, 5.0);
+      e.number("rise", s.rise, kMinExtent, 5.0);
       e.number("run", s.run, 0.01, 50.0);
       e.number("width", s.width, 0.01, 100.0);
       e.number("landing", s.landing, 0.0, 1000.0);
@@ -418,16 +470,19 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       e.angle("yaw_deg", r.yaw, -360.0, 360.0);
       e.number("length", r.length, 0.01, 1000.0);
       e.number("width", r.width, 0.01, 1000.0);
-      e.number("height", r.height, 0.001, 100.0);
+      e.number("height", r.height, kMinExtent, 100.0);
       w.ramps.push_back(r);
     } else if (kind == "box") {
       Element e(c, path, {"name", "position", "size", "rpy_deg", "mass", "rgba"});
       BoxSpec b;
       b.line = e.line();
       b.name = e.text("name", "box_" + std::to_string(w.boxes.size() + 1));
+      unique_name(path, e.line(), "box", b.name, box_names);
       e.vec3("position", b.position);
-      e.vec3("size", b.size);
-      if ((b.size.array() <= 0.0).any()) e.fail("attribute 'size' of <box>: extents must be positive");
+      e.vec3("size", b.size, HUGE_VAL);
+      if ((b.size.array() < kMinExtent).any() || (b.size.array() > kMaxExtent).any())
+        e.fail(e.attr("size") + ": extents are in [" + format_number(kMinExtent) + ", " + format_number(kMaxExtent) +
+               "] m");
       e.angles3("rpy_deg", b.rpy);
       e.number("mass", b.mass, 0.0, 1e6);
       e.rgba("rgba", b.rgba);
@@ -436,6 +491,9 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       Element e(c, path, {"name", "position", "radius", "rgba"});
       MarkerSpec m;
       m.name = e.text("name", "marker_" + std::to_string(w.markers.size() + 1));
+      unique_name(path, e.line(), "marker", m.name, marker_names);
+      if (static_cast<int>(w.markers.size()) >= kMaxMarkers)
+        e.fail("more than " + std::to_string(kMaxMarkers) + " markers (docs/world-format.md, limits)");
       e.vec3("position", m.position);
       e.number("radius", m.radius, 1e-4, 10.0);
       e.rgba("rgba", m.rgba);
@@ -495,114 +553,6 @@ WorldDescription load_world(const std::string& path) {
   return parse_world(text.str(), path);
 }
 
-namespace {
-
-struct OverrideKey {
-  const char* key;
-  const char* help;
-  double lo, hi;
-  std::function<void(WorldDescription&, double)> apply;
-};
-
-const std::vector<OverrideKey>& override_table() {
-  static const std::vector<OverrideKey> table = {
-      {"physics.dt", "step size (s)", 1e-5, 0.05, [](WorldDescription& w, double v) { w.physics.dt = v; }},
-      {"physics.iterations", "quickstep iterations", 1, 500,
-       [](WorldDescription& w, double v) { w.physics.iterations = static_cast<int>(v); }},
-      {"physics.sor", "quickstep over-relaxation", 0.1, 2.0, [](WorldDescription& w, double v) { w.physics.sor = v; }},
-      {"physics.erp", "joint ERP", 0.0, 1.0, [](WorldDescription& w, double v) { w.physics.erp = v; }},
-      {"physics.cfm", "joint CFM", 0.0, 1.0, [](WorldDescription& w, double v) { w.physics.cfm = v; }},
-      {"friction", "wheel friction mu and mu2 together", 0.0, 100.0,
-       [](WorldDescription& w, double v) { w.contact.mu = w.contact.mu2 = v; }},
-      {"contact.mu", "wheel friction along the rolling direction", 0.0, 100.0,
-       [](WorldDescription& w, double v) { w.contact.mu = v; }},
-      {"contact.mu2", "wheel friction along the axle", 0.0, 100.0,
-       [](WorldDescription& w, double v) { w.contact.mu2 = v; }},
-      {"contact.slip1", "longitudinal force-dependent slip", 0.0, 1.0,
-       [](WorldDescription& w, double v) { w.contact.slip1 = v; }},
-      {"contact.slip2", "lateral force-dependent slip", 0.0, 1.0,
-       [](WorldDescription& w, double v) { w.contact.slip2 = v; }},
-      {"contact.stiffness", "contact stiffness (N/m)", 1.0, 1e12,
-       [](WorldDescription& w, double v) { w.contact.stiffness = v; }},
-      {"contact.damping", "contact damping (N s/m)", 0.0, 1e12,
-       [](WorldDescription& w, double v) { w.contact.damping = v; }},
-      {"contact.obstacle_mu", "friction of non-wheel contacts", 0.0, 100.0,
-       [](WorldDescription& w, double v) { w.contact.obstacle_mu = v; }},
-      {"speed", "cruise speed of drive tasks (m/s)", 0.0, 5.0,
-       [](WorldDescription& w, double v) { w.rover.speed = v; }},
-      {"wheel_radius", "radius of every wheel (m)", 0.01, 2.0,
-       [](WorldDescription& w, double v) { w.rover.wheel_radius = v; }},
-      {"wheel_torque", "wheel motor torque limit (N m)", 0.0, 1e5,
-       [](WorldDescription& w, double v) { w.rover.wheel_torque = v; }},
-      {"rover.x", "spawn x (m)", -1e6, 1e6, [](WorldDescription& w, double v) { w.rover.position.x() = v; }},
-      {"rover.y", "spawn y (m)", -1e6, 1e6, [](WorldDescription& w, double v) { w.rover.position.y() = v; }},
-      {"rover.yaw_deg", "spawn heading (deg)", -360, 360,
-       [](WorldDescription& w, double v) { w.rover.rpy.z() = v * kDeg; }},
-      {"rover.control_rate", "controller rate (Hz)", 1.0, 10000.0,
-       [](WorldDescription& w, double v) { w.rover.control_rate = v; }},
-      {"step_height", "rise of every stairs step (m)", 0.001, 5.0,
-       [](WorldDescription& w, double v) {
-         for (auto& s : w.stairs) s.rise = v;
-       }},
-      {"stairs.run", "tread depth of every stairs step (m)", 0.01, 50.0,
-       [](WorldDescription& w, double v) {
-         for (auto& s : w.stairs) s.run = v;
-       }},
-      {"rocks.count", "number of rocks of every rock field", 0, 100000,
-       [](WorldDescription& w, double v) {
-         for (auto& r : w.rocks) r.count = static_cast<int>(v);
-       }},
-      {"rocks.size_max", "largest rock diameter (m)", 1e-3, 10.0,
-       [](WorldDescription& w, double v) {
-         for (auto& r : w.rocks) {
-           r.size_max = v;
-           r.size_min = std::min(r.size_min, v);
-         }
-       }},
-      {"terrain.amplitude", "heightfield amplitude (m)", 0.0, 100.0,
-       [](WorldDescription& w, double v) {
-         for (auto& h : w.heightfields) h.amplitude = v;
-       }},
-      {"suspension.locked", "1: rocker and bogie joints held rigid at their spawn angles (0: free)", 0, 1,
-       [](WorldDescription& w, double v) { w.rover.suspension_locked = v != 0.0; }},
-      {"slope_deg", "ground slope (deg): gravity tilted, as on a uniform slope of the ground", 0.0, 89.0,
-       [](WorldDescription& w, double v) { w.physics.slope = v * kDeg; }},
-      {"slope_dir_deg", "uphill direction of slope_deg (deg from world +x towards +y; default 0)", -360, 360,
-       [](WorldDescription& w, double v) { w.physics.slope_dir = v * kDeg; }},
-      {"telemetry.rate", "telemetry rows per second (Hz)", 0.1, 10000.0,
-       [](WorldDescription& w, double v) { w.telemetry_rate = v; }},
-      {"outcome.tip_angle_deg", "tip-over angle (deg)", 1.0, 180.0,
-       [](WorldDescription& w, double v) { w.outcome.tip_angle = v * kDeg; }},
-      {"outcome.stuck_time", "time without progress that counts as stuck (s)", 0.1, 1e6,
-       [](WorldDescription& w, double v) { w.outcome.stuck_time = v; }},
-  };
-  return table;
-}
-
-constexpr const char* kArmQKey = "arm.q";
-constexpr const char* kArmQHelp = "initial arm joints a,b,c,d,e (rad), within the joint limits; the servos hold them";
-
-// arm.q=a,b,c,d,e: five finite numbers (the joint limits are checked when the rover model is loaded)
-void apply_arm_q(WorldDescription& world, const std::string& value) {
-  std::vector<double> q;
-  std::string tok;
-  std::istringstream in(value);
-  while (std::getline(in, tok, ',')) {
-    char* end = nullptr;
-    errno = 0;
-    const double x = std::strtod(tok.c_str(), &end);
-    if (tok.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-      throw InputError("option --set: arm.q: bad number '" + tok + "' (expected five angles in rad: a,b,c,d,e)");
-    q.push_back(x);
-  }
-  if (q.size() != 5 || (!value.empty() && value.back() == ','))
-    throw InputError("option --set: arm.q=" + value + ": expected five angles in rad, a,b,c,d,e");
-  for (int i = 0; i < 5; ++i) world.rover.arm_q[i] = q[static_cast<std::size_t>(i)];
-  world.rover.has_arm_q = true;
-}
-
-}  // namespace
-
 Eigen::Matrix3d slope_rotation(const PhysicsSettings& p) {
   if (p.slope == 0.0) return Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d rz = Eigen::AngleAxisd(p.slope_dir, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -612,39 +562,6 @@ Eigen::Matrix3d slope_rotation(const PhysicsSettings& p) {
 Eigen::Vector3d effective_gravity(const PhysicsSettings& p) {
   if (p.slope == 0.0) return p.gravity;
   return slope_rotation(p).transpose() * p.gravity;
-}
-
-std::vector<std::pair<std::string, std::string>> world_override_keys() {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& k : override_table()) out.emplace_back(k.key, k.help);
-  out.emplace_back(kArmQKey, kArmQHelp);
-  return out;
-}
-
-void apply_world_override(WorldDescription& world, const std::string& key, const std::string& value) {
-  if (key == kArmQKey) {
-    apply_arm_q(world, value);
-    return;
-  }
-  for (const auto& k : override_table()) {
-    if (key != k.key) continue;
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-      throw InputError("option --set: " + key + ": bad number '" + value + "'");
-    if (v < k.lo || v > k.hi)
-      throw InputError("option --set: " + key + "=" + value + " is out of range [" + Element::fmt(k.lo) + ", " +
-                       Element::fmt(k.hi) + "]");
-    if ((key == "physics.iterations" || key == "rocks.count" || key == "suspension.locked") && v != std::floor(v))
-      throw InputError("option --set: " + key + "=" + value + " is not an integer");
-    k.apply(world, v);
-    return;
-  }
-  std::string list;
-  for (const auto& k : override_table()) list += (list.empty() ? "" : ", ") + std::string(k.key);
-  list += std::string(", ") + kArmQKey;
-  throw InputError("option --set: unknown key '" + key + "' (known: " + list + ")");
 }
 
 std::string find_world_file(const std::string& name, const std::string& installed_dir) {

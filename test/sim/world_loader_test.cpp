@@ -92,11 +92,11 @@ TEST(WorldLoader, BadNumbersNameTheirLine) {
 }
 
 TEST(WorldLoader, FixedCamerasParseAndBadOnesNameTheirLine) {
-  const WorldDescription w = parse_world(
-      "<world>\n" + kRover +
-          "<ground/>\n<camera name=\"arm\" eye=\"1 -2 0.5\" target=\"0.25 0 0.4\" fov_deg=\"35\"/>\n"
-          "<camera name=\"far\" eye=\"-9 0 4\" target=\"0 0 0\"/>\n</world>",
-      source_path("worlds/cams.world"));
+  const WorldDescription w =
+      parse_world("<world>\n" + kRover +
+                      "<ground/>\n<camera name=\"arm\" eye=\"1 -2 0.5\" target=\"0.25 0 0.4\" fov_deg=\"35\"/>\n"
+                      "<camera name=\"far\" eye=\"-9 0 4\" target=\"0 0 0\"/>\n</world>",
+                  source_path("worlds/cams.world"));
   ASSERT_EQ(w.cameras.size(), 2u);
   EXPECT_EQ(w.cameras[0].name, "arm");
   EXPECT_EQ(w.cameras[0].line, 4);
@@ -117,8 +117,10 @@ TEST(WorldLoader, FixedCamerasParseAndBadOnesNameTheirLine) {
   expect_error_at(head + "<camera name=\"a\" target=\"0 0 0\"/>\n</world>", 4, "needs the attribute 'eye'");
   expect_error_at(head + "<camera name=\"a\" eye=\"0 0 0\" target=\"0 0 0\"/>\n</world>", 4, "must differ");
   expect_error_at(head + "<camera name=\"side\" eye=\"1 0 1\" target=\"0 0 0\"/>\n</world>", 4, "built-in");
-  expect_error_at(head + "<camera name=\"a\" eye=\"1 0 1\" target=\"0 0 0\"/>\n<camera name=\"a\" eye=\"2 0 1\" "
-                  "target=\"0 0 0\"/>\n</world>", 5, "already used on line 4");
+  expect_error_at(head +
+                      "<camera name=\"a\" eye=\"1 0 1\" target=\"0 0 0\"/>\n<camera name=\"a\" eye=\"2 0 1\" "
+                      "target=\"0 0 0\"/>\n</world>",
+                  5, "already used on line 4");
 }
 
 TEST(WorldLoader, NanPoseIsRejected) {
@@ -134,7 +136,8 @@ TEST(WorldLoader, MissingUrdfNamesItsLine) {
 }
 
 TEST(WorldLoader, MalformedXmlNamesItsLine) {
-  expect_error_at("<world>\n" + kRover + "<ground>\n</world>", 3, "XML error");
+  expect_error_at("<world>\n" + kRover + "<ground>\n</world>", 3,
+                  "malformed XML: an element is closed by the wrong end tag");
 }
 
 TEST(WorldLoader, OverridesApplyAndRejectBadKeys) {
@@ -188,8 +191,8 @@ namespace mobmanip::sim::test {
 namespace {
 
 TEST(WorldLoader, EmptyAndBinaryFilesNameLine1) {
-  expect_error_at("", 1, "XML error");
-  expect_error_at(std::string("\x01\x02\xff garbage <", 14), 1, "XML error");
+  expect_error_at("", 1, "malformed XML: the file is empty");
+  expect_error_at(std::string("\x01\x02\xff garbage <", 14), 1, "malformed XML");
   expect_error_at("<robot/>", 1, "root element must be <world>");
 }
 

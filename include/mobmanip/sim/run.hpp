@@ -6,8 +6,9 @@
 /// Outcomes (checked after every step, in this order): `diverged` (a NaN, or a body faster than the
 /// world's <outcome> limits), `tipped_over` (|roll| or |pitch| beyond tip_angle), `stuck` (the controller
 /// drives but the body moved less than stuck_distance in stuck_time), `completed` (the controller
-/// finished), `timeout` (the duration ran out). An interrupt (SIGINT) ends the run as `timeout` with
-/// `interrupted` set. Telemetry and summary are written and flushed in every case.
+/// finished), `timeout` (the duration ran out). An interrupt (SIGINT, SIGTERM, SIGHUP in rover_sim) ends the
+/// run as `timeout` with `interrupted` set. Telemetry and summary are written under temporary names and
+/// renamed when complete (OutputFile); a run that fails midway keeps the telemetry rows it wrote.
 
 #include <atomic>
 #include <cstdint>
@@ -39,9 +40,9 @@ struct RenderOptions {
   std::string frames_dir;  ///< --frames DIR: PNG frames
   std::string video_path;  ///< --video FILE.mp4
   int fps = 30;
-  int width = 1280, height = 720;
-  std::string camera = "chase";  ///< chase | side | top | the name of a <camera> of the world file
-  bool fixed = false;            ///< a world-file camera: the three below are used
+  int width = 640, height = 480;  ///< pixels; 640x480 renders in real time on one core (docs/rendering.md)
+  std::string camera = "chase";   ///< chase | side | top | the name of a <camera> of the world file
+  bool fixed = false;             ///< a world-file camera: the three below are used
   Eigen::Vector3d fixed_eye = Eigen::Vector3d::Zero(), fixed_target = Eigen::Vector3d::UnitX();  ///< m, world
   double fov_deg = 50.0;  ///< vertical field of view (deg)
   bool enabled() const { return !frames_dir.empty() || !video_path.empty(); }
@@ -63,7 +64,7 @@ struct RunOptions {
   double fps = 30.0;                                           ///< frame rate for frame_sink (sim time)
 };
 
-/// The summary of a run (the summary JSON of DESIGN.md).
+/// The summary of a run (the summary JSON of docs/simulator.md).
 struct RunSummary {
   std::string world, outcome = "timeout";
   std::uint64_t seed = 0;
@@ -86,14 +87,14 @@ struct RunSummary {
   double max_differential_error_deg = 0.0;  ///< max |pitch - mean rocker world pitch| (deg), a physics check
 };
 
-/// \brief Runs one simulation. \throws InputError for bad input (world file, URDF, --set values);
-/// other exceptions are internal errors. Outputs written before a failure are flushed.
+/// \brief Runs one simulation. \throws InputError for bad input (world file, URDF, --set values, an output
+/// path that cannot be created, a teleop task without an input device); OutputError when an output cannot
+/// be written; other exceptions are internal errors. Telemetry written before a failure is kept.
 RunSummary run_simulation(const RunOptions& options);
 
-/// The summary as JSON text (DESIGN.md keys, plus `interrupted`, `max_differential_error_deg`,
-/// `telemetry_rows`, `mean_step_us` and `mean_contacts`). The CPU time and the collide / solve split stay
-/// out of it (the only timing keys are wall_time_s, real_time_factor and mean_step_us): rover_sim prints
-/// them in its closing line.
+/// The summary as JSON text (the keys of docs/simulator.md, "Summary JSON"). The CPU time and the collide / solve split
+/// stay out of it (the only timing keys are wall_time_s, real_time_factor and mean_step_us): rover_sim prints them in
+/// its closing line.
 std::string summary_json(const RunSummary& summary);
 
 /// The telemetry CSV header line (no newline).

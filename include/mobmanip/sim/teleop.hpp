@@ -39,6 +39,10 @@ class TeleopDevice {
   static std::unique_ptr<TeleopDevice> open(const std::string& kind);
 };
 
+/// Why open(kind) finds no device, in words for a message ("no joystick at /dev/input/js0..3 and stdin
+/// is not a terminal").
+std::string teleop_unavailable_reason(const std::string& kind);
+
 /// Applies one key (a byte; arrow keys arrive as 'A'..'D' after ESC '[') to `input`.
 void apply_teleop_key(char key, TeleopInput& input);
 /// Applies one Linux joystick event (type: 1 button, 2 axis; value -32767 .. 32767) to `input`.

@@ -13,6 +13,23 @@
 
 namespace mobmanip::sim {
 
+/// \name Limits of a world file (docs/world-format.md, "Limits"): what ODE and the step loop can take.
+/// Values beyond them are input errors, never an abort inside ODE or a run that cannot finish.
+///@{
+inline constexpr double kMaxCoordinate = 1e5;        ///< m, every coordinate of a position (100 km from the origin)
+inline constexpr double kMinExtent = 1e-3;           ///< m, the smallest size of a box, step, ramp or rock
+inline constexpr double kMaxExtent = 1e4;            ///< m, the largest size of a box, ramp or heightfield
+inline constexpr double kMinHeightfieldCell = 1e-3;  ///< m, the smallest heightfield cell
+inline constexpr double kMinDt = 1e-5;               ///< s, the smallest physics step
+/// s, the largest physics step: what the validation tests cover (flat ground stays within 0.5 deg of
+/// level at it; 0.01 s tilts the rover by 47 deg)
+inline constexpr double kMaxDt = 0.002;
+inline constexpr int kMaxStaticRocks = 100000;  ///< rocks of one static field
+inline constexpr int kMaxDynamicRocks = 1000;   ///< rocks of one dynamic field (each is a body with contacts)
+inline constexpr int kMaxMarkers = 10000;       ///< markers of a world
+inline constexpr double kMaxGravity = 1000.0;   ///< m/s^2, the largest gravity component
+///@}
+
 /// Rigid-body solver settings (<physics>).
 struct PhysicsSettings {
   double dt = 0.001;                         ///< s, the fixed step of dWorldQuickStep
@@ -54,14 +71,14 @@ struct RoverSpawn {
   std::string urdf;                                    ///< absolute path of the URDF
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, body (base_link) origin; z is added to the ground
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< rad, roll pitch yaw of the body at spawn
-  double clearance = 0.01;        ///< m, height of the wheels' bottom above the terrain below them at spawn
-  double speed = 0.3;             ///< m/s, default cruise speed of drive tasks
-  double wheel_radius = 0.0;      ///< m, overrides every wheel's radius when > 0
-  double wheel_torque = 0.0;      ///< N m, overrides the wheel motors' torque limit when > 0
-  double steer_gain = 20.0;       ///< 1/s, steering servo proportional gain
-  double arm_gain = 20.0;         ///< 1/s, arm servo proportional gain
-  double passive_friction = 0.2;  ///< N m, Coulomb friction of the passive rocker and bogie hinges
-  double control_rate = 100.0;    ///< Hz, how often the controller runs
+  double clearance = 0.01;         ///< m, height of the wheels' bottom above the terrain below them at spawn
+  double speed = 0.3;              ///< m/s, default cruise speed of drive tasks
+  double wheel_radius = 0.0;       ///< m, overrides every wheel's radius when > 0
+  double wheel_torque = 0.0;       ///< N m, overrides the wheel motors' torque limit when > 0
+  double steer_gain = 20.0;        ///< 1/s, steering servo proportional gain
+  double arm_gain = 20.0;          ///< 1/s, arm servo proportional gain
+  double passive_friction = 0.2;   ///< N m, Coulomb friction of the passive rocker and bogie hinges
+  double control_rate = 100.0;     ///< Hz, how often the controller runs
   bool suspension_locked = false;  ///< `--set suspension.locked=1`: rockers and bogies held rigid at spawn
   bool has_arm_q = false;          ///< `--set arm.q=...` given: the arm starts at arm_q
   Eigen::Matrix<double, 5, 1> arm_q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad, initial arm joints
@@ -145,7 +162,7 @@ struct MarkerSpec {
 struct CameraSpec {
   int line = 0;
   std::string name;
-  Eigen::Vector3d eye{-4.0, -4.0, 3.0};            ///< m, world
+  Eigen::Vector3d eye{-4.0, -4.0, 3.0};              ///< m, world
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< m, world
   double fov_deg = 50.0;                             ///< vertical field of view (deg)
 };
@@ -209,12 +226,38 @@ WorldDescription load_world(const std::string& path);
 /// \brief Parses a world from XML text (`path` names it in messages and anchors relative paths).
 WorldDescription parse_world(const std::string& xml, const std::string& path);
 
-/// \brief Applies one `--set KEY=VALUE` override (keys: `world_override_keys()`).
-/// \throws InputError "option --set: ..." for an unknown key or a bad value.
+/// The kind of value a parameter takes.
+enum class ParameterType { Number, Integer, Boolean, List };
+/// "number", "integer", "boolean" or "list".
+const char* to_string(ParameterType type);
+
+/// \brief One parameter a run can override with `--set KEY=VALUE`: one row of the parameter schema
+/// (`rover_sim --set help [--json]`, docs/simulator.md).
+struct ParameterInfo {
+  std::string key;  ///< `physics.dt`, `friction`, `arm.q`, ...
+  ParameterType type = ParameterType::Number;
+  std::string unit;             ///< "s", "m", "deg", "N m", ... ("" for none)
+  double min = 0.0, max = 0.0;  ///< the accepted range (a list: of each element)
+  bool has_default = true;      ///< false: the default comes from the rover's URDF or the world's elements
+  double default_value = 0.0;   ///< the value a world file that says nothing gets (a list: of each element)
+  int count = 1;                ///< values of a List (comma-separated)
+  std::string applies_to;       ///< the world element the key changes ("stairs", "rocks", ...), "" = always there
+  std::string help;             ///< one line
+};
+
+/// The parameter schema: every key apply_world_override() accepts, in a fixed order.
+const std::vector<ParameterInfo>& world_parameters();
+
+/// \brief Applies one `--set KEY=VALUE` override.
+/// \throws InputError "option --set: ..." for an unknown key, a bad or out-of-range value, or a key whose
+///         element the world does not have (`rocks.count` on a world without <rocks>).
 void apply_world_override(WorldDescription& world, const std::string& key, const std::string& value);
 
-/// The keys apply_world_override() accepts, with a one-line description each.
-std::vector<std::pair<std::string, std::string>> world_override_keys();
+/// The schema as text, one line per key: key, type, unit, default, range, help.
+std::string world_parameters_text();
+/// \brief The schema as one JSON object: {"parameters": [{"key", "type", "unit", "default", "min", "max",
+/// "count" (lists), "applies_to", "help"}, ...]}; "default" is null where the URDF or the world decides it.
+std::string world_parameters_json();
 
 /// \brief Finds a world file: `name` as given, then in ./worlds/, then in `installed_dir`.
 /// \return The path found, or an empty string.
