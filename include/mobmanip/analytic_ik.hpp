@@ -11,9 +11,11 @@
 /// The arm plane can face the target (q1 = atan2(y, x)) or turn its back to it (q1 + pi, r < 0):
 /// up to four solutions (shoulder front/back x elbow up/down), each checked against the joint limits.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "mobmanip/detail/rotation_check.hpp"
 #include "mobmanip/paper_arm.hpp"
 
 namespace mobmanip {
@@ -23,7 +25,7 @@ enum class AnalyticIkStatus {
   Ok,            ///< at least one solution within the joint limits
   OutOfLimits,   ///< the target is reachable by the geometry, but no solution is within the limits
   Unreachable,   ///< no branch reaches the target (too far, too close, or an inconsistent pose)
-  InvalidInput,  ///< NaN or inf in the target
+  InvalidInput,  ///< NaN or inf in an input, a negative tolerance, or a target rotation that is not a rotation
 };
 
 /// Human-readable name of a status.
@@ -41,6 +43,10 @@ inline const char* to_string(AnalyticIkStatus s) {
 struct AnalyticIkBranch {
   bool shoulder_back = false;  ///< q1 = azimuth of the target + pi (the arm reaches over its back)
   bool elbow_up = false;       ///< q3 < 0 (for the front shoulder, the elbow above the shoulder-wrist line)
+  /// solve_position_pitch only: the requested roll does not fit the q5 limits on this shoulder, so q5 is
+  /// the other roll of the same tool axis (+ pi): the tool frame is the requested one turned half a turn
+  /// about the tool axis. Always false from solve_pose.
+  bool roll_flipped = false;
 };
 
 /// All closed-form solutions within the joint limits (at most 4), and a status. Each joint angle is given
@@ -81,11 +87,17 @@ inline bool fit_in_limits(double& x, double lo, double hi) {
   return false;
 }
 
+/// Below this, relative to the arm's reach (for a position) or to 1 (for a unit direction), a horizontal
+/// component is taken for zero: the point is on the base axis, the direction vertical.
+inline constexpr double kOnAxis = 1e-12;
+
 /// \brief Solves the planar part for one q1 and adds the (up to two) solutions to `out`.
 /// \param[in] r, h Target in the arm plane (m): radial from the base axis along (cos q1, sin q1), height
 ///            above the shoulder. \param[in] psi, s_psi, c_psi The tool axis' plane angle and its sine and cosine.
+/// \param[in] roll_mod_pi When q5 cannot be within its limits, q5 + pi may be used instead (the same tool
+///            axis, the frame turned half a turn about it); such solutions are marked roll_flipped.
 inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double s_psi, double c_psi,
-                            double q5, bool back, AnalyticIkSolutions& out) {
+                            double q5, bool back, bool roll_mod_pi, AnalyticIkSolutions& out) {
   const PaperArmParameters& p = arm.parameters();
   // phi = q2 + q3 + q4 = psi - pi/2: sin phi = -cos psi, cos phi = sin psi
   const double sp = -c_psi, cp = s_psi;
@@ -98,7 +110,14 @@ inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, 
   const int n_elbow = c3 == 1.0 || c3 == -1.0 ? 1 : 2;  // a stretched or folded arm has one elbow
   out.geometric_count += n_elbow;
   // q1 and q5 are shared by both elbows: when either cannot be within its limits, skip the trigonometry
-  if (!fit_in_limits(q1, p.lower[0], p.upper[0]) || !fit_in_limits(q5, p.lower[4], p.upper[4])) return;
+  if (!fit_in_limits(q1, p.lower[0], p.upper[0])) return;
+  bool flipped = false;
+  if (!fit_in_limits(q5, p.lower[4], p.upper[4])) {
+    if (!roll_mod_pi) return;
+    q5 += kPi;
+    if (!fit_in_limits(q5, p.lower[4], p.upper[4])) return;
+    flipped = true;
+  }
   const double q3_abs = std::acos(c3);
   const double s3_abs = std::sqrt(std::max(0.0, 1.0 - c3 * c3));
   for (int e = 0; e < n_elbow; ++e) {
@@ -114,7 +133,7 @@ inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, 
     }
     if (in && out.count < 4) {
       out.q[static_cast<std::size_t>(out.count)] = q;
-      out.branch[static_cast<std::size_t>(out.count)] = AnalyticIkBranch{back, q3 < 0.0};
+      out.branch[static_cast<std::size_t>(out.count)] = AnalyticIkBranch{back, q3 < 0.0, flipped};
       ++out.count;
     }
   }
@@ -130,15 +149,26 @@ inline void finish_status(AnalyticIkSolutions& out) {
 
 /// \brief Closed-form IK for a tool position and the pitch of the tool axis (+ the roll joint).
 ///
+/// The task is 5D: the position and the pitch fix the tool point and the direction of the tool axis (in
+/// the vertical plane through the base axis and the target); every branch reaching them is returned. The
+/// roll about that axis is not part of the task, but q5 must be given a value, and `roll` chooses it:
+/// the requested roll is met exactly when q5 can be within its limits, otherwise modulo pi (q5 + pi: the
+/// same axis, the tool frame turned half a turn about it, e.g. the same grasp for a two-finger gripper),
+/// marked AnalyticIkBranch::roll_flipped. So the back-shoulder branches are not lost to a roll the q5
+/// limits cannot give there; for the exact tool frame use solve_pose, or keep only the unflipped solutions.
+///
 /// \param[in] arm The arm (its l1..l5 and limits).
 /// \param[in] position Tool position in the arm base frame (m).
 /// \param[in] pitch Elevation of the tool axis z5 above the horizontal (rad), measured in the vertical
 ///            plane through the base axis and the target, positive upward, 0 = pointing away from the
 ///            base axis; pi/2 = tool axis up, -pi/2 = down (grasping from above).
 /// \param[in] roll The tool's roll about its axis (rad): q5 of the front-shoulder solutions; the back-shoulder
-///            ones get roll + pi, so that every solution reaches the same tool frame.
-/// \param[in] azimuth_hint q1 (rad) used when the target lies on the base axis, where q1 is free.
-/// \return Every solution within the limits (at most 4) with its branch; status explains an empty set.
+///            ones get roll + pi, so that every solution reaches the same tool frame (each up to the half turn
+///            described above).
+/// \param[in] azimuth_hint q1 (rad) used when the target lies on the base axis (within 1e-12 of the reach),
+///            where q1 is free.
+/// \return Every solution within the limits (at most 4) with its branch; status explains an empty set
+///         (InvalidInput for a NaN or inf argument).
 inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen::Vector3d& position, double pitch,
                                                 double roll = 0.0, double azimuth_hint = 0.0) {
   AnalyticIkSolutions out;
@@ -146,48 +176,67 @@ inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen
     return out;
   }
   const double rho = std::sqrt(position.x() * position.x() + position.y() * position.y());
-  const double azimuth = rho > 1e-12 ? std::atan2(position.y(), position.x()) : azimuth_hint;
+  const double azimuth =
+      rho > detail::kOnAxis * arm.reach_bound() ? std::atan2(position.y(), position.x()) : azimuth_hint;
   const double h = position.z() - arm.parameters().l1;
   // facing the target: r = +rho, plane angle psi = pitch; back to it: r = -rho, psi = pi - pitch
   double sp, cp;
   detail::sincos(pitch, sp, cp);
-  detail::solve_arm_plane(arm, azimuth, rho, h, pitch, sp, cp, roll, false, out);
+  detail::solve_arm_plane(arm, azimuth, rho, h, pitch, sp, cp, roll, false, true, out);
   // the back shoulder reverses x4 and y4: the same tool frame needs q5 = roll + pi there
-  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll + kPi, true, out);
+  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll + kPi, true, true, out);
   detail::finish_status(out);
   return out;
 }
 
 /// \brief Closed-form IK for a full tool pose (6D) of the 5-DOF arm.
 ///
-/// A 5-DOF arm reaches only poses whose tool axis lies in a vertical plane through the base axis and
-/// the tool point; other poses are reported Unreachable (their best approximation is a task for
-/// solve_ik with weights). \param[in] tolerance m and rad allowed for that consistency.
+/// A 5-DOF arm reaches only poses whose tool point and tool axis lie in one vertical plane through the
+/// base axis; other poses are reported Unreachable (their best approximation is a task for solve_ik with
+/// weights). The plane's azimuth is taken from the tool point or from the tool axis, whichever is farther
+/// from the base axis relative to its own scale (the reach for the point, 1 for the axis), so that a tool
+/// point on or near the base axis does not decide it by its rounding; when both are on the axis (within
+/// min(tolerance, 1e-12)), azimuth_hint is used.
+///
+/// \param[in] tolerance Relative consistency allowed (>= 0): the tool point may be off the arm plane by
+///            tolerance * arm.reach_bound() (m), the tool axis by tolerance (rad).
+/// \param[in] azimuth_hint q1 (rad) when the plane is free (the tool point on the base axis, the axis vertical).
+/// \return Every solution within the limits (at most 4); InvalidInput for a NaN or inf argument, a negative
+///         tolerance, or a target rotation that is not one (detail::is_rotation: orthonormal within 1e-6,
+///         det > 0).
 inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, double tolerance = 1e-9,
                                       double azimuth_hint = 0.0) {
   AnalyticIkSolutions out;
-  if (!target.translation.allFinite() || !target.rotation.allFinite() || !std::isfinite(azimuth_hint)) return out;
+  if (!target.translation.allFinite() || !target.rotation.allFinite() || !std::isfinite(azimuth_hint) ||
+      !std::isfinite(tolerance) || !(tolerance >= 0.0) || !detail::is_rotation(target.rotation)) {
+    return out;
+  }
   const Eigen::Vector3d& p = target.translation;
   const Eigen::Vector3d a = target.rotation.col(2), x5 = target.rotation.col(0);
-  // the arm plane: through the base axis and the tool point, or the tool axis when the point is on it
-  double azimuth = azimuth_hint;
-  if (p.x() * p.x() + p.y() * p.y() > 1e-18) {
-    azimuth = std::atan2(p.y(), p.x());
-  } else if (a.x() * a.x() + a.y() * a.y() > 1e-18) {
-    azimuth = std::atan2(a.y(), a.x());
-  }
+  // the arm plane's radial direction u = (c1, s1, 0) is parallel to the horizontal part of the tool point
+  // and to that of the tool axis: take the better conditioned (the rounding of p is relative to the reach)
+  const double reach = arm.reach_bound();
   const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
-  double c1, s1;
-  if (rho > 1e-9) {
-    c1 = p.x() / rho;
-    s1 = p.y() / rho;
+  const double axy = std::sqrt(a.x() * a.x() + a.y() * a.y());
+  double azimuth = azimuth_hint, c1, s1;
+  if (std::max(rho / reach, axy) > std::min(tolerance, detail::kOnAxis)) {
+    if (rho / reach >= axy) {
+      c1 = p.x() / rho;
+      s1 = p.y() / rho;
+    } else {
+      // a_xy = -sin(q234) u: the sign is the front shoulder's, facing the tool point
+      const double sign = p.x() * a.x() + p.y() * a.y() < 0.0 ? -1.0 : 1.0;
+      c1 = sign * a.x() / axy;
+      s1 = sign * a.y() / axy;
+    }
+    azimuth = std::atan2(s1, c1);
   } else {
     detail::sincos(azimuth, s1, c1);
   }
   // front plane: radial u = (c1, s1, 0), normal n = (s1, -c1, 0); the back plane reverses both, which
   // turns psi into pi - psi, x4 and y4 into -x4 and -y4 (so q5 into q5 + pi), r into -r
   const Eigen::Vector3d u(c1, s1, 0.0), n(s1, -c1, 0.0);
-  if (std::fabs(p.dot(n)) > tolerance || std::fabs(a.dot(n)) > tolerance) {  // not in the arm plane
+  if (std::fabs(p.dot(n)) > tolerance * reach || std::fabs(a.dot(n)) > tolerance) {  // not in the arm plane
     detail::finish_status(out);
     return out;
   }
@@ -199,8 +248,8 @@ inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, 
   const Eigen::Vector3d x4(s_psi * c1, s_psi * s1, -c_psi), y4(-s1, c1, 0.0);
   const double q5 = std::atan2(x5.dot(y4), x5.dot(x4));
   const double r = p.dot(u), h = p.z() - arm.parameters().l1;
-  detail::solve_arm_plane(arm, azimuth, r, h, psi, s_psi, c_psi, q5, false, out);
-  detail::solve_arm_plane(arm, azimuth + kPi, -r, h, kPi - psi, s_psi, -c_psi, q5 + kPi, true, out);
+  detail::solve_arm_plane(arm, azimuth, r, h, psi, s_psi, c_psi, q5, false, false, out);
+  detail::solve_arm_plane(arm, azimuth + kPi, -r, h, kPi - psi, s_psi, -c_psi, q5 + kPi, true, false, out);
   detail::finish_status(out);
   return out;
 }
