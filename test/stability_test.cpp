@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "mobmanip/detail/random.hpp"
 #include "mobmanip/paper_arm.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 
@@ -134,6 +135,63 @@ TEST(Stability, HullIsCounterClockwiseWhateverTheInputOrder) {
     EXPECT_GT(a.x() * b.y() - a.y() * b.x(), 0.0);  // left turns only
     EXPECT_NEAR(r.edges[i].force_angle, std::atan(1.0), 1e-14);
   }
+}
+
+// The middle wheels of a flat rover lie on its side edges; placed anywhere in the world (turned, moved,
+// scaled), rounding moves them off those edges by ~1e-16 of the coordinates, and they must still be dropped:
+// the polygon is the four corners and the measure that of the rover at the origin.
+TEST(Stability, MiddleContactsCollinearUpToRoundingAreDropped) {
+  const std::array<Vector3d, 6> p0 = flat_contacts();
+  mobmanip::detail::SplitMix64 rng(71);
+  for (const double scale : {1e-3, 1.0, 1e3}) {
+    const double h = 0.5 * scale, m = 50.0;
+    const StabilityResult ref =
+        mobmanip::force_angle_stability(std::array<Vector3d, 6>{{scale * p0[0], scale * p0[1], scale * p0[2],
+                                                                 scale * p0[3], scale * p0[4], scale * p0[5]}},
+                                        MassPoint{m, Vector3d(0, 0, h)});
+    ASSERT_EQ(ref.edge_count, 4);
+    for (int k = 0; k < 500; ++k) {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), Vector3d::UnitZ()).toRotationMatrix();
+      const Vector3d t(rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0), rng.uniform(-1.0, 1.0));
+      std::array<Vector3d, 6> p;
+      for (int i = 0; i < 6; ++i) p[i] = R * (scale * p0[i]) + scale * t;
+      const StabilityResult r = mobmanip::force_angle_stability(p, MassPoint{m, R * Vector3d(0, 0, h) + scale * t});
+      ASSERT_EQ(r.status, StabilityStatus::Ok);
+      ASSERT_EQ(r.edge_count, 4) << "scale " << scale << ", case " << k;
+      for (int i = 0; i < 4; ++i) {  // only corner wheels (1, 3, 4, 6: indices 0, 2, 3, 5) are vertices
+        EXPECT_NE(r.edges[i].from, 1);
+        EXPECT_NE(r.edges[i].from, 4);
+      }
+      EXPECT_NEAR(r.min_measure, ref.min_measure, 1e-9 * std::fabs(ref.min_measure));
+      EXPECT_NEAR(r.min_force_angle, ref.min_force_angle, 1e-9);
+    }
+  }
+}
+
+// A middle contact off the edge by a physical amount (1e-6 of the edge, 0.8 um on this rover) is a vertex
+// when outside and dropped when inside; three contacts collinear up to rounding are no polygon.
+TEST(Stability, CollinearToleranceIsRelativeToTheEdge) {
+  for (const double scale : {1e-3, 1.0, 1e3}) {
+    std::array<Vector3d, 6> p = flat_contacts();
+    for (auto& x : p) x *= scale;
+    const double off = 1e-6 * 0.8 * scale;
+    p[1].y() += off;  // left middle wheel pushed out
+    p[4].y() += off;  // right middle wheel pushed in
+    const StabilityResult r = mobmanip::force_angle_stability(p, MassPoint{1.0, Vector3d(0, 0, scale)});
+    ASSERT_EQ(r.status, StabilityStatus::Ok);
+    EXPECT_EQ(r.edge_count, 5) << scale;
+    bool left_middle = false;
+    for (int i = 0; i < r.edge_count; ++i) {
+      left_middle = left_middle || r.edges[i].from == 1;
+      EXPECT_NE(r.edges[i].from, 4);
+    }
+    EXPECT_TRUE(left_middle);
+  }
+  // three points on a line turned by 1 rad: collinear up to rounding
+  const Vector3d d(std::cos(1.0), std::sin(1.0), 0.0);
+  std::array<Vector3d, 3> line{{Vector3d(3, 4, 0), Vector3d(3, 4, 0) + 0.7 * d, Vector3d(3, 4, 0) + 1.3 * d}};
+  EXPECT_EQ(mobmanip::force_angle_stability(line, MassPoint{1.0, Vector3d(3, 4, 1)}).status,
+            StabilityStatus::DegenerateSupport);
 }
 
 TEST(Stability, DegenerateAndInvalidInputs) {

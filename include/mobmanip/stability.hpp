@@ -78,7 +78,7 @@ MassPoint chain_center_of_mass(const Chain& chain, const Eigen::Matrix<double, s
 /// How a stability evaluation ended.
 enum class StabilityStatus {
   Ok,                 ///< at least three contacts span a polygon; the measure is valid
-  DegenerateSupport,  ///< fewer than three non-collinear contacts (seen from above): no polygon
+  DegenerateSupport,  ///< fewer than three non-collinear contacts (seen from above; detail::kCollinearTolerance)
   ZeroForce,          ///< the net force acting about some edge vanishes: no force angle
   InvalidInput,       ///< NaN / inf, a count outside [0, kMaxContacts], or a non-positive mass
 };
@@ -124,7 +124,20 @@ inline double turn_xy(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
 
-/// Convex hull of the xy projections (Andrew's monotone chain), counter-clockwise, collinear points dropped.
+/// A middle point b is collinear with a and c when its distance from the line through them is at most this
+/// fraction of |c - a| (xy projections): far above the rounding of contact coordinates (eps times their
+/// magnitude, up to about 1e5 m from the origin for 0.1 m edges), far below any physical offset.
+inline constexpr double kCollinearTolerance = 1e-9;
+
+/// True when a, b, c (xy projections) turn counter-clockwise by more than kCollinearTolerance: the turn
+/// (b - a) x (c - a) = |c - a| times b's distance from the line a-c.
+inline bool left_turn_xy(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double dx = c.x() - a.x(), dy = c.y() - a.y();
+  return turn_xy(a, b, c) > kCollinearTolerance * (dx * dx + dy * dy);
+}
+
+/// Convex hull of the xy projections (Andrew's monotone chain), counter-clockwise, collinear points dropped
+/// (collinear within kCollinearTolerance, relative to the edge, so that rounding does not keep them).
 /// Writes indices into `hull` and returns their number (0 when count < 3 or all points collinear).
 inline int convex_hull_xy(const Eigen::Vector3d* p, int count, std::array<int, kMaxContacts + 1>& hull) {
   std::array<int, kMaxContacts> order{};
@@ -142,11 +155,11 @@ inline int convex_hull_xy(const Eigen::Vector3d* p, int count, std::array<int, k
   std::array<int, 2 * kMaxContacts + 1> chain{};
   int k = 0;
   for (int i = 0; i < count; ++i) {  // lower chain
-    while (k >= 2 && turn_xy(p[chain[k - 2]], p[chain[k - 1]], p[order[i]]) <= 0.0) --k;
+    while (k >= 2 && !left_turn_xy(p[chain[k - 2]], p[chain[k - 1]], p[order[i]])) --k;
     chain[k++] = order[i];
   }
   for (int i = count - 2, lower = k + 1; i >= 0; --i) {  // upper chain
-    while (k >= lower && turn_xy(p[chain[k - 2]], p[chain[k - 1]], p[order[i]]) <= 0.0) --k;
+    while (k >= lower && !left_turn_xy(p[chain[k - 2]], p[chain[k - 1]], p[order[i]])) --k;
     chain[k++] = order[i];
   }
   const int n = k - 1;  // the last point repeats the first
