@@ -14,6 +14,7 @@ option(MOBMANIP_BUILD_BENCHMARKS "Build mobmanip_bench (Google Benchmark)" OFF)
 option(MOBMANIP_BUILD_SIM "Build mobmanip_sim, mobmanip_render and rover_sim" ${MOBMANIP_TOP_LEVEL})
 option(MOBMANIP_BUILD_EXAMPLES "Build the example programs" ${MOBMANIP_TOP_LEVEL})
 option(MOBMANIP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(MOBMANIP_BUILD_FUZZERS "Build the libFuzzer harnesses fuzz_* (clang; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

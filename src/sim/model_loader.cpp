@@ -51,13 +51,22 @@ std::string format_vector(const Eigen::Vector3d& v) {
 
 // ---- the light XML pass ---------------------------------------------------------------------------------
 
+/// Lines of one <visual> or <collision>: of its shape (<box>, <mesh>, ...) and of its <origin>.
+struct GeometryLines {
+  int shape = 0;
+  int origin = 0;
+};
+
 /// What the tinyxml2 pass learns: line numbers, and the joint tree in document order.
 struct XmlIndex {
   std::map<std::string, int> link_line;
-  std::map<std::string, int> mass_line;     ///< link name -> line of its <inertial><mass>
-  std::map<std::string, int> inertia_line;  ///< link name -> line of its <inertial><inertia>
+  std::map<std::string, int> mass_line;             ///< link name -> line of its <inertial><mass>
+  std::map<std::string, int> inertia_line;          ///< link name -> line of its <inertial><inertia>
+  std::map<std::string, int> inertial_origin_line;  ///< link name -> line of its <inertial><origin>
   std::map<std::string, int> joint_line;
-  std::map<std::string, std::vector<std::pair<std::string, int>>> mesh_lines;  ///< link -> (filename, line)
+  std::map<std::string, int> joint_origin_line;     ///< joint name -> line of its <origin>
+  /// link name -> its <visual>s and <collision>s, in document order (urdfdom keeps that order)
+  std::map<std::string, std::vector<GeometryLines>> visual_lines, collision_lines;
   std::vector<std::string> links_topological;   ///< root first, then breadth first
   std::vector<std::string> joints_topological;  ///< joints_topological[k] is the parent of links[k + 1]
 };
@@ -102,6 +111,12 @@ void check_numbers(const Source& src, const tinyxml2::XMLElement* element, const
     check_numbers(src, c, owner);
 }
 
+/// The line of `e`'s first child `name`, else of `e`.
+int line_of_child(const tinyxml2::XMLElement* e, const char* name) {
+  const tinyxml2::XMLElement* c = e->FirstChildElement(name);
+  return (c ? c : e)->GetLineNum();
+}
+
 const char* required_attribute(const Source& src, const tinyxml2::XMLElement* e, const char* name,
                                const std::string& owner) {
   const char* v = e->Attribute(name);
@@ -141,15 +156,14 @@ XmlIndex scan_xml(const Source& src, const std::string& text) {
       const auto* inertia = inertial->FirstChildElement("inertia");
       index.mass_line[name] = (mass ? mass : inertial)->GetLineNum();
       index.inertia_line[name] = (inertia ? inertia : inertial)->GetLineNum();
+      index.inertial_origin_line[name] = line_of_child(inertial, "origin");
     }
     for (const char* kind : {"visual", "collision"}) {
+      auto& lines = (kind[0] == 'v' ? index.visual_lines : index.collision_lines)[name];
       for (const auto* v = e->FirstChildElement(kind); v != nullptr; v = v->NextSiblingElement(kind)) {
         const auto* g = v->FirstChildElement("geometry");
-        const auto* m = g ? g->FirstChildElement("mesh") : nullptr;
-        if (m != nullptr) {
-          const char* filename = m->Attribute("filename");
-          index.mesh_lines[name].emplace_back(filename ? filename : "", m->GetLineNum());
-        }
+        const auto* shape = g ? g->FirstChildElement() : nullptr;  // urdfdom reads the first child as the shape
+        lines.push_back({(shape ? shape : g ? g : v)->GetLineNum(), line_of_child(v, "origin")});
       }
     }
   }
@@ -163,6 +177,7 @@ XmlIndex scan_xml(const Source& src, const std::string& text) {
     const std::string owner = "joint " + in_quotes(name);
     if (index.joint_line.count(name)) src.fail(e->GetLineNum(), owner + " is defined twice");
     index.joint_line[name] = e->GetLineNum();
+    index.joint_origin_line[name] = line_of_child(e, "origin");
     check_numbers(src, e, owner);
     const auto* p = e->FirstChildElement("parent");
     const auto* c = e->FirstChildElement("child");
@@ -257,8 +272,14 @@ fs::path resolve_mesh_path(const std::string& filename, const fs::path& urdf_dir
   return (p.is_absolute() ? p : urdf_dir / p).lexically_normal();
 }
 
+/// What append_node() saw that the loader rejects.
+struct MeshFaults {
+  double reach = 0.0;        ///< m, the largest |x|, |y| or |z| of a scaled vertex (infinite for a non-finite one)
+  bool bad_index = false;    ///< a face names a vertex its mesh does not have
+};
+
 void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
-                 Mesh& out) {
+                 Mesh& out, MeshFaults& faults) {
   const aiMatrix4x4 transform = parent * node->mTransformation;
   Eigen::Matrix3d linear;
   Eigen::Vector3d offset;
@@ -273,7 +294,11 @@ void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
     const auto base = static_cast<std::uint32_t>(out.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
-      out.vertices.push_back((linear * Eigen::Vector3d(p.x, p.y, p.z) + offset).cast<float>());
+      const Eigen::Vector3d q = linear * Eigen::Vector3d(p.x, p.y, p.z) + offset;
+      const double reach = q.allFinite() ? q.cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+      faults.reach = std::max(faults.reach, reach);
+      // beyond the limit the mesh is rejected; no float conversion of a value a float cannot hold
+      out.vertices.push_back(reach <= kMaxModelSize ? Eigen::Vector3f(q.cast<float>()) : Eigen::Vector3f::Zero());
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       if (mesh->HasNormals()) n = normal_map * Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
       const double length = n.norm();
@@ -283,12 +308,18 @@ void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines are not surfaces
+      if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices ||
+          face.mIndices[2] >= mesh->mNumVertices) {
+        faults.bad_index = true;
+        continue;
+      }
       out.indices.push_back(base + face.mIndices[0]);
       out.indices.push_back(base + face.mIndices[mirrored ? 2 : 1]);
       out.indices.push_back(base + face.mIndices[mirrored ? 1 : 2]);
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) append_node(scene, node->mChildren[c], transform, scale, out);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    append_node(scene, node->mChildren[c], transform, scale, out, faults);
 }
 
 Mesh load_mesh(const fs::path& path, const Eigen::Vector3d& scale, const Source& src, int line, const std::string& owner) {
@@ -302,7 +333,16 @@ Mesh load_mesh(const fs::path& path, const Eigen::Vector3d& scale, const Source&
     src.fail(line, owner + ": cannot read mesh " + in_quotes(path.string()) + ": " + importer.GetErrorString());
   Mesh mesh;
   mesh.path = path.string();
-  append_node(scene, scene->mRootNode, aiMatrix4x4(), scale, mesh);
+  MeshFaults faults;
+  append_node(scene, scene->mRootNode, aiMatrix4x4(), scale, mesh, faults);
+  if (faults.bad_index)
+    src.fail(line, owner + ": mesh " + in_quotes(path.string()) + " has a face with a vertex index out of range");
+  if (!(faults.reach <= kMaxModelSize)) {
+    std::ostringstream what;
+    what << owner << ": mesh " << in_quotes(path.string()) << " scaled by " << format_vector(scale) << " reaches "
+         << faults.reach << " m from the link frame; the limit is " << kMaxModelSize << " m";
+    src.fail(line, what.str());
+  }
   if (mesh.indices.empty()) src.fail(line, owner + ": mesh " + in_quotes(path.string()) + " has no triangles");
   for (std::uint32_t i : mesh.indices) {
     if (mesh.normals[i].squaredNorm() == 0.0f)
@@ -312,6 +352,28 @@ Mesh load_mesh(const fs::path& path, const Eigen::Vector3d& scale, const Source&
 }
 
 // ---- checks ---------------------------------------------------------------------------------------------
+
+std::string format_number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+/// True when x is a size a model may have, in [kMinModelSize, kMaxModelSize] (false for NaN).
+bool is_model_size(double x) { return x >= kMinModelSize && x <= kMaxModelSize; }
+bool is_model_size(const Eigen::Vector3d& v) {
+  return is_model_size(v.x()) && is_model_size(v.y()) && is_model_size(v.z());
+}
+
+/// "[1e-06, 10000] m", for messages.
+std::string size_range() { return "[" + format_number(kMinModelSize) + ", " + format_number(kMaxModelSize) + "] m"; }
+
+/// An <origin> within kMaxModelOffset; `what` names it ("link 'x': <collision> <origin>").
+void check_origin(const Frame& f, const Source& src, int line, const std::string& what) {
+  if (!(f.translation.cwiseAbs().maxCoeff() <= kMaxModelOffset))
+    src.fail(line, what + " xyz " + format_vector(f.translation) + " m is out of range: x, y and z must be within +-" +
+                       format_number(kMaxModelOffset) + " m");
+}
 
 void check_inertial(const Inertial& in, const Source& src, int mass_line, int line, const std::string& owner) {
   if (!(in.mass > 0.0)) {
@@ -412,6 +474,10 @@ class Loader {
     const auto it = index_.joint_line.find(name);
     return it == index_.joint_line.end() ? 0 : it->second;
   }
+  static int line_or(const std::map<std::string, int>& lines, const std::string& name, int fallback) {
+    const auto it = lines.find(name);
+    return it == lines.end() ? fallback : it->second;
+  }
   int joint_line(int j) const { return joint_line(model_.joints[static_cast<std::size_t>(j)].name); }
   Joint& joint(int j) { return model_.joints[static_cast<std::size_t>(j)]; }
   const Link& link(int l) const { return model_.links[static_cast<std::size_t>(l)]; }
@@ -428,24 +494,28 @@ class Loader {
     return 0;
   }
 
-  int mesh_line(const std::string& link_name, const std::string& filename) const {
-    const auto it = index_.mesh_lines.find(link_name);
-    if (it != index_.mesh_lines.end())
-      for (const auto& [name, line] : it->second)
-        if (name == filename) return line;
-    return link_line(link_name);
+  /// The lines of a link's k-th <visual> or <collision> (`lines`: index_.visual_lines or collision_lines).
+  GeometryLines geometry_lines(const std::map<std::string, std::vector<GeometryLines>>& lines,
+                               const std::string& link_name, std::size_t k) const {
+    const auto it = lines.find(link_name);
+    if (it != lines.end() && k < it->second.size()) return it->second[k];
+    return {link_line(link_name), link_line(link_name)};
   }
 
-  Geometry read_geometry(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link_name) {
+  Geometry read_geometry(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link_name,
+                         const char* kind, const GeometryLines& lines) {
     const std::string owner = "link " + in_quotes(link_name);
     Geometry out;
     out.origin = to_frame(origin);
+    check_origin(out.origin, src_, lines.origin, owner + ": <" + kind + "> <origin>");
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& box = static_cast<const urdf::Box&>(g);
         out.type = GeometryType::Box;
         out.box_size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-        if (!(out.box_size.minCoeff() > 0.0)) src_.fail(link_line(link_name), owner + ": box size must be positive");
+        if (!is_model_size(out.box_size))
+          src_.fail(lines.shape, owner + ": <box> size " + format_vector(out.box_size) +
+                                     " m is out of range: each side must be in " + size_range());
         break;
       }
       case urdf::Geometry::CYLINDER: {
@@ -453,32 +523,36 @@ class Loader {
         out.type = GeometryType::Cylinder;
         out.radius = cylinder.radius;
         out.length = cylinder.length;
-        if (!(out.radius > 0.0 && out.length > 0.0))
-          src_.fail(link_line(link_name), owner + ": cylinder radius and length must be positive");
+        if (!(is_model_size(out.radius) && is_model_size(out.length)))
+          src_.fail(lines.shape, owner + ": <cylinder> radius " + format_number(out.radius) + " m, length " +
+                                     format_number(out.length) + " m: both must be in " + size_range());
         break;
       }
       case urdf::Geometry::SPHERE: {
         out.type = GeometryType::Sphere;
         out.radius = static_cast<const urdf::Sphere&>(g).radius;
-        if (!(out.radius > 0.0)) src_.fail(link_line(link_name), owner + ": sphere radius must be positive");
+        if (!is_model_size(out.radius))
+          src_.fail(lines.shape, owner + ": <sphere> radius " + format_number(out.radius) +
+                                     " m is out of range: it must be in " + size_range());
         break;
       }
       case urdf::Geometry::MESH: {
         const auto& m = static_cast<const urdf::Mesh&>(g);
         out.type = GeometryType::Mesh;
-        out.mesh = mesh_index(m, link_name);
+        out.mesh = mesh_index(m, link_name, lines.shape);
         break;
       }
     }
     return out;
   }
 
-  int mesh_index(const urdf::Mesh& m, const std::string& link_name) {
-    const int line = mesh_line(link_name, m.filename);
+  int mesh_index(const urdf::Mesh& m, const std::string& link_name, int line) {
     const std::string owner = "link " + in_quotes(link_name);
     const fs::path path = resolve_mesh_path(m.filename, urdf_dir_, src_, line, owner);
     const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-    if (!(scale.cwiseAbs().minCoeff() > 0.0)) src_.fail(line, owner + ": mesh scale must be non-zero");
+    if (!is_model_size(Eigen::Vector3d(scale.cwiseAbs())))
+      src_.fail(line, owner + ": <mesh> scale " + format_vector(scale) + " is out of range: each |factor| must be in [" +
+                          format_number(kMinModelSize) + ", " + format_number(kMaxModelSize) + "]");
     std::ostringstream key_text;
     key_text.precision(17);
     key_text << path.string() << "|" << scale.x() << " " << scale.y() << " " << scale.z();
@@ -501,6 +575,8 @@ class Loader {
       if (!ul->inertial) src_.fail(link_line(name), owner + " has no <inertial> (mass and inertia are required)");
       const urdf::Inertial& in = *ul->inertial;
       const Frame inertial_frame = to_frame(in.origin);
+      check_origin(inertial_frame, src_, line_or(index_.inertial_origin_line, name, link_line(name)),
+                   owner + ": <inertial> <origin>");
       Eigen::Matrix3d inertia;
       inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       l.inertial.mass = in.mass;
@@ -510,15 +586,20 @@ class Loader {
       const auto inertia_line = index_.inertia_line.find(name);
       check_inertial(l.inertial, src_, mass_line == index_.mass_line.end() ? link_line(name) : mass_line->second,
                      inertia_line == index_.inertia_line.end() ? link_line(name) : inertia_line->second, owner);
-      for (const auto& v : ul->visual_array) {
+      for (std::size_t k = 0; k < ul->visual_array.size(); ++k) {
+        const auto& v = ul->visual_array[k];
         if (!v || !v->geometry) continue;
-        Geometry g = read_geometry(*v->geometry, v->origin, name);
+        Geometry g =
+            read_geometry(*v->geometry, v->origin, name, "visual", geometry_lines(index_.visual_lines, name, k));
         if (v->material) g.rgba = Eigen::Vector4f(v->material->color.r, v->material->color.g, v->material->color.b,
                                                   v->material->color.a);
         l.visuals.push_back(g);
       }
-      for (const auto& c : ul->collision_array) {
-        if (c && c->geometry) l.collisions.push_back(read_geometry(*c->geometry, c->origin, name));
+      for (std::size_t k = 0; k < ul->collision_array.size(); ++k) {
+        const auto& c = ul->collision_array[k];
+        if (!c || !c->geometry) continue;
+        const GeometryLines lines = geometry_lines(index_.collision_lines, name, k);
+        l.collisions.push_back(read_geometry(*c->geometry, c->origin, name, "collision", lines));
       }
       model_.links.push_back(std::move(l));
     }
@@ -542,6 +623,7 @@ class Loader {
       j.parent_link = model_.link_index(uj->parent_link_name);
       j.child_link = static_cast<int>(k) + 1;
       j.origin = to_frame(uj->parent_to_joint_origin_transform);
+      check_origin(j.origin, src_, line_or(index_.joint_origin_line, name, joint_line(name)), owner + ": <origin>");
       if (j.type != JointType::Fixed) {
         const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
         if (!(axis.norm() > 1e-12)) src_.fail(joint_line(name), owner + ": <axis> must not be zero");

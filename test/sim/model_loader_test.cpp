@@ -556,6 +556,57 @@ TEST_F(ModelLoaderFiles, MalformedXml) {
   EXPECT_GE(std::atoi(message.c_str() + path_.size() + 1), line_of(broken, from)) << message;
 }
 
+// ---- the limits ODE can take (model_loader.hpp, docs/robot.md "Loading") ----------------------------------
+
+TEST_F(ModelLoaderFiles, SizesMeshScalesAndOriginsBeyondTheLimits) {
+  const std::string box = "<box size=\"0.7 0.44 0.16\"/>";
+  const std::string wheel = "<cylinder radius=\"0.1\" length=\"0.08\"/>";
+  const std::string body = "meshes/body.obj\"/>";
+  struct Case {
+    std::string from, to;  // the edit of the URDF; the error is on the line of `to`
+    std::vector<std::string> mentions;
+  };
+  const std::vector<Case> cases = {
+      // a box of 1e300 used to pass, and later abort ODE
+      {box, "<box size=\"1e300 0.44 0.16\"/>", {"link 'base_link'", "<box> size 1e+300 0.44 0.16", "[1e-06, 10000] m"}},
+      {box, "<box size=\"0.7 1e-7 0.16\"/>", {"link 'base_link'", "<box>", "1e-07"}},
+      {box, "<box size=\"0.7 -0.44 0.16\"/>", {"link 'base_link'", "<box>", "-0.44"}},
+      {box, "<sphere radius=\"2e4\"/>", {"link 'base_link'", "<sphere> radius 20000 m"}},
+      {wheel, "<cylinder radius=\"1e300\" length=\"0.08\"/>", {"link 'wheel_1'", "<cylinder> radius 1e+300 m"}},
+      {wheel, "<cylinder radius=\"0.1\" length=\"0\"/>", {"link 'wheel_1'", "<cylinder>", "length 0 m"}},
+      {body, "meshes/body.obj\" scale=\"1e5 1 1\"/>", {"link 'base_link'", "<mesh> scale 100000 1 1", "[1e-06, 10000]"}},
+      {body, "meshes/body.obj\" scale=\"1 -1e-9 1\"/>", {"link 'base_link'", "<mesh> scale 1 -1e-09 1"}},
+      {"<origin xyz=\"-0.2 0.08 -0.12\" rpy=\"0 0 0\"/>", "<origin xyz=\"-0.2 1e300 -0.12\" rpy=\"0 0 0\"/>",
+       {"joint 'wheel_2_joint'", "<origin> xyz -0.2 1e+300 -0.12 m", "100000 m"}},
+      {"<origin xyz=\"0 0 0.05\" rpy=\"0 0 0\"/>\n      <mass", "<origin xyz=\"0 0 -1e6\" rpy=\"0 0 0\"/>\n      <mass",
+       {"link 'base_link'", "<inertial> <origin> xyz 0 0 -1e+06 m"}},
+      {"<origin xyz=\"0 0 0.05\" rpy=\"0 0 0\"/>\n      <geometry><box", "<origin xyz=\"2e5 0 0.05\" rpy=\"0 0 0\"/>\n      <geometry><box",
+       {"link 'base_link'", "<collision> <origin> xyz 200000 0 0.05 m"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::string broken = replace_once(absolute_, c.from, c.to);
+    expect_error(load_error(broken), line_of(broken, c.to), c.mentions);
+  }
+  // the limits themselves are allowed
+  EXPECT_EQ(load_error(replace_once(absolute_, box, "<box size=\"1e4 1e-6 0.16\"/>")), "");
+  EXPECT_EQ(load_error(replace_once(absolute_, body, "meshes/body.obj\" scale=\"1e-6 -1 1e4\"/>")), "");
+}
+
+TEST_F(ModelLoaderFiles, MeshVerticesBeyondTheLimitAndBadFaces) {
+  const std::string body = kSourceDir + "/meshes/body.obj";
+  // scaled, a vertex lies 2e4 m out; unscaled (1e4 exactly) it is allowed
+  write_file(dir_ / "far.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string far = replace_once(absolute_, body + "\"/>", (dir_ / "far.obj").string() + "\" scale=\"1e4 1 1\"/>");
+  expect_error(load_error(far), line_of(far, "far.obj"), {"link 'base_link'", "far.obj", "reaches 20000 m", "10000 m"});
+  write_file(dir_ / "edge.obj", "v 0 0 0\nv 1e4 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(load_error(replace_once(absolute_, body, (dir_ / "edge.obj").string())), "");
+  // a face naming a vertex the file does not have: one error naming the mesh, whoever finds it
+  write_file(dir_ / "bad_face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  const std::string bad = replace_once(absolute_, body, (dir_ / "bad_face.obj").string());
+  expect_error(load_error(bad), line_of(bad, "bad_face.obj"), {"link 'base_link'", "bad_face.obj"});
+}
+
 TEST_F(ModelLoaderFiles, MissingFile) {
   const std::string path = (dir_ / "nowhere.urdf").string();
   try {

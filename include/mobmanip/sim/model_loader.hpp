@@ -11,6 +11,19 @@
 
 namespace mobmanip::sim {
 
+/// \name Limits of a rover model (docs/robot.md, "Loading"): the sizes and distances ODE can take. A URDF
+/// beyond them is an InputError naming the element, never an abort inside ODE later.
+///@{
+/// m, the smallest box side, cylinder radius or length, and sphere radius; also the smallest |factor| of
+/// a mesh `scale`
+inline constexpr double kMinModelSize = 1e-6;
+/// m, the largest box side, cylinder radius or length, and sphere radius; also the largest |factor| of a
+/// mesh `scale`, and the largest |x|, |y| or |z| of a mesh vertex once scaled (in the link frame)
+inline constexpr double kMaxModelSize = 1e4;
+/// m, the largest |x|, |y| or |z| of an `<origin xyz>`: of a joint, a visual, a collision, an inertial
+inline constexpr double kMaxModelOffset = 1e5;
+///@}
+
 /// \brief Reads a rover URDF, its meshes, and derives the semantic parts of the model.
 ///
 /// Mesh filenames are resolved relative to the URDF file's folder; `file://` is stripped, and
@@ -37,7 +50,9 @@ namespace mobmanip::sim {
 ///         element, e.g. a missing joint), naming the element: malformed XML, unknown or duplicate links,
 ///         a link with two parents, a cycle, non-finite numbers, non-positive mass, an inertia that is not
 ///         positive definite or violates the triangle inequality, a missing or unreadable mesh file, a
-///         missing or mistyped wheel / steer / rocker / bogie / arm joint, an arm that is not DH form.
+///         missing or mistyped wheel / steer / rocker / bogie / arm joint, an arm that is not DH form,
+///         a size, mesh scale, mesh vertex or origin beyond the limits above, a mesh face with a vertex
+///         index out of range.
 RoverModel load_rover_model(const std::string& urdf_path);
 
 }  // namespace mobmanip::sim
