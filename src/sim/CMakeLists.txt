@@ -24,6 +24,7 @@ target_sources(mobmanip_sim PRIVATE
   mission_controller.cpp
   runner.cpp
   simulation.cpp
+  telemetry.cpp
   teleop.cpp
   world_parameters.cpp
   terrain.cpp

@@ -15,6 +15,7 @@
 #include "mobmanip/sim/output_file.hpp"
 #include "mobmanip/sim/run.hpp"
 #include "mobmanip/sim/simulation.hpp"
+#include "mobmanip/sim/telemetry.hpp"
 #include "mobmanip/stability.hpp"
 #include "text.hpp"
 
@@ -47,44 +48,11 @@ double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d&
 
 void write_row(OutputFile& f, const RoverState& s, const Eigen::Vector3d& tool_cmd, double margin) {
   char buf[1024];
-  int n = std::snprintf(buf, sizeof buf, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", s.time,
-                        s.body.translation.x(), s.body.translation.y(), s.body.translation.z(), s.roll, s.pitch, s.yaw,
-                        s.rocker[0], s.rocker[1], s.bogie[0], s.bogie[1]);
-  for (int i : {0, 2, 3, 5})
-    n +=
-        std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.steer[static_cast<std::size_t>(i)]);
-  for (int i = 0; i < kWheelCount; ++i)
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.5f",
-                       s.wheel_rate[static_cast<std::size_t>(i)]);
-  for (int i = 0; i < 5; ++i)
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", s.arm_q[i]);
-  n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f,%.6f,%.6f", s.tool.x(), s.tool.y(),
-                     s.tool.z());
-  for (int i = 0; i < 3; ++i) {
-    if (std::isfinite(tool_cmd[i]))
-      n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.6f", tool_cmd[i]);
-    else
-      n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",");
-  }
-  if (std::isfinite(margin))
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.5f", margin);
-  else
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",");
-  n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%d\n", s.contacts);
-  f.write(buf, static_cast<std::size_t>(n));
+  const std::size_t n = format_telemetry_row(TelemetrySample{s, tool_cmd, margin}, buf, sizeof buf);
+  f.write(buf, n);
 }
 
 }  // namespace
-
-std::string telemetry_header() {
-  std::string h =
-      "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,rocker_left_rad,rocker_right_rad,bogie_left_rad,bogie_right_rad,"
-      "steer_1_rad,steer_3_rad,steer_4_rad,steer_6_rad";
-  for (int i = 1; i <= kWheelCount; ++i) h += ",wheel_rate_" + std::to_string(i) + "_rad_s";
-  for (int i = 1; i <= 5; ++i) h += ",arm_q" + std::to_string(i) + "_rad";
-  h += ",tool_x_m,tool_y_m,tool_z_m,tool_cmd_x_m,tool_cmd_y_m,tool_cmd_z_m,stability_margin_rad,contacts";
-  return h;
-}
 
 std::string summary_json(const RunSummary& s) {
   std::ostringstream o;

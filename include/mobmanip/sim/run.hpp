@@ -18,6 +18,7 @@
 
 #include "mobmanip/sim/controller.hpp"
 #include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/telemetry.hpp"
 #include "mobmanip/sim/world.hpp"
 
 namespace mobmanip::sim {
@@ -97,7 +98,5 @@ RunSummary run_simulation(const RunOptions& options);
 /// its closing line.
 std::string summary_json(const RunSummary& summary);
 
-/// The telemetry CSV header line (no newline).
-std::string telemetry_header();
 
 }  // namespace mobmanip::sim

@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// \brief The telemetry CSV: one table of columns (name, decimals, how the value is read) from which the
+/// header and every row are produced, so that the two can never disagree.
+///
+/// Columns (units in their names): time; body position and roll / pitch / yaw (Z-Y-X Euler angles,
+/// measured against the tilted gravity on a `slope_deg` world); rocker and bogie angles (left, right);
+/// the steering angles of the steerable wheels 1, 3, 4, 6 (Table 2 numbering); the six wheel rates; the
+/// arm joints; the tool point (world); the controller's tool target (empty when it has none); the
+/// force-angle stability margin (empty when fewer than 3 contacts); the contact points of the step.
+/// A non-finite value is written as an empty field.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "mobmanip/sim/simulation.hpp"
+
+namespace mobmanip::sim {
+
+/// What one telemetry row is made from.
+struct TelemetrySample {
+  const RoverState& state;
+  Eigen::Vector3d tool_target;  ///< m, world; NaN when the controller has none
+  double stability_margin;      ///< rad; NaN when there is no support polygon
+};
+
+/// One column: the header name, the decimals written, and its value in a sample.
+struct TelemetryColumn {
+  std::string name;
+  int decimals = 6;
+  double (*value)(const TelemetrySample& sample, int index) = nullptr;
+  int index = 0;  ///< passed to `value` (the wheel, joint or axis of a column family)
+};
+
+/// The columns, in file order.
+const std::vector<TelemetryColumn>& telemetry_columns();
+
+/// The telemetry CSV header line (no newline).
+std::string telemetry_header();
+
+/// \brief Writes one row, newline included, into `buf` (never more than `size` bytes, NUL-terminated).
+/// \return The length of the row, or 0 when `size` is too small. Allocation-free.
+std::size_t format_telemetry_row(const TelemetrySample& sample, char* buf, std::size_t size);
+
+}  // namespace mobmanip::sim
