@@ -193,10 +193,10 @@ inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen
 ///
 /// A 5-DOF arm reaches only poses whose tool point and tool axis lie in one vertical plane through the
 /// base axis; other poses are reported Unreachable (their best approximation is a task for solve_ik with
-/// weights). The plane's azimuth is taken from the tool point or from the tool axis, whichever is farther
-/// from the base axis relative to its own scale (the reach for the point, 1 for the axis), so that a tool
-/// point on or near the base axis does not decide it by its rounding; when both are on the axis (within
-/// min(tolerance, 1e-12)), azimuth_hint is used.
+/// weights). The plane's azimuth is taken from the tool point and the tool axis together, each on its own
+/// scale (L = l2 + l3 + l4 + l5 for the point, 1 for the axis), so that a tool point on or near the base
+/// axis does not decide it by its rounding; when both are on the axis (within min(tolerance, 1e-12) of
+/// those scales), azimuth_hint is used.
 ///
 /// \param[in] tolerance Relative consistency allowed (>= 0): the tool point may be off the arm plane by
 ///            tolerance * arm.reach_bound() (m), the tool axis by tolerance (rad).
@@ -214,29 +214,30 @@ inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, 
   const Eigen::Vector3d& p = target.translation;
   const Eigen::Vector3d a = target.rotation.col(2), x5 = target.rotation.col(0);
   // the arm plane's radial direction u = (c1, s1, 0) is parallel to the horizontal part of the tool point
-  // and to that of the tool axis: take the better conditioned (the rounding of p is relative to the reach)
-  const double reach = arm.reach_bound();
-  const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
-  const double axy = std::sqrt(a.x() * a.x() + a.y() * a.y());
+  // and to that of the tool axis (a_xy = -sin(q234) u). The rounding of p is relative to the arm's size L
+  // and that of a unit axis relative to 1, so their sum on one scale, p_xy + L a_xy with the axis signed
+  // to face the tool point like the front shoulder, is as well conditioned as the better of the two: the
+  // point far from the base axis, the axis near it. No branch (which one dominates is a coin toss over
+  // random targets), and L = l2 + l3 + l4 + l5 needs no square root on the way to the atan2.
+  const PaperArmParameters& prm = arm.parameters();
+  const double size = prm.l2 + prm.l3 + prm.l4 + prm.l5;
+  const double w = std::copysign(size, p.x() * a.x() + p.y() * a.y());
+  const double vx = p.x() + w * a.x(), vy = p.y() + w * a.y();
+  const double v2 = vx * vx + vy * vy;
+  const double free_below = size * std::min(tolerance, detail::kOnAxis);
   double azimuth = azimuth_hint, c1, s1;
-  if (std::max(rho / reach, axy) > std::min(tolerance, detail::kOnAxis)) {
-    if (rho / reach >= axy) {
-      c1 = p.x() / rho;
-      s1 = p.y() / rho;
-    } else {
-      // a_xy = -sin(q234) u: the sign is the front shoulder's, facing the tool point
-      const double sign = p.x() * a.x() + p.y() * a.y() < 0.0 ? -1.0 : 1.0;
-      c1 = sign * a.x() / axy;
-      s1 = sign * a.y() / axy;
-    }
-    azimuth = std::atan2(s1, c1);
+  if (v2 > free_below * free_below) {
+    azimuth = std::atan2(vy, vx);  // independent of the square root: they overlap
+    const double inv = 1.0 / std::sqrt(v2);
+    c1 = vx * inv;
+    s1 = vy * inv;
   } else {
     detail::sincos(azimuth, s1, c1);
   }
   // front plane: radial u = (c1, s1, 0), normal n = (s1, -c1, 0); the back plane reverses both, which
   // turns psi into pi - psi, x4 and y4 into -x4 and -y4 (so q5 into q5 + pi), r into -r
   const Eigen::Vector3d u(c1, s1, 0.0), n(s1, -c1, 0.0);
-  if (std::fabs(p.dot(n)) > tolerance * reach || std::fabs(a.dot(n)) > tolerance) {  // not in the arm plane
+  if (std::fabs(p.dot(n)) > tolerance * arm.reach_bound() || std::fabs(a.dot(n)) > tolerance) {  // not in the arm plane
     detail::finish_status(out);
     return out;
   }
@@ -247,7 +248,7 @@ inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, 
   // x4 = e(phi) in the plane, phi = psi - pi/2; y4 = -n
   const Eigen::Vector3d x4(s_psi * c1, s_psi * s1, -c_psi), y4(-s1, c1, 0.0);
   const double q5 = std::atan2(x5.dot(y4), x5.dot(x4));
-  const double r = p.dot(u), h = p.z() - arm.parameters().l1;
+  const double r = p.dot(u), h = p.z() - prm.l1;
   detail::solve_arm_plane(arm, azimuth, r, h, psi, s_psi, c_psi, q5, false, false, out);
   detail::solve_arm_plane(arm, azimuth + kPi, -r, h, kPi - psi, s_psi, -c_psi, q5 + kPi, true, false, out);
   detail::finish_status(out);
