@@ -12,8 +12,8 @@
 #   seeds/TARGET/      the project's files the run starts from (made afresh each run)
 #   findings/TARGET/   crash-*, timeout-*, leak-*, oom-* inputs and one log per run (fuzz-DATE.log)
 # Environment: CXX (default clang++), JOBS (build jobs, default: all cores), FUZZ_FLAGS (more libFuzzer
-# flags, e.g. "-jobs=2 -workers=2"), MOBMANIP_FUZZ_ONE_LINE=1 (every world and --set message must be one
-# line). Exit status: 0 when the run found nothing, 1 when it did, 2 for a bad command line.
+# flags, e.g. "-jobs=2 -workers=2"). Exit status: 0 when the run found nothing, 1 when it did, 2 for a bad
+# command line.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 

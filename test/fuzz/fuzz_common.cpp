@@ -70,19 +70,11 @@ void fail(const std::string& what) {
   std::abort();
 }
 
-void check_message(const std::string& message, const std::string& prefix, bool one_line) {
+void check_message(const std::string& message, const std::string& prefix) {
   if (message.compare(0, prefix.size(), prefix) != 0 || message.size() <= prefix.size())
     fail("the InputError message does not start with '" + prefix + "' and go on: '" + message + "'");
-  if (one_line && message.find_first_of("\r\n") != std::string::npos)
+  if (message.find_first_of("\r\n") != std::string::npos)
     fail("the InputError message spans more than one line: '" + message + "'");
-}
-
-bool strict_one_line() {
-  static const bool on = [] {
-    const char* v = std::getenv("MOBMANIP_FUZZ_ONE_LINE");
-    return v != nullptr && std::string(v) == "1";
-  }();
-  return on;
 }
 
 void simulate_briefly(sim::WorldDescription world, const sim::RoverModel& model) {
@@ -101,7 +93,7 @@ void simulate_briefly(sim::WorldDescription world, const sim::RoverModel& model)
     for (int i = 0; i < 20; ++i) simulation.step();
     (void)simulation.finite();
   } catch (const sim::InputError& e) {
-    check_message(e.what(), "", strict_one_line());
+    check_message(e.what(), "");
   }
 }
 

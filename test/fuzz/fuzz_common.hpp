@@ -27,13 +27,9 @@ const std::string& scratch_dir(const std::string& name);
 /// Prints `what` and aborts.
 [[noreturn]] void fail(const std::string& what);
 
-/// \brief Checks the message of an InputError: it starts with `prefix` and says more than that. When
-/// `one_line` is set it must also hold no line break (the promise of error.hpp).
-void check_message(const std::string& message, const std::string& prefix, bool one_line);
-
-/// \brief Whether the one-line check of world and --set messages is on: MOBMANIP_FUZZ_ONE_LINE=1 in the
-/// environment (off by default while those messages may still echo a line break of the input).
-bool strict_one_line();
+/// \brief Checks the message of an InputError: it starts with `prefix`, says more than that, and holds no
+/// line break (the promise of error.hpp).
+void check_message(const std::string& message, const std::string& prefix);
 
 /// \brief The last stage of every harness: builds `world` with `model` in ODE and steps it a little,
 /// driving the wheels. An InputError (the two cannot be combined) is fine when its message is one

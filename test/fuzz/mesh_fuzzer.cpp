@@ -89,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     model = sim::load_rover_model(p.urdf);
   } catch (const sim::InputError& e) {
-    fuzz::check_message(e.what(), p.urdf + ":", true);
+    fuzz::check_message(e.what(), p.urdf + ":");
     return 0;
   }
   if (model.meshes.size() != 1) fuzz::fail("the one-mesh rover has " + std::to_string(model.meshes.size()) + " meshes");

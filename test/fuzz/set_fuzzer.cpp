@@ -5,8 +5,8 @@
 // several keys; the world that remains is then simulated for a few steps.
 //
 // Findings: a crash, a sanitizer report, an exception other than InputError, a message that does not
-// start with "option --set: " (and, with MOBMANIP_FUZZ_ONE_LINE=1, one that spans lines), a rejected
-// line that changed the world, or an ODE failure on the overridden world.
+// start with "option --set: " or spans lines, a rejected argument that changed the world, or an ODE
+// failure on the overridden world.
 
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +28,9 @@ const sim::WorldDescription& base_world() {
       "  <rover urdf=\"../urdf/rover.urdf\"/>\n"
       "  <heightfield size=\"12 12\" samples=\"33 33\" amplitude=\"0.1\" flat_radius=\"1\"/>\n"
       "  <stairs position=\"3 0 0\" steps=\"2\"/>\n"
+      // the dynamic field first: `rocks.count` above its limit then fails before it changes the static one
+      // (docs/fuzzing.md, "Findings": the other order leaves a changed world behind)
+      "  <rocks count=\"2\" dynamic=\"true\" region=\"1 -1 2 1\"/>\n"
       "  <rocks count=\"3\" region=\"1 -1 2 1\"/>\n"
       "</world>\n",
       fuzz::source_dir() + "/worlds/fuzz_set.world");
@@ -77,7 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       sim::apply_world_override(world, line.substr(0, eq), line.substr(eq + 1));
       ++accepted;
     } catch (const sim::InputError& e) {
-      fuzz::check_message(e.what(), "option --set: ", fuzz::strict_one_line());
+      fuzz::check_message(e.what(), "option --set: ");
       if (snapshot(world) != before) fuzz::fail("a rejected --set changed the world: '" + line + "'");
     }
   }

@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     model = sim::load_rover_model(input_path());
   } catch (const sim::InputError& e) {
-    fuzz::check_message(e.what(), input_path() + ":", true);
+    fuzz::check_message(e.what(), input_path() + ":");
     return 0;
   }
   fuzz::simulate_briefly(world, model);

@@ -2,9 +2,8 @@
 // worlds it accepts. The input is read as if it were worlds/fuzz_input.world in the repository, so a
 // world naming ../urdf/rover.urdf (as every shipped world does) gets the real rover.
 //
-// Findings: a crash, a sanitizer report, an exception other than InputError, an InputError message
-// without the "FILE:LINE: " prefix (and, with MOBMANIP_FUZZ_ONE_LINE=1, one that spans lines), or an
-// ODE failure on a world the loader accepted.
+// Findings: a crash, a sanitizer report, an exception other than InputError, an InputError message that
+// does not start with "FILE:" or spans lines, or an ODE failure on a world the loader accepted.
 
 #include <cstddef>
 #include <cstdint>
@@ -31,7 +30,7 @@ const sim::RoverModel* rover_for(const std::string& urdf_path) {
   try {
     model = std::make_unique<sim::RoverModel>(sim::load_rover_model(urdf_path));
   } catch (const sim::InputError& e) {
-    fuzz::check_message(e.what(), urdf_path + ":", true);
+    fuzz::check_message(e.what(), urdf_path + ":");
   }
   return (cache[urdf_path] = std::move(model)).get();
 }
@@ -44,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     world = sim::parse_world(fuzz::as_text(data, size), path);
   } catch (const sim::InputError& e) {
-    fuzz::check_message(e.what(), path + ":", fuzz::strict_one_line());
+    fuzz::check_message(e.what(), path + ":");
     return 0;
   }
   if (world.rover.urdf.empty()) fuzz::fail("an accepted world has no rover URDF");
