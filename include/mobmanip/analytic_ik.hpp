@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/detail/rotation_check.hpp"
 #include "mobmanip/paper_arm.hpp"
 
@@ -62,15 +63,7 @@ struct AnalyticIkSolutions {
 
 namespace detail {
 
-/// Wraps an angle into [-pi, pi) (exact for the |x| < 4 pi that the solvers produce; fmod beyond).
-inline double wrap_angle(double x) {
-  if (!(std::fabs(x) < 4.0 * kPi)) {
-    x = std::fmod(x, 2.0 * kPi);
-  }
-  while (x >= kPi) x -= 2.0 * kPi;
-  while (x < -kPi) x += 2.0 * kPi;
-  return x;
-}
+using mobmanip::wrap_angle;  // angles.hpp
 
 /// Brings x into [lo, hi] by a multiple of 2 pi when that is possible; returns false otherwise.
 inline bool fit_in_limits(double& x, double lo, double hi) {

@@ -3,6 +3,7 @@
 /// \brief Umbrella header of libmobmanip, the kinematics library (Eigen only).
 
 #include "mobmanip/analytic_ik.hpp"
+#include "mobmanip/angles.hpp"
 #include "mobmanip/cartesian_line.hpp"
 #include "mobmanip/dh.hpp"
 #include "mobmanip/icr.hpp"

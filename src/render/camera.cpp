@@ -4,15 +4,6 @@
 #include <cmath>
 
 namespace mobmanip::render {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_angle(double a) {
-  return std::remainder(a, 2.0 * kPi);
-}
-
-}  // namespace
 
 Eigen::Matrix4f view_matrix(const CameraView& view) {
   const Eigen::Vector3d forward = (view.target - view.eye).normalized();

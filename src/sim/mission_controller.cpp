@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/cartesian_line.hpp"
 #include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
@@ -14,14 +15,7 @@
 namespace mobmanip::sim {
 namespace {
 
-constexpr double kPiD = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double wrap(double a) {
-  a = std::fmod(a + kPiD, 2.0 * kPiD);
-  if (a < 0.0) a += 2.0 * kPiD;
-  return a - kPiD;
-}
 
 // minimum-jerk time law s(tau) in [0, 1] and its derivative ds/dtau
 double min_jerk(double tau) {
@@ -135,7 +129,7 @@ struct MissionController::Impl {
         const double v = t.speed > 0.0 ? t.speed : std::max(0.05, world.rover.speed);
         return 3.0 * (t.point.head<2>() - s.body.translation.head<2>()).norm() / v + 20.0;
       }
-      case MissionTask::Type::TurnInPlace: return 2.0 * kPiD / t.rate + 10.0;
+      case MissionTask::Type::TurnInPlace: return 2.0 * kPi / t.rate + 10.0;
       case MissionTask::Type::Reach: return 120.0;
       // tasks of a given length never time out before it has passed
       case MissionTask::Type::Wait:
@@ -156,9 +150,9 @@ struct MissionController::Impl {
       return true;
     }
     const IcrSolution icr = solve_icr(pose, goal);
-    const double bearing = wrap(std::atan2(goal.y() - pose.y(), goal.x() - pose.x()) - pose.z());
+    const double bearing = wrap_angle(std::atan2(goal.y() - pose.y(), goal.x() - pose.x()) - pose.z());
     if (phase == Phase::Start) {
-      turning_first = std::fabs(bearing) > 0.5 * kPiD;
+      turning_first = std::fabs(bearing) > 0.5 * kPi;
       phase = Phase::Align;
       phase_time = 0.0;
     }
@@ -193,7 +187,7 @@ struct MissionController::Impl {
   }
 
   bool turn_step(const RoverState& s, double heading, double tol, double rate, RoverCommand& c) {
-    const double err = wrap(heading - s.yaw);
+    const double err = wrap_angle(heading - s.yaw);
     if (std::fabs(err) <= tol && std::fabs(s.angular_velocity.z()) < 0.05) {
       stop_wheels(c);
       return true;
@@ -469,7 +463,7 @@ struct MissionController::Impl {
     radial = radial.norm() > 1e-6 ? radial.normalized() : down.unitOrthogonal();
     tool_down = true;
     for (double tilt_deg : {0.0, 15.0, 30.0, 45.0, 60.0}) {
-      const double tilt = tilt_deg * kPiD / 180.0;
+      const double tilt = tilt_deg * kPi / 180.0;
       axis = std::cos(tilt) * down + std::sin(tilt) * radial;
       axis_in_arm = axis;
       if (arm_ik(p, seed, q_target, true) && arm_ik(p - kApproachHeight * axis, q_target, q_approach, false))

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/model_loader.hpp"
 #include "mobmanip/sim/output_file.hpp"
@@ -24,8 +25,6 @@ namespace {
 
 using detail::json_number;
 using detail::json_string;
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // force-angle margin (rad) of the support polygon of the wheels in contact (all six when fewer than 3)
 double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity) {

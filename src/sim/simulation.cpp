@@ -14,14 +14,13 @@
 #include <map>
 #include <mutex>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 #include "static_grid.hpp"
 #include "terrain.hpp"
 
 namespace mobmanip::sim {
 namespace {
-
-constexpr double kPiD = 3.14159265358979323846;
 
 // what a geom is, stored in its user data as (tag + 1)
 enum GeomTag : std::intptr_t { kTagWheel0 = 0, kTagRover = 16, kTagStatic = 32, kTagDynamic = 48 };
@@ -241,7 +240,7 @@ struct Simulation::Impl {
       dGeomHeightfieldDataSetBounds(d, hg.min_height, hg.max_height);
       dGeomID g = dCreateHeightfield(static_space, d, 1);
       dMatrix3 R;
-      dRFromAxisAndAngle(R, 1, 0, 0, 0.5 * kPiD);
+      dRFromAxisAndAngle(R, 1, 0, 0, 0.5 * kPi);
       dGeomSetRotation(g, R);
       dGeomSetPosition(g, hg.centre.x(), hg.centre.y(), hg.centre.z());
       dGeomSetData(g, tag_ptr(kTagStatic));
@@ -327,7 +326,7 @@ struct Simulation::Impl {
         const double size = rng.uniform(rf.size_min, rf.size_max);
         detail::ConvexShape shape = detail::make_rock(rng, size);
         const double x = rng.uniform(rf.region[0], rf.region[2]), y = rng.uniform(rf.region[1], rf.region[3]);
-        const double yaw = rng.uniform(-kPiD, kPiD);
+        const double yaw = rng.uniform(-kPi, kPi);
         const double hz = shape.half_extents.z();
         const double ground = terrain_height(x, y);
         const Frame pose{Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
@@ -604,8 +603,8 @@ struct Simulation::Impl {
         dJointSetHingeAnchor(id, Tj.translation.x(), Tj.translation.y(), Tj.translation.z());
         dJointSetHingeAxis(id, axis.x(), axis.y(), axis.z());
         if (jt.type == JointType::Revolute && jt.upper > jt.lower) {  // ODE measures from the spawn angle
-          dJointSetHingeParam(id, dParamLoStop, std::max(jt.lower - joint_initial[j], -kPiD));
-          dJointSetHingeParam(id, dParamHiStop, std::min(jt.upper - joint_initial[j], kPiD));
+          dJointSetHingeParam(id, dParamLoStop, std::max(jt.lower - joint_initial[j], -kPi));
+          dJointSetHingeParam(id, dParamHiStop, std::min(jt.upper - joint_initial[j], kPi));
         }
       }
       joint_ids[j] = id;
@@ -897,8 +896,8 @@ struct Simulation::Impl {
       }
       const double a = dJointGetHingeAngle(joint_ids[j]);
       double d = a - joint_prev[j];
-      if (d > kPiD) d -= 2.0 * kPiD;
-      if (d < -kPiD) d += 2.0 * kPiD;
+      if (d > kPi) d -= 2.0 * kPi;
+      if (d < -kPi) d += 2.0 * kPi;
       joint_unwrapped[j] += d;
       joint_prev[j] = a;
     }

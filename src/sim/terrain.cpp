@@ -9,12 +9,11 @@
 #include <cstring>
 #include <limits>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 
 namespace mobmanip::sim::detail {
 namespace {
-
-constexpr double kPiD = 3.14159265358979323846;
 
 // a lattice value in [-1, 1] for integer cell (i, j) of one octave, from a hash of (seed, octave, i, j)
 double lattice(std::uint64_t seed, int octave, long i, long j) {
@@ -202,7 +201,7 @@ SceneMesh cylinder_mesh(double radius, double length, int segments) {
   SceneMesh m;
   const float r = static_cast<float>(radius), hl = static_cast<float>(0.5 * length);
   for (int i = 0; i <= segments; ++i) {  // the side, two rings
-    const double a = 2.0 * kPiD * i / segments;
+    const double a = 2.0 * kPi * i / segments;
     const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
     m.vertices.emplace_back(r * c, r * s, -hl);
     m.vertices.emplace_back(r * c, r * s, hl);
@@ -219,7 +218,7 @@ SceneMesh cylinder_mesh(double radius, double length, int segments) {
     m.vertices.emplace_back(0.0f, 0.0f, z);
     m.normals.emplace_back(0.0f, 0.0f, nz);
     for (int i = 0; i <= segments; ++i) {
-      const double a = 2.0 * kPiD * i / segments;
+      const double a = 2.0 * kPi * i / segments;
       m.vertices.emplace_back(r * static_cast<float>(std::cos(a)), r * static_cast<float>(std::sin(a)), z);
       m.normals.emplace_back(0.0f, 0.0f, nz);
     }
@@ -238,9 +237,9 @@ SceneMesh cylinder_mesh(double radius, double length, int segments) {
 SceneMesh sphere_mesh(double radius, int rings, int segments) {
   SceneMesh m;
   for (int i = 0; i <= rings; ++i) {
-    const double th = kPiD * i / rings;
+    const double th = kPi * i / rings;
     for (int j = 0; j <= segments; ++j) {
-      const double ph = 2.0 * kPiD * j / segments;
+      const double ph = 2.0 * kPi * j / segments;
       const Eigen::Vector3f n(static_cast<float>(std::sin(th) * std::cos(ph)),
                               static_cast<float>(std::sin(th) * std::sin(ph)), static_cast<float>(std::cos(th)));
       m.vertices.push_back(static_cast<float>(radius) * n);

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/world.hpp"
@@ -25,7 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using detail::format_number;
 using detail::quote;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // One element being read: checks that only known attributes are present and parses them.
 class Element {
@@ -83,9 +83,9 @@ class Element {
     out = x;
   }
   void angle(const char* name, double& out_rad, double lo_deg = -HUGE_VAL, double hi_deg = HUGE_VAL) const {
-    double d = out_rad / kDeg;
+    double d = out_rad / kDegToRad;
     number(name, d, lo_deg, hi_deg);
-    out_rad = d * kDeg;
+    out_rad = d * kDegToRad;
   }
   void integer(const char* name, int& out, int lo, int hi) const {
     if (!has(name)) return;
@@ -110,7 +110,7 @@ class Element {
   void angles3(const char* name, Eigen::Vector3d& out_rad) const {
     if (!has(name)) return;
     const auto v = numbers(name, 3, 360.0);
-    out_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kDeg;
+    out_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kDegToRad;
   }
   void rgba(const char* name, Eigen::Vector4f& out) const {
     if (!has(name)) return;
@@ -238,7 +238,7 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       task.type = MissionTask::Type::TurnInPlace;
       e.angle("heading_deg", task.heading, -360.0, 360.0);
       e.number("rate", task.rate, 0.01, 3.0);
-      task.tolerance = 2.0 * kDeg;
+      task.tolerance = 2.0 * kDegToRad;
       e.angle("tolerance_deg", task.tolerance, 0.01, 90.0);
       e.number("timeout", task.timeout, 0.0, 1e6);
       task.name = e.text("name", task.name);
@@ -261,7 +261,7 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       e.require("q_deg");
       task.type = MissionTask::Type::ArmJoints;
       const auto q = e.numbers("q_deg", 5);
-      for (int i = 0; i < 5; ++i) task.q[i] = q[static_cast<std::size_t>(i)] * kDeg;
+      for (int i = 0; i < 5; ++i) task.q[i] = q[static_cast<std::size_t>(i)] * kDegToRad;
       task.duration = 2.0;
       e.number("duration", task.duration, 0.01, 1e4);
       task.name = e.text("name", task.name);

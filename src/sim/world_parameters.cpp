@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "text.hpp"
@@ -14,8 +15,7 @@ namespace {
 
 using detail::format_number;
 using detail::quote;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
 
 struct Parameter {
   ParameterInfo info;
@@ -113,8 +113,8 @@ const std::vector<Parameter>& table() {
              [](auto& w, double v) { w.rover.position.x() = v; }),
       number("rover.y", "m", -kMaxCoordinate, kMaxCoordinate, rv.position.y(), "spawn y",
              [](auto& w, double v) { w.rover.position.y() = v; }),
-      number("rover.yaw_deg", "deg", -360.0, 360.0, rv.rpy.z() / kDeg, "spawn heading",
-             [](auto& w, double v) { w.rover.rpy.z() = v * kDeg; }),
+      number("rover.yaw_deg", "deg", -360.0, 360.0, rv.rpy.z() / kDegToRad, "spawn heading",
+             [](auto& w, double v) { w.rover.rpy.z() = v * kDegToRad; }),
       number("rover.control_rate", "Hz", 1.0, 10000.0, rv.control_rate, "controller rate",
              [](auto& w, double v) { w.rover.control_rate = v; }),
       each("step_height", T::Number, "m", kMinExtent, 5.0, st.rise, "rise of every stairs step", "stairs",
@@ -149,15 +149,15 @@ const std::vector<Parameter>& table() {
       scalar("suspension.locked", T::Boolean, "", 0, 1, rv.suspension_locked ? 1 : 0,
              "1: rocker and bogie joints held rigid at their spawn angles, 0: free",
              [](auto& w, double v) { w.rover.suspension_locked = v != 0.0; }),
-      number("slope_deg", "deg", 0.0, 89.0, ph.slope / kDeg, "ground slope: gravity tilted as on a uniform slope",
-             [](auto& w, double v) { w.physics.slope = v * kDeg; }),
-      number("slope_dir_deg", "deg", -360.0, 360.0, ph.slope_dir / kDeg,
+      number("slope_deg", "deg", 0.0, 89.0, ph.slope / kDegToRad, "ground slope: gravity tilted as on a uniform slope",
+             [](auto& w, double v) { w.physics.slope = v * kDegToRad; }),
+      number("slope_dir_deg", "deg", -360.0, 360.0, ph.slope_dir / kDegToRad,
              "uphill direction of slope_deg, from world +x towards +y",
-             [](auto& w, double v) { w.physics.slope_dir = v * kDeg; }),
+             [](auto& w, double v) { w.physics.slope_dir = v * kDegToRad; }),
       number("telemetry.rate", "Hz", 0.1, 10000.0, wd.telemetry_rate, "telemetry rows per simulated second",
              [](auto& w, double v) { w.telemetry_rate = v; }),
-      number("outcome.tip_angle_deg", "deg", 1.0, 180.0, oc.tip_angle / kDeg, "tip-over angle of roll or pitch",
-             [](auto& w, double v) { w.outcome.tip_angle = v * kDeg; }),
+      number("outcome.tip_angle_deg", "deg", 1.0, 180.0, oc.tip_angle / kDegToRad, "tip-over angle of roll or pitch",
+             [](auto& w, double v) { w.outcome.tip_angle = v * kDegToRad; }),
       number("outcome.stuck_time", "s", 0.1, 1e6, oc.stuck_time, "time without progress that counts as stuck",
              [](auto& w, double v) { w.outcome.stuck_time = v; }),
   };

@@ -11,18 +11,19 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "mobmanip/angles.hpp"
 #include "mobmanip/sim/scene.hpp"
 
 namespace mobmanip::render {
 
 /// One camera placement.
 struct CameraView {
-  Eigen::Vector3d eye{-4.0, -4.0, 3.0};                  ///< m, world
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();      ///< m, world
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();         ///< world; must not be parallel to target - eye
-  double fov_y = 50.0 * 3.14159265358979323846 / 180.0;  ///< rad, vertical field of view
-  double near_clip = 0.05;                               ///< m
-  double far_clip = 400.0;                               ///< m
+  Eigen::Vector3d eye{-4.0, -4.0, 3.0};              ///< m, world
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< m, world
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();     ///< world; must not be parallel to target - eye
+  double fov_y = 50.0 * kDegToRad;                   ///< rad, vertical field of view
+  double near_clip = 0.05;                           ///< m
+  double far_clip = 400.0;                           ///< m
 };
 
 /// World -> camera transform of a view.
