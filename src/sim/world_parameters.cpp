@@ -128,12 +128,11 @@ const std::vector<Parameter>& table() {
       each("rocks.count", T::Integer, "", 0, kMaxStaticRocks, rf.count,
            "rocks of every rock field (a dynamic field takes at most " + std::to_string(kMaxDynamicRocks) + ")", "rocks",
            &WorldDescription::rocks, [](auto& w, double v) {
-             for (auto& r : w.rocks) {
+             for (const auto& r : w.rocks)  // every field checked before any changes: a rejected value changes nothing
                if (r.dynamic && v > kMaxDynamicRocks)
                  throw InputError("option --set: rocks.count=" + format_number(v) + ": the dynamic rock field of line " +
                                   std::to_string(r.line) + " takes at most " + std::to_string(kMaxDynamicRocks));
-               r.count = static_cast<int>(v);
-             }
+             for (auto& r : w.rocks) r.count = static_cast<int>(v);
            }),
       each("rocks.size_max", T::Number, "m", kMinExtent, 10.0, rf.size_max, "largest rock diameter", "rocks",
            &WorldDescription::rocks, [](auto& w, double v) {

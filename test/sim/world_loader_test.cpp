@@ -140,6 +140,23 @@ TEST(WorldLoader, MalformedXmlNamesItsLine) {
                   "malformed XML: an element is closed by the wrong end tag");
 }
 
+// A rejected --set value changes nothing (every field is checked before any is changed); a key whose
+// element the world lacks is refused.
+TEST(WorldLoader, RejectedOverrideLeavesTheWorldUnchanged) {
+  WorldDescription w = parse_world(
+      "<world>\n" + kRover + "<ground/>\n<rocks count=\"3\"/>\n<rocks count=\"4\" dynamic=\"true\"/>\n</world>",
+      source_path("worlds/two_fields.world"));
+  EXPECT_THROW(apply_world_override(w, "rocks.count", "5000"), InputError);
+  EXPECT_EQ(w.rocks[0].count, 3);
+  EXPECT_EQ(w.rocks[1].count, 4);
+  apply_world_override(w, "rocks.count", "900");
+  EXPECT_EQ(w.rocks[0].count, 900);
+  EXPECT_EQ(w.rocks[1].count, 900);
+  WorldDescription flat = load_world(source_path("worlds/flat.world"));
+  EXPECT_THROW(apply_world_override(flat, "step_height", "0.2"), InputError);
+  EXPECT_THROW(apply_world_override(flat, "terrain.amplitude", "0.2"), InputError);
+}
+
 TEST(WorldLoader, OverridesApplyAndRejectBadKeys) {
   WorldDescription w = load_world(source_path("worlds/stairs.world"));
   apply_world_override(w, "step_height", "0.2");
