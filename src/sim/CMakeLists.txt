@@ -18,10 +18,12 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 
 # sources, one per line
 target_sources(mobmanip_sim PRIVATE
+  control_loop.cpp
   model_loader.cpp
   output_file.cpp
   package_path.cpp
   mission_controller.cpp
+  run_monitor.cpp
   runner.cpp
   simulation.cpp
   telemetry.cpp

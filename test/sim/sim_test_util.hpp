@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mobmanip/sim/control_loop.hpp"
 #include "mobmanip/sim/controller.hpp"
 #include "mobmanip/sim/model_loader.hpp"
 #include "mobmanip/sim/run.hpp"
@@ -41,19 +42,14 @@ inline std::string temp_file(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-/// Runs a controller inside the simulation loop of a test, at the world's control rate.
+/// Runs a controller in the simulation for `seconds` through the run's own control loop (ControlLoop),
+/// calling on_step(state) after every step; stops early when the controller finishes.
 template <class OnStep>
 void run_steps(Simulation& sim, Controller& controller, double seconds, OnStep on_step) {
-  const long control_every = std::max(1L, std::lround(1.0 / (sim.world().rover.control_rate * sim.dt())));
+  ControlLoop loop(sim, controller);
   const long n = std::lround(seconds / sim.dt());
-  RoverCommand command;
-  command.arm_q = sim.state().arm_q;
   for (long i = 0; i < n; ++i) {
-    if (i % control_every == 0) {
-      controller.update(sim.state(), command);
-      sim.set_command(command);
-    }
-    sim.step();
+    loop.step();
     ASSERT_TRUE(sim.finite()) << "diverged at t = " << sim.state().time;
     on_step(sim.state());
     if (controller.finished()) return;

@@ -1,0 +1,144 @@
+// Outcome checks, run metrics, pacing and progress of one run.
+
+#include "run_monitor.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+#include "mobmanip/angles.hpp"
+#include "mobmanip/stability.hpp"
+
+namespace mobmanip::sim::detail {
+
+double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity) {
+  std::array<Eigen::Vector3d, kWheelCount> pts;
+  int n = 0;
+  for (int pass = 0; pass < 2 && n < 3; ++pass) {
+    n = 0;
+    for (int i = 0; i < kWheelCount; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      if (pass == 0 && !s.wheel_contact[si]) continue;
+      pts[static_cast<std::size_t>(n++)] = s.wheel_ground[si];
+    }
+  }
+  MassPoint com;
+  com.mass = mass;
+  com.position = s.com;
+  const StabilityResult r = force_angle_stability(pts.data(), n, com, gravity);
+  return r.status == StabilityStatus::Ok ? r.min_force_angle : std::numeric_limits<double>::quiet_NaN();
+}
+
+// ---- outcomes ---------------------------------------------------------------------------------------------
+
+OutcomeMonitor::OutcomeMonitor(const OutcomeSettings& settings, const RoverState& start)
+    : settings_(settings), stuck_anchor_(start.body.translation.head<2>()) {}
+
+const char* OutcomeMonitor::diverged(const Simulation& sim) const {
+  double lin = 0.0, ang = 0.0;
+  sim.max_speeds(lin, ang);
+  if (!sim.finite() || lin > settings_.max_linear_speed || ang > settings_.max_angular_speed) return "diverged";
+  return "";
+}
+
+const char* OutcomeMonitor::after_step(const RoverState& s, const Controller& controller) {
+  if (std::fabs(s.roll) > settings_.tip_angle || std::fabs(s.pitch) > settings_.tip_angle ||
+      s.body.rotation(2, 2) < 0.0)
+    return "tipped_over";
+  // stuck: the controller drives, yet the body stays within stuck_distance for stuck_time
+  if (controller.driving()) {
+    if ((s.body.translation.head<2>() - stuck_anchor_).norm() > settings_.stuck_distance) {
+      stuck_anchor_ = s.body.translation.head<2>();
+      stuck_since_ = s.time;
+    } else if (s.time - stuck_since_ > settings_.stuck_time) {
+      return "stuck";
+    }
+  } else {
+    stuck_anchor_ = s.body.translation.head<2>();
+    stuck_since_ = s.time;
+  }
+  return controller.finished() ? "completed" : "";
+}
+
+// ---- metrics ----------------------------------------------------------------------------------------------
+
+RunMetrics::RunMetrics(const Simulation& sim)
+    : min_margin_(std::numeric_limits<double>::infinity()), last_pos_(sim.state().body.translation) {
+  const RoverModel& m = sim.model();
+  for (int side = 0; side < 2; ++side) {
+    const int j = m.rocker_joints[static_cast<std::size_t>(side)];
+    rocker_link_[side] = j >= 0 ? m.joints[static_cast<std::size_t>(j)].child_link : -1;
+  }
+}
+
+void RunMetrics::after_step(const Simulation& sim) {
+  const RoverState& s = sim.state();
+  distance_ += (s.body.translation - last_pos_).head<2>().norm();
+  last_pos_ = s.body.translation;
+  max_roll_ = std::max(max_roll_, std::fabs(s.roll) * kRadToDeg);
+  max_pitch_ = std::max(max_pitch_, std::fabs(s.pitch) * kRadToDeg);
+  if (rocker_link_[0] >= 0 && rocker_link_[1] >= 0) {  // the differential: body pitch = mean rocker pitch
+    const double pl = roll_pitch_yaw(sim.link_pose(rocker_link_[0]).rotation).y();
+    const double pr = roll_pitch_yaw(sim.link_pose(rocker_link_[1]).rotation).y();
+    max_differential_error_ = std::max(max_differential_error_, std::fabs(s.pitch - 0.5 * (pl + pr)) * kRadToDeg);
+  }
+}
+
+void RunMetrics::add_margin(double margin) {
+  if (std::isfinite(margin)) min_margin_ = std::min(min_margin_, margin);
+}
+
+void RunMetrics::fill(RunSummary& sum) const {
+  sum.distance_m = distance_;
+  sum.max_roll_deg = max_roll_;
+  sum.max_pitch_deg = max_pitch_;
+  sum.max_differential_error_deg = max_differential_error_;
+  sum.min_stability_margin = std::isfinite(min_margin_) ? min_margin_ : std::numeric_limits<double>::quiet_NaN();
+}
+
+// ---- pacing and progress ----------------------------------------------------------------------------------
+
+void RealTimePacer::pace(bool real_time, double sim_time) {
+  using Clock = std::chrono::steady_clock;
+  if (!real_time) {
+    pacing_ = false;
+    return;
+  }
+  if (!pacing_) {
+    pacing_ = true;
+    wall_start_ = Clock::now();
+    sim_start_ = sim_time;
+  }
+  const auto due =
+      wall_start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(sim_time - sim_start_));
+  if (due > Clock::now()) std::this_thread::sleep_until(due);
+}
+
+ProgressLine::ProgressLine(bool enabled, std::string world, double duration)
+    : enabled_(enabled && isatty(fileno(stderr))),
+      world_(std::move(world)),
+      duration_(duration),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void ProgressLine::update(const RoverState& s) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ <= std::chrono::milliseconds(250)) return;
+  last_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  std::fprintf(stderr, "\r%s  t=%7.2f/%.0f s  x=%6.2f y=%6.2f  rtf=%5.1f ", world_.c_str(), s.time, duration_,
+               s.body.translation.x(), s.body.translation.y(), wall > 0 ? s.time / wall : 0.0);
+  std::fflush(stderr);
+}
+
+void ProgressLine::finish() {
+  if (enabled_) std::fprintf(stderr, "\n");
+}
+
+}  // namespace mobmanip::sim::detail
