@@ -1,6 +1,7 @@
 # mobmanip_sim: model loading (urdfdom, assimp), worlds (tinyxml2), ODE simulation, controllers, telemetry.
-# Its public headers (include/mobmanip/sim/) include none of these libraries; they stay private here,
-# except ODE's precision switch: dDOUBLE is public so that every user of ODE agrees on double precision.
+# Its public headers (include/mobmanip/sim/) include none of these libraries: they are all private here
+# (the Simulation's pimpl hides ODE). dDOUBLE stays public so that a user who also calls ODE agrees on
+# its precision.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MOBMANIP_ODE REQUIRED IMPORTED_TARGET ode)
 find_package(urdfdom CONFIG QUIET)
@@ -37,8 +38,8 @@ target_include_directories(mobmanip_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
 target_compile_features(mobmanip_sim PUBLIC cxx_std_17)
 target_compile_definitions(mobmanip_sim PUBLIC dDOUBLE)
 target_link_libraries(mobmanip_sim
-  PUBLIC mobmanip::mobmanip PkgConfig::MOBMANIP_ODE
-  PRIVATE ${MOBMANIP_URDFDOM} assimp::assimp tinyxml2::tinyxml2)
+  PUBLIC mobmanip::mobmanip
+  PRIVATE PkgConfig::MOBMANIP_ODE ${MOBMANIP_URDFDOM} assimp::assimp tinyxml2::tinyxml2)
 set_target_properties(mobmanip_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 mobmanip_set_warnings(mobmanip_sim)
 
