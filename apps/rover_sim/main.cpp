@@ -79,7 +79,7 @@ const char* kUsage =
 
 struct Args {
   mobmanip::sim::RunOptions run;
-  mobmanip::sim::RenderOptions render;
+  mobmanip::sim::FrameOutputOptions render;
   std::string world;
   bool quiet = false;
 };
@@ -213,7 +213,7 @@ void print_summary(const std::string& text) {
 }
 
 // --camera: a built-in mode, else a <camera> of the world file (its eye, target and field of view)
-void select_camera(const std::string& world_path, mobmanip::sim::RenderOptions& r) {
+void select_camera(const std::string& world_path, mobmanip::sim::FrameOutputOptions& r) {
   if (r.camera == "chase" || r.camera == "side" || r.camera == "top") return;
   const mobmanip::sim::WorldDescription w = mobmanip::sim::load_world(world_path);
   std::string names = "chase, side, top";
@@ -235,7 +235,7 @@ void select_camera(const std::string& world_path, mobmanip::sim::RenderOptions& 
 // the renderer's FrameWriter behind the simulator's FrameSink hook
 class RenderSink : public mobmanip::sim::FrameSink {
  public:
-  explicit RenderSink(const mobmanip::sim::RenderOptions& o) : writer_(options(o)) {}
+  explicit RenderSink(const mobmanip::sim::FrameOutputOptions& o) : writer_(options(o)) {}
   void begin(const mobmanip::sim::SceneDescription& scene) override {
     const auto s = writer_.begin(scene);
     if (s != mobmanip::render::RenderStatus::kOk) {
@@ -247,7 +247,7 @@ class RenderSink : public mobmanip::sim::FrameSink {
   int end() override { return writer_.finish(); }
 
  private:
-  static mobmanip::render::FrameWriterOptions options(const mobmanip::sim::RenderOptions& o) {
+  static mobmanip::render::FrameWriterOptions options(const mobmanip::sim::FrameOutputOptions& o) {
     mobmanip::render::FrameWriterOptions w;
     w.frames_dir = o.frames_dir;
     w.video_path = o.video_path;

@@ -36,8 +36,9 @@ class FrameSink {
   virtual int end() = 0;
 };
 
-/// Rendering options of the command line, passed through to whoever builds the FrameSink.
-struct RenderOptions {
+/// What the command line asks of the frames (folder, video, rate, size, camera), passed through to whoever
+/// builds the FrameSink; the renderer's own settings are render::RenderOptions.
+struct FrameOutputOptions {
   std::string frames_dir;  ///< --frames DIR: PNG frames
   std::string video_path;  ///< --video FILE.mp4
   int fps = 30;
@@ -97,6 +98,5 @@ RunSummary run_simulation(const RunOptions& options);
 /// stay out of it (the only timing keys are wall_time_s, real_time_factor and mean_step_us): rover_sim prints them in
 /// its closing line.
 std::string summary_json(const RunSummary& summary);
-
 
 }  // namespace mobmanip::sim
