@@ -302,6 +302,244 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
   }
 }
 
+// What reading one world file keeps between its elements.
+struct WorldReader {
+  const std::string& path;  // as given, for messages
+  std::string dir;          // the folder relative paths start from
+  WorldDescription& w;
+  std::map<std::string, int> box_names, marker_names;
+};
+
+void read_physics(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"dt", "gravity", "iterations", "sor", "erp", "cfm", "space"});
+  auto& p = wr.w.physics;
+  e.number("dt", p.dt, kMinDt, kMaxDt);
+  e.vec3("gravity", p.gravity, kMaxGravity);
+  e.integer("iterations", p.iterations, 1, 500);
+  e.number("sor", p.sor, 0.1, 2.0);
+  e.number("erp", p.erp, 0.0, 1.0);
+  e.number("cfm", p.cfm, 0.0, 1.0);
+  e.choice("space", p.space, {"grid", "quadtree", "hash"});
+}
+
+void read_contact(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path,
+            {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",
+             "max_correcting_vel"});
+  auto& k = wr.w.contact;
+  e.number("mu", k.mu, 0.0, 100.0);
+  e.number("mu2", k.mu2, 0.0, 100.0);
+  e.number("slip1", k.slip1, 0.0, 1.0);
+  e.number("slip2", k.slip2, 0.0, 1.0);
+  e.number("stiffness", k.stiffness, 1.0, 1e12);
+  e.number("damping", k.damping, 0.0, 1e12);
+  e.number("obstacle_mu", k.obstacle_mu, 0.0, 100.0);
+  e.integer("max_per_pair", k.max_per_pair, 1, 16);
+  e.number("surface_layer", k.surface_layer, 0.0, 0.1);
+  e.number("max_correcting_vel", k.max_correcting_vel, 0.0, 100.0);
+}
+
+void read_rover(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path,
+            {"urdf", "position", "rpy_deg", "clearance", "speed", "wheel_radius", "wheel_torque", "steer_gain",
+             "arm_gain", "passive_friction", "control_rate"});
+  e.require("urdf");
+  auto& r = wr.w.rover;
+  e.path("urdf", r.urdf, wr.dir);
+  e.vec3("position", r.position);
+  e.angles3("rpy_deg", r.rpy);
+  e.number("clearance", r.clearance, 0.0, 5.0);
+  e.number("speed", r.speed, 0.0, 5.0);
+  e.number("wheel_radius", r.wheel_radius, 0.01, 2.0);
+  e.number("wheel_torque", r.wheel_torque, 0.0, 1e5);
+  e.number("steer_gain", r.steer_gain, 0.1, 1e3);
+  e.number("arm_gain", r.arm_gain, 0.1, 1e3);
+  e.number("passive_friction", r.passive_friction, 0.0, 1e3);
+  e.number("control_rate", r.control_rate, 1.0, 10000.0);
+}
+
+void read_ground(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"height"});
+  wr.w.ground.enabled = true;
+  e.number("height", wr.w.ground.height);
+}
+
+void read_heightfield(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path,
+            {"png", "size", "samples", "position", "amplitude", "feature", "octaves", "seed", "flat_radius"});
+  HeightfieldSpec h;
+  h.line = e.line();
+  e.path("png", h.png, wr.dir);
+  if (e.has("size")) {
+    const auto s = e.numbers("size", 2);
+    if (s[0] < 0.1 || s[1] < 0.1 || s[0] > kMaxExtent || s[1] > kMaxExtent)
+      e.fail(e.attr("size") + ": extents are in [0.1, " + format_number(kMaxExtent) + "] m");
+    h.size = Eigen::Vector2d(s[0], s[1]);
+  }
+  if (e.has("samples")) {
+    if (!h.png.empty())
+      e.fail("attribute 'samples' of <heightfield>: a PNG heightfield takes its samples from the image");
+    const auto s = e.numbers("samples", 2);
+    for (double v : s)
+      if (v != std::floor(v) || v < 2 || v > 4096)
+        e.fail("attribute 'samples' of <heightfield>: integers in [2, 4096]");
+    h.samples_x = static_cast<int>(s[0]);
+    h.samples_y = static_cast<int>(s[1]);
+  }
+  if (h.png.empty() &&
+      (h.size.x() / (h.samples_x - 1) < kMinHeightfieldCell || h.size.y() / (h.samples_y - 1) < kMinHeightfieldCell))
+    e.fail("<heightfield>: cells of " + format_number(h.size.x() / (h.samples_x - 1)) + " x " +
+           format_number(h.size.y() / (h.samples_y - 1)) + " m are smaller than " + format_number(kMinHeightfieldCell) +
+           " m (fewer samples or a larger size)");
+  e.vec3("position", h.position);
+  e.number("amplitude", h.amplitude, 0.0, 100.0);
+  e.number("feature", h.feature, 1e-3, 1e4);
+  e.integer("octaves", h.octaves, 1, 8);
+  e.seed("seed", h.seed);
+  e.number("flat_radius", h.flat_radius, 0.0, 1e4);
+  wr.w.heightfields.push_back(h);
+}
+
+void read_rocks(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"count", "seed", "size", "region", "density", "dynamic", "shape", "embed"});
+  RockField r;
+  r.line = e.line();
+  e.boolean("dynamic", r.dynamic);
+  e.integer("count", r.count, 0, r.dynamic ? kMaxDynamicRocks : kMaxStaticRocks);
+  e.seed("seed", r.seed);
+  if (e.has("size")) {
+    const auto s = e.numbers("size", 2);
+    if (s[0] < kMinExtent || s[1] < s[0] || s[1] > 10.0)
+      e.fail(e.attr("size") + ": expected " + format_number(kMinExtent) + " <= min <= max <= 10 (m)");
+    r.size_min = s[0];
+    r.size_max = s[1];
+  }
+  if (e.has("region")) {
+    const auto g = e.numbers("region", 4, kMaxCoordinate);
+    if (g[2] <= g[0] || g[3] <= g[1])
+      e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
+    r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
+  }
+  e.number("density", r.density, 1.0, 1e5);
+  e.choice("shape", r.shape, {"convex", "trimesh"});
+  e.number("embed", r.embed, 0.0, 0.9);
+  wr.w.rocks.push_back(r);
+}
+
+void read_stairs(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"position", "yaw_deg", "steps", "rise", "run", "width", "landing"});
+  StairsSpec s;
+  s.line = e.line();
+  e.vec3("position", s.position);
+  e.angle("yaw_deg", s.yaw, -360.0, 360.0);
+  e.integer("steps", s.steps, 1, 200);
+  e.number("rise", s.rise, kMinExtent, 5.0);
+  e.number("run", s.run, 0.01, 50.0);
+  e.number("width", s.width, 0.01, 100.0);
+  e.number("landing", s.landing, 0.0, 1000.0);
+  wr.w.stairs.push_back(s);
+}
+
+void read_ramp(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"position", "yaw_deg", "length", "width", "height"});
+  RampSpec r;
+  r.line = e.line();
+  e.vec3("position", r.position);
+  e.angle("yaw_deg", r.yaw, -360.0, 360.0);
+  e.number("length", r.length, 0.01, 1000.0);
+  e.number("width", r.width, 0.01, 1000.0);
+  e.number("height", r.height, kMinExtent, 100.0);
+  wr.w.ramps.push_back(r);
+}
+
+void read_box(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"name", "position", "size", "rpy_deg", "mass", "rgba"});
+  BoxSpec b;
+  b.line = e.line();
+  b.name = e.text("name", "box_" + std::to_string(wr.w.boxes.size() + 1));
+  unique_name(wr.path, e.line(), "box", b.name, wr.box_names);
+  e.vec3("position", b.position);
+  e.vec3("size", b.size, HUGE_VAL);
+  if ((b.size.array() < kMinExtent).any() || (b.size.array() > kMaxExtent).any())
+    e.fail(e.attr("size") + ": extents are in [" + format_number(kMinExtent) + ", " + format_number(kMaxExtent) +
+           "] m");
+  e.angles3("rpy_deg", b.rpy);
+  e.number("mass", b.mass, 0.0, 1e6);
+  e.rgba("rgba", b.rgba);
+  wr.w.boxes.push_back(b);
+}
+
+void read_marker(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"name", "position", "radius", "rgba"});
+  MarkerSpec m;
+  m.name = e.text("name", "marker_" + std::to_string(wr.w.markers.size() + 1));
+  unique_name(wr.path, e.line(), "marker", m.name, wr.marker_names);
+  if (static_cast<int>(wr.w.markers.size()) >= kMaxMarkers)
+    e.fail("more than " + std::to_string(kMaxMarkers) + " markers (docs/world-format.md, limits)");
+  e.vec3("position", m.position);
+  e.number("radius", m.radius, 1e-4, 10.0);
+  e.rgba("rgba", m.rgba);
+  wr.w.markers.push_back(m);
+}
+
+void read_camera(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"name", "eye", "target", "fov_deg"});
+  e.require("name");
+  e.require("eye");
+  e.require("target");
+  CameraSpec cam;
+  cam.line = e.line();
+  cam.name = e.text("name");
+  if (cam.name.empty()) e.fail("attribute 'name' of <camera> is empty");
+  if (cam.name == "chase" || cam.name == "side" || cam.name == "top" || cam.name == "fixed")
+    e.fail("attribute 'name' of <camera>: '" + cam.name + "' is a built-in camera (chase, side, top, fixed)");
+  for (const auto& other : wr.w.cameras)
+    if (other.name == cam.name)
+      e.fail("attribute 'name' of <camera>: '" + cam.name + "' is already used on line " + std::to_string(other.line));
+  e.vec3("eye", cam.eye);
+  e.vec3("target", cam.target);
+  if ((cam.target - cam.eye).norm() < 1e-6) e.fail("<camera>: 'eye' and 'target' must differ");
+  e.number("fov_deg", cam.fov_deg, 1.0, 170.0);
+  wr.w.cameras.push_back(cam);
+}
+
+void read_outcome(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"tip_angle_deg", "stuck_time", "stuck_distance", "max_linear_speed", "max_angular_speed"});
+  auto& o = wr.w.outcome;
+  e.angle("tip_angle_deg", o.tip_angle, 1.0, 180.0);
+  e.number("stuck_time", o.stuck_time, 0.1, 1e6);
+  e.number("stuck_distance", o.stuck_distance, 0.0, 100.0);
+  e.number("max_linear_speed", o.max_linear_speed, 0.1, 1e6);
+  e.number("max_angular_speed", o.max_angular_speed, 0.1, 1e7);
+}
+
+void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element e(c, wr.path, {"rate"});
+  e.number("rate", wr.w.telemetry_rate, 0.1, 10000.0);
+}
+
+// The elements of <world> (but <mission>): each read by its own function; `once` elements may appear once.
+struct ElementKind {
+  const char* name;
+  bool once;
+  void (*read)(const tinyxml2::XMLElement*, WorldReader&);
+};
+const ElementKind kWorldElements[] = {
+    {"physics", true, read_physics},
+    {"contact", true, read_contact},
+    {"rover", true, read_rover},
+    {"ground", true, read_ground},
+    {"heightfield", false, read_heightfield},
+    {"rocks", false, read_rocks},
+    {"stairs", false, read_stairs},
+    {"ramp", false, read_ramp},
+    {"box", false, read_box},
+    {"marker", false, read_marker},
+    {"camera", false, read_camera},
+    {"outcome", true, read_outcome},
+    {"telemetry", true, read_telemetry},
+};
+
 }  // namespace
 
 WorldDescription parse_world(const std::string& xml, const std::string& path) {
@@ -326,218 +564,30 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
     e.seed("seed", w.seed);
   }
 
-  bool have_rover = false;
-  std::set<std::string> singletons;
-  std::map<std::string, int> box_names, marker_names;
+  WorldReader reader{path, dir, w, {}, {}};
+  std::set<std::string> seen;
   for (const tinyxml2::XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string kind = c->Name();
-    auto once = [&]() {
-      if (!singletons.insert(kind).second)
-        throw InputError(path + ":" + std::to_string(c->GetLineNum()) + ": <" + kind + "> may appear only once");
-    };
+    const std::string where = path + ":" + std::to_string(c->GetLineNum()) + ": ";
+    const bool repeated = !seen.insert(kind).second;
     if (kind == "mission") {
-      once();
+      if (repeated) throw InputError(where + "<mission> may appear only once");
       read_mission(c, path, w);
       continue;
     }
-    check_no_children(c, path);
-    if (kind == "physics") {
-      once();
-      Element e(c, path, {"dt", "gravity", "iterations", "sor", "erp", "cfm", "space"});
-      auto& p = w.physics;
-      e.number("dt", p.dt, kMinDt, kMaxDt);
-      e.vec3("gravity", p.gravity, kMaxGravity);
-      e.integer("iterations", p.iterations, 1, 500);
-      e.number("sor", p.sor, 0.1, 2.0);
-      e.number("erp", p.erp, 0.0, 1.0);
-      e.number("cfm", p.cfm, 0.0, 1.0);
-      e.choice("space", p.space, {"grid", "quadtree", "hash"});
-    } else if (kind == "contact") {
-      once();
-      Element e(c, path,
-                {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",
-                 "max_correcting_vel"});
-      auto& k = w.contact;
-      e.number("mu", k.mu, 0.0, 100.0);
-      e.number("mu2", k.mu2, 0.0, 100.0);
-      e.number("slip1", k.slip1, 0.0, 1.0);
-      e.number("slip2", k.slip2, 0.0, 1.0);
-      e.number("stiffness", k.stiffness, 1.0, 1e12);
-      e.number("damping", k.damping, 0.0, 1e12);
-      e.number("obstacle_mu", k.obstacle_mu, 0.0, 100.0);
-      e.integer("max_per_pair", k.max_per_pair, 1, 16);
-      e.number("surface_layer", k.surface_layer, 0.0, 0.1);
-      e.number("max_correcting_vel", k.max_correcting_vel, 0.0, 100.0);
-    } else if (kind == "rover") {
-      once();
-      have_rover = true;
-      Element e(c, path,
-                {"urdf", "position", "rpy_deg", "clearance", "speed", "wheel_radius", "wheel_torque", "steer_gain",
-                 "arm_gain", "passive_friction", "control_rate"});
-      e.require("urdf");
-      auto& r = w.rover;
-      e.path("urdf", r.urdf, dir);
-      e.vec3("position", r.position);
-      e.angles3("rpy_deg", r.rpy);
-      e.number("clearance", r.clearance, 0.0, 5.0);
-      e.number("speed", r.speed, 0.0, 5.0);
-      e.number("wheel_radius", r.wheel_radius, 0.01, 2.0);
-      e.number("wheel_torque", r.wheel_torque, 0.0, 1e5);
-      e.number("steer_gain", r.steer_gain, 0.1, 1e3);
-      e.number("arm_gain", r.arm_gain, 0.1, 1e3);
-      e.number("passive_friction", r.passive_friction, 0.0, 1e3);
-      e.number("control_rate", r.control_rate, 1.0, 10000.0);
-    } else if (kind == "ground") {
-      once();
-      Element e(c, path, {"height"});
-      w.ground.enabled = true;
-      e.number("height", w.ground.height);
-    } else if (kind == "heightfield") {
-      Element e(c, path,
-                {"png", "size", "samples", "position", "amplitude", "feature", "octaves", "seed", "flat_radius"});
-      HeightfieldSpec h;
-      h.line = e.line();
-      e.path("png", h.png, dir);
-      if (e.has("size")) {
-        const auto s = e.numbers("size", 2);
-        if (s[0] < 0.1 || s[1] < 0.1 || s[0] > kMaxExtent || s[1] > kMaxExtent)
-          e.fail(e.attr("size") + ": extents are in [0.1, " + format_number(kMaxExtent) + "] m");
-        h.size = Eigen::Vector2d(s[0], s[1]);
-      }
-      if (e.has("samples")) {
-        if (!h.png.empty())
-          e.fail("attribute 'samples' of <heightfield>: a PNG heightfield takes its samples from the image");
-        const auto s = e.numbers("samples", 2);
-        for (double v : s)
-          if (v != std::floor(v) || v < 2 || v > 4096)
-            e.fail("attribute 'samples' of <heightfield>: integers in [2, 4096]");
-        h.samples_x = static_cast<int>(s[0]);
-        h.samples_y = static_cast<int>(s[1]);
-      }
-      if (h.png.empty() && (h.size.x() / (h.samples_x - 1) < kMinHeightfieldCell ||
-                            h.size.y() / (h.samples_y - 1) < kMinHeightfieldCell))
-        e.fail("<heightfield>: cells of " + format_number(h.size.x() / (h.samples_x - 1)) + " x " +
-               format_number(h.size.y() / (h.samples_y - 1)) + " m are smaller than " +
-               format_number(kMinHeightfieldCell) + " m (fewer samples or a larger size)");
-      e.vec3("position", h.position);
-      e.number("amplitude", h.amplitude, 0.0, 100.0);
-      e.number("feature", h.feature, 1e-3, 1e4);
-      e.integer("octaves", h.octaves, 1, 8);
-      e.seed("seed", h.seed);
-      e.number("flat_radius", h.flat_radius, 0.0, 1e4);
-      w.heightfields.push_back(h);
-    } else if (kind == "rocks") {
-      Element e(c, path, {"count", "seed", "size", "region", "density", "dynamic", "shape", "embed"});
-      RockField r;
-      r.line = e.line();
-      e.boolean("dynamic", r.dynamic);
-      e.integer("count", r.count, 0, r.dynamic ? kMaxDynamicRocks : kMaxStaticRocks);
-      e.seed("seed", r.seed);
-      if (e.has("size")) {
-        const auto s = e.numbers("size", 2);
-        if (s[0] < kMinExtent || s[1] < s[0] || s[1] > 10.0)
-          e.fail(e.attr("size") + ": expected " + format_number(kMinExtent) + " <= min <= max <= 10 (m)");
-        r.size_min = s[0];
-        r.size_max = s[1];
-      }
-      if (e.has("region")) {
-        const auto g = e.numbers("region", 4, kMaxCoordinate);
-        if (g[2] <= g[0] || g[3] <= g[1])
-          e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
-        r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
-      }
-      e.number("density", r.density, 1.0, 1e5);
-      e.choice("shape", r.shape, {"convex", "trimesh"});
-      e.number("embed", r.embed, 0.0, 0.9);
-      w.rocks.push_back(r);
-    } else if (kind == "stairs") {
-      Element e(c, path, {"position", "yaw_deg", "steps", "rise", "run", "width", "landing"});
-      StairsSpec s;
-      s.line = e.line();
-      e.vec3("position", s.position);
-      e.angle("yaw_deg", s.yaw, -360.0, 360.0);
-      e.integer("steps", s.steps, 1, 200);
-      e.number("rise", s.rise, kMinExtent, 5.0);
-      e.number("run", s.run, 0.01, 50.0);
-      e.number("width", s.width, 0.01, 100.0);
-      e.number("landing", s.landing, 0.0, 1000.0);
-      w.stairs.push_back(s);
-    } else if (kind == "ramp") {
-      Element e(c, path, {"position", "yaw_deg", "length", "width", "height"});
-      RampSpec r;
-      r.line = e.line();
-      e.vec3("position", r.position);
-      e.angle("yaw_deg", r.yaw, -360.0, 360.0);
-      e.number("length", r.length, 0.01, 1000.0);
-      e.number("width", r.width, 0.01, 1000.0);
-      e.number("height", r.height, kMinExtent, 100.0);
-      w.ramps.push_back(r);
-    } else if (kind == "box") {
-      Element e(c, path, {"name", "position", "size", "rpy_deg", "mass", "rgba"});
-      BoxSpec b;
-      b.line = e.line();
-      b.name = e.text("name", "box_" + std::to_string(w.boxes.size() + 1));
-      unique_name(path, e.line(), "box", b.name, box_names);
-      e.vec3("position", b.position);
-      e.vec3("size", b.size, HUGE_VAL);
-      if ((b.size.array() < kMinExtent).any() || (b.size.array() > kMaxExtent).any())
-        e.fail(e.attr("size") + ": extents are in [" + format_number(kMinExtent) + ", " + format_number(kMaxExtent) +
-               "] m");
-      e.angles3("rpy_deg", b.rpy);
-      e.number("mass", b.mass, 0.0, 1e6);
-      e.rgba("rgba", b.rgba);
-      w.boxes.push_back(b);
-    } else if (kind == "marker") {
-      Element e(c, path, {"name", "position", "radius", "rgba"});
-      MarkerSpec m;
-      m.name = e.text("name", "marker_" + std::to_string(w.markers.size() + 1));
-      unique_name(path, e.line(), "marker", m.name, marker_names);
-      if (static_cast<int>(w.markers.size()) >= kMaxMarkers)
-        e.fail("more than " + std::to_string(kMaxMarkers) + " markers (docs/world-format.md, limits)");
-      e.vec3("position", m.position);
-      e.number("radius", m.radius, 1e-4, 10.0);
-      e.rgba("rgba", m.rgba);
-      w.markers.push_back(m);
-    } else if (kind == "camera") {
-      Element e(c, path, {"name", "eye", "target", "fov_deg"});
-      e.require("name");
-      e.require("eye");
-      e.require("target");
-      CameraSpec cam;
-      cam.line = e.line();
-      cam.name = e.text("name");
-      if (cam.name.empty()) e.fail("attribute 'name' of <camera> is empty");
-      if (cam.name == "chase" || cam.name == "side" || cam.name == "top" || cam.name == "fixed")
-        e.fail("attribute 'name' of <camera>: '" + cam.name + "' is a built-in camera (chase, side, top, fixed)");
-      for (const auto& other : w.cameras)
-        if (other.name == cam.name)
-          e.fail("attribute 'name' of <camera>: '" + cam.name + "' is already used on line " +
-                 std::to_string(other.line));
-      e.vec3("eye", cam.eye);
-      e.vec3("target", cam.target);
-      if ((cam.target - cam.eye).norm() < 1e-6) e.fail("<camera>: 'eye' and 'target' must differ");
-      e.number("fov_deg", cam.fov_deg, 1.0, 170.0);
-      w.cameras.push_back(cam);
-    } else if (kind == "outcome") {
-      once();
-      Element e(c, path, {"tip_angle_deg", "stuck_time", "stuck_distance", "max_linear_speed", "max_angular_speed"});
-      auto& o = w.outcome;
-      e.angle("tip_angle_deg", o.tip_angle, 1.0, 180.0);
-      e.number("stuck_time", o.stuck_time, 0.1, 1e6);
-      e.number("stuck_distance", o.stuck_distance, 0.0, 100.0);
-      e.number("max_linear_speed", o.max_linear_speed, 0.1, 1e6);
-      e.number("max_angular_speed", o.max_angular_speed, 0.1, 1e7);
-    } else if (kind == "telemetry") {
-      once();
-      Element e(c, path, {"rate"});
-      e.number("rate", w.telemetry_rate, 0.1, 10000.0);
-    } else {
-      throw InputError(path + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" + kind +
-                       "> in <world> (allowed: physics, contact, rover, ground, heightfield, rocks, stairs, ramp, box, "
-                       "marker, camera, mission, outcome, telemetry)");
+    const ElementKind* k = nullptr;
+    for (const auto& candidate : kWorldElements)
+      if (kind == candidate.name) k = &candidate;
+    if (!k) {
+      std::string list;
+      for (const auto& candidate : kWorldElements) list += std::string(candidate.name) + ", ";
+      throw InputError(where + "unknown element <" + kind + "> in <world> (allowed: " + list + "mission)");
     }
+    if (k->once && repeated) throw InputError(where + "<" + kind + "> may appear only once");
+    check_no_children(c, path);
+    k->read(c, reader);
   }
-  if (!have_rover)
+  if (!seen.count("rover"))
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
   if (!w.ground.enabled && w.heightfields.empty())
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
