@@ -109,77 +109,92 @@ long parse_integer(const std::string& option, const std::string& v, long lo, lon
   return x;
 }
 
+int to_int(long x) {
+  return static_cast<int>(x);
+}
+
+// the options that take a value: name and what the value does
+struct ValueOption {
+  const char* name;
+  void (*apply)(Args& a, const std::string& option, const std::string& value);
+};
+const ValueOption kValueOptions[] = {
+    {"--world",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v.empty()) throw InputError("option " + o + ": needs a file name");
+       a.world = v;
+     }},
+    {"--duration",
+     [](Args& a, const std::string& o, const std::string& v) { a.run.duration = parse_number(o, v, 0.0, 1e7); }},
+    {"--seed", [](Args& a, const std::string& o,
+                  const std::string& v) { a.run.seed = parse_integer(o, v, 0, std::numeric_limits<int>::max()); }},
+    {"--dt", [](Args& a, const std::string& o,
+                const std::string& v) { a.run.dt = parse_number(o, v, mobmanip::sim::kMinDt, mobmanip::sim::kMaxDt); }},
+    {"--summary", [](Args& a, const std::string&, const std::string& v) { a.run.summary_path = v; }},
+    {"--telemetry", [](Args& a, const std::string&, const std::string& v) { a.run.telemetry_path = v; }},
+    {"--frames", [](Args& a, const std::string&, const std::string& v) { a.render.frames_dir = v; }},
+    {"--video", [](Args& a, const std::string&, const std::string& v) { a.render.video_path = v; }},
+    {"--fps",
+     [](Args& a, const std::string& o, const std::string& v) { a.render.fps = to_int(parse_integer(o, v, 1, 1000)); }},
+    {"--width", [](Args& a, const std::string& o,
+                   const std::string& v) { a.render.width = to_int(parse_integer(o, v, 16, 8192)); }},
+    {"--height", [](Args& a, const std::string& o,
+                    const std::string& v) { a.render.height = to_int(parse_integer(o, v, 16, 8192)); }},
+    {"--camera",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v.empty()) throw InputError("option " + o + ": needs a camera name");
+       a.render.camera = v;  // a built-in one, or a <camera> of the world: checked once the world is found
+     }},
+    {"--set",
+     [](Args& a, const std::string& o, const std::string& v) {
+       const auto eq = v.find('=');
+       if (eq == std::string::npos || eq == 0)
+         throw InputError("option " + o + ": expected KEY=VALUE, got '" + v + "'");
+       a.run.overrides.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+     }},
+};
+
+// "--name=value" -> ("--name", "value", true); anything else -> (arg, "", false)
+bool split_inline(const std::string& arg, std::string& option, std::string& value) {
+  option = arg;
+  const auto eq = arg.find('=');
+  if (arg.rfind("--", 0) != 0 || eq == std::string::npos) return false;
+  option = arg.substr(0, eq);
+  value = arg.substr(eq + 1);
+  return true;
+}
+
 // returns false when the program should exit 0 right away (--help, --version, --set help)
 bool parse_args(int argc, char** argv, Args& a) {
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string opt = args[i], value;
-    bool has_inline = false;
-    if (opt.rfind("--", 0) == 0) {
-      const auto eq = opt.find('=');
-      if (eq != std::string::npos && opt.rfind("--set", 0) != 0) {
-        value = opt.substr(eq + 1);
-        opt = opt.substr(0, eq);
-        has_inline = true;
-      } else if (eq != std::string::npos) {  // --set=KEY=VALUE
-        value = opt.substr(eq + 1);
-        opt = "--set";
-        has_inline = true;
-      }
-    }
-    auto take = [&]() -> std::string {
-      if (has_inline) return value;
-      if (i + 1 >= args.size()) throw InputError("option " + opt + ": needs a value");
-      return args[++i];
-    };
+    std::string opt, value;
+    const bool has_inline = split_inline(args[i], opt, value);
     if (opt == "--help" || opt == "-h") {
       std::fputs(kUsage, stdout);
       return false;
-    } else if (opt == "--version") {
+    }
+    if (opt == "--version") {
       std::printf("rover_sim (mobmanip) %s\n", MOBMANIP_VERSION);
       return false;
-    } else if (opt == "--quiet" || opt == "-q") {
-      a.quiet = true;
-    } else if (opt == "--world") {
-      a.world = take();
-      if (a.world.empty()) throw InputError("option --world: needs a file name");
-    } else if (opt == "--duration") {
-      a.run.duration = parse_number(opt, take(), 0.0, 1e7);
-    } else if (opt == "--seed") {
-      a.run.seed = parse_integer(opt, take(), 0, std::numeric_limits<int>::max());
-    } else if (opt == "--dt") {
-      a.run.dt = parse_number(opt, take(), mobmanip::sim::kMinDt, mobmanip::sim::kMaxDt);
-    } else if (opt == "--summary") {
-      a.run.summary_path = take();
-    } else if (opt == "--telemetry") {
-      a.run.telemetry_path = take();
-    } else if (opt == "--frames") {
-      a.render.frames_dir = take();
-    } else if (opt == "--video") {
-      a.render.video_path = take();
-    } else if (opt == "--fps") {
-      a.render.fps = static_cast<int>(parse_integer(opt, take(), 1, 1000));
-    } else if (opt == "--width") {
-      a.render.width = static_cast<int>(parse_integer(opt, take(), 16, 8192));
-    } else if (opt == "--height") {
-      a.render.height = static_cast<int>(parse_integer(opt, take(), 16, 8192));
-    } else if (opt == "--camera") {
-      a.render.camera = take();  // a built-in one, or a <camera> of the world: checked once the world is found
-      if (a.render.camera.empty()) throw InputError("option --camera: needs a camera name");
-    } else if (opt == "--set") {
-      const std::string kv = take();
-      if (kv == "help") {
-        const bool json = i + 1 < args.size() && args[i + 1] == "--json";
-        const std::string text = json ? mobmanip::sim::world_parameters_json() : mobmanip::sim::world_parameters_text();
-        std::fputs(text.c_str(), stdout);
-        return false;
-      }
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("option --set: expected KEY=VALUE, got '" + kv + "'");
-      a.run.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else {
-      throw InputError("unknown option '" + args[i] + "' (see --help)");
     }
+    if (opt == "--quiet" || opt == "-q") {
+      a.quiet = true;
+      continue;
+    }
+    const ValueOption* spec = nullptr;
+    for (const auto& o : kValueOptions)
+      if (opt == o.name) spec = &o;
+    if (!spec) throw InputError("unknown option '" + args[i] + "' (see --help)");
+    if (!has_inline && i + 1 >= args.size()) throw InputError("option " + opt + ": needs a value");
+    if (!has_inline) value = args[++i];
+    if (opt == "--set" && value == "help") {  // the parameter schema, as text or (--set help --json) JSON
+      const bool json = i + 1 < args.size() && args[i + 1] == "--json";
+      std::fputs((json ? mobmanip::sim::world_parameters_json() : mobmanip::sim::world_parameters_text()).c_str(),
+                 stdout);
+      return false;
+    }
+    spec->apply(a, opt, value);
   }
   if (a.world.empty()) throw InputError("option --world: required (see --help)");
   return true;
