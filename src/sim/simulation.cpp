@@ -216,7 +216,17 @@ struct Simulation::Impl {
     return T;
   }
 
+  // the static and dynamic world, in the order of its elements (the order fixes the random draws)
   void build_terrain() {
+    build_ground();
+    build_stairs();
+    build_ramps();
+    build_boxes();
+    build_rocks();
+    build_markers();
+  }
+
+  void build_ground() {
     const Eigen::Vector2d spawn = world.rover.position.head<2>();
     if (world.ground.enabled) {
       dGeomID g = dCreatePlane(static_space, 0, 0, 1, world.ground.height);
@@ -258,28 +268,30 @@ struct Simulation::Impl {
       scene.heightfields.push_back(std::move(sh));
     }
     scene.ground_plane = world.ground.enabled;
+  }
 
-    // a static geom placed at `pose`, drawn with `mesh`
-    auto place_static = [&](dGeomID g, const Frame& pose, SceneMesh mesh, const Eigen::Vector4f& rgba, double bound) {
-      dGeomSetPosition(g, pose.translation.x(), pose.translation.y(), pose.translation.z());
-      dMatrix3 R;
-      to_ode_rotation(pose.rotation, R);
-      dGeomSetRotation(g, R);
-      dGeomSetData(g, tag_ptr(kTagStatic, bound));
-      static_geoms.push_back(g);
-      scene.meshes.push_back(std::move(mesh));
-      SceneObject o;
-      o.mesh = static_cast<int>(scene.meshes.size()) - 1;
-      o.local = pose;
-      o.rgba = rgba;
-      o.grid_lines = true;  // stairs, ramps and boxes: the ground grid on their faces makes steps read
-      scene.objects.push_back(o);
-    };
-    auto add_static_box = [&](const Eigen::Vector3d& size, const Frame& pose, const Eigen::Vector4f& rgba) {
-      place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba,
-                   0.5 * size.norm());
-    };
+  // a static geom placed at `pose`, drawn with `mesh`
+  void place_static(dGeomID g, const Frame& pose, SceneMesh mesh, const Eigen::Vector4f& rgba, double bound) {
+    dGeomSetPosition(g, pose.translation.x(), pose.translation.y(), pose.translation.z());
+    dMatrix3 R;
+    to_ode_rotation(pose.rotation, R);
+    dGeomSetRotation(g, R);
+    dGeomSetData(g, tag_ptr(kTagStatic, bound));
+    static_geoms.push_back(g);
+    scene.meshes.push_back(std::move(mesh));
+    SceneObject o;
+    o.mesh = static_cast<int>(scene.meshes.size()) - 1;
+    o.local = pose;
+    o.rgba = rgba;
+    o.grid_lines = true;  // stairs, ramps and boxes: the ground grid on their faces makes steps read
+    scene.objects.push_back(o);
+  }
+  void add_static_box(const Eigen::Vector3d& size, const Frame& pose, const Eigen::Vector4f& rgba) {
+    place_static(dCreateBox(static_space, size.x(), size.y(), size.z()), pose, detail::box_mesh(size), rgba,
+                 0.5 * size.norm());
+  }
 
+  void build_stairs() {
     for (const auto& s : world.stairs) {
       const Eigen::Matrix3d R = Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       for (int k = 0; k < s.steps; ++k) {
@@ -290,6 +302,9 @@ struct Simulation::Impl {
                        Eigen::Vector4f(0.62f, 0.6f, 0.58f, 1.0f));
       }
     }
+  }
+
+  void build_ramps() {
     for (const auto& r : world.ramps) {
       const double angle = std::atan2(r.height, r.length), slope = std::hypot(r.length, r.height);
       const double thick = 0.2;
@@ -302,6 +317,9 @@ struct Simulation::Impl {
       add_static_box(Eigen::Vector3d(slope, r.width, thick), Frame{Ryaw * Rpitch, r.position + Ryaw * centre_local},
                      Eigen::Vector4f(0.55f, 0.58f, 0.62f, 1.0f));
     }
+  }
+
+  void build_boxes() {
     for (const auto& b : world.boxes) {
       const Frame pose{rotation_from_rpy(b.rpy), b.position};
       if (b.mass <= 0.0) {
@@ -319,6 +337,9 @@ struct Simulation::Impl {
       add_dynamic_scene(g, detail::box_mesh(b.size), b.rgba, b.name);
       dynamic_obstacles.push_back({body, g, b.name});
     }
+  }
+
+  void build_rocks() {
     int field = 0;
     for (const auto& rf : world.rocks) {
       mobmanip::detail::SplitMix64 rng(rf.seed * 0x100000001b3ULL + world.seed);
@@ -375,6 +396,9 @@ struct Simulation::Impl {
       }
       ++field;
     }
+  }
+
+  void build_markers() {
     std::map<double, int> marker_mesh;  // one sphere mesh per radius, shared by the markers of that radius
     for (const auto& mk : world.markers) {
       auto it = marker_mesh.find(mk.radius);
@@ -416,14 +440,31 @@ struct Simulation::Impl {
   }
 
   // ---------------------------------------------------------------------------------------------
+  // the rover: rigid groups of links as ODE bodies at the spawn pose, their geoms, the joints between
+  // them, the actuated joints' handles, the differential
   void build_rover() {
-    const std::size_t nl = model.links.size();
-    if (nl == 0) fail("the rover model has no links");
+    check_rover_model();
+    group_links_into_bodies();
+    set_initial_joint_angles();
+    const std::vector<Frame> T = zero_pose_links(spawn_base());
+    create_bodies(T);
+    create_geoms();
+    create_joints(T);
+    wire_joints();
+    build_differential(T);  // not when the suspension is locked: the rockers are then part of the chassis
+  }
+
+  void check_rover_model() const {
+    if (model.links.empty()) fail("the rover model has no links");
     for (int i = 0; i < kWheelCount; ++i)
       if (model.wheel_joints[static_cast<std::size_t>(i)] < 0 ||
           model.wheel_joints[static_cast<std::size_t>(i)] >= static_cast<int>(model.joints.size()))
         fail("the rover model lacks wheel_" + std::to_string(i + 1) + "_joint");
-    // group links joined by fixed joints
+  }
+
+  // links joined by fixed (or locked) joints form one body
+  void group_links_into_bodies() {
+    const std::size_t nl = model.links.size();
     link_body.assign(nl, -1);
     link_in_root.assign(nl, Frame{});
     std::vector<std::vector<int>> child_joints(nl);
@@ -448,7 +489,10 @@ struct Simulation::Impl {
         stack.push_back(jt.child_link);
       }
     }
-    // initial joint angles: the arm at arm.q (checked against the joint limits), everything else at 0
+  }
+
+  // initial joint angles: the arm at arm.q (checked against the joint limits), everything else at 0
+  void set_initial_joint_angles() {
     joint_initial.assign(model.joints.size(), 0.0);
     if (world.rover.has_arm_q) {
       for (int i = 0; i < 5; ++i) {
@@ -463,7 +507,10 @@ struct Simulation::Impl {
         joint_initial[static_cast<std::size_t>(aj)] = q;
       }
     }
-    // spawn: the body frame at the requested pose, lifted so the lowest wheel clears the terrain
+  }
+
+  // spawn: the body frame at the requested pose, lifted so the lowest wheel clears the terrain
+  Frame spawn_base() const {
     Frame base{rotation_from_rpy(world.rover.rpy), world.rover.position};
     base.translation.z() = 0.0;
     {
@@ -478,9 +525,12 @@ struct Simulation::Impl {
       }
       base.translation.z() = lift + world.rover.position.z();
     }
-    const std::vector<Frame> T = zero_pose_links(base);
+    return base;
+  }
 
-    // mass properties per body, in the root link frame
+  // ODE bodies with the mass properties of their links, in the root link frame, placed by T
+  void create_bodies(const std::vector<Frame>& T) {
+    const std::size_t nl = model.links.size();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       double m = 0.0;
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -523,8 +573,11 @@ struct Simulation::Impl {
       bodies[static_cast<std::size_t>(
                  link_body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(wj)].child_link)])]
           .wheel = true;
+  }
 
-    // collision geoms, in the body (centre-of-mass) frame
+  // collision geoms, in the body (centre-of-mass) frame
+  void create_geoms() {
+    const std::size_t nl = model.links.size();
     for (std::size_t l = 0; l < nl; ++l) {
       const Body& b = bodies[static_cast<std::size_t>(link_body[l])];
       std::intptr_t tag = kTagRover;
@@ -574,8 +627,10 @@ struct Simulation::Impl {
         rover_geoms.push_back(g);
       }
     }
+  }
 
-    // joints
+  // hinges and sliders between the bodies, at the joints' places in T
+  void create_joints(const std::vector<Frame>& T) {
     joint_ids.assign(model.joints.size(), nullptr);
     joint_unwrapped.assign(model.joints.size(), 0.0);
     joint_prev.assign(model.joints.size(), 0.0);
@@ -610,6 +665,10 @@ struct Simulation::Impl {
       joint_ids[j] = id;
       joint_unwrapped[j] = joint_initial[j];
     }
+  }
+
+  // the handles of the wheel, steering and arm joints; friction on the passive ones
+  void wire_joints() {
     for (int i = 0; i < kWheelCount; ++i) {
       wheel_joint[static_cast<std::size_t>(i)] =
           joint_ids[static_cast<std::size_t>(model.wheel_joints[static_cast<std::size_t>(i)])];
@@ -624,7 +683,6 @@ struct Simulation::Impl {
       dJointSetHingeParam(joint_ids[j], dParamVel, 0.0);
       dJointSetHingeParam(joint_ids[j], dParamFMax, world.rover.passive_friction);
     }
-    build_differential(T);  // not when the suspension is locked: the rockers are then part of the chassis
   }
 
   // The rocker differential: a bar hinged to the body about the body x axis, above and ahead of the rocker
