@@ -91,6 +91,138 @@ TEST(CartesianLine, RespectsJointVelocityAndToolSpeedLimits) {
   EXPECT_GE(line.duration, (goal - s0.commanded).norm() / o.max_tool_speed);
 }
 
+// Position of each sample along the line (m from the start), from its commanded point.
+std::vector<double> path_positions(const mobmanip::CartesianLine<5>& line, const Vector3d& p0, const Vector3d& goal) {
+  const Vector3d u = (goal - p0).normalized();
+  std::vector<double> s;
+  for (const auto& sample : line.samples) s.push_back((sample.commanded - p0).dot(u));
+  return s;
+}
+
+// The tool acceleration along the line, from the planned samples alone: the second divided difference of
+// the path position s(t) over three neighbouring samples equals s'' somewhere between them, so its
+// magnitude is bounded by the acceleration limit on every interval (also for the shorter last one); and
+// a motion that starts and ends at rest under that limit has covered at most a t^2 / 2 after t and has at
+// most a (T - t)^2 / 2 left before the end T.
+void expect_tool_acceleration_within_limit(const mobmanip::CartesianLine<5>& line, const Vector3d& p0,
+                                           const Vector3d& goal, double a_max) {
+  const std::vector<double> s = path_positions(line, p0, goal);
+  const double length = (goal - p0).norm();
+  const double T = line.duration;
+  ASSERT_GE(s.size(), 3u);
+  double peak = 0.0;
+  for (std::size_t n = 0; n + 2 < s.size(); ++n) {
+    const double t0 = line.samples[n].time, t1 = line.samples[n + 1].time, t2 = line.samples[n + 2].time;
+    const double v01 = (s[n + 1] - s[n]) / (t1 - t0), v12 = (s[n + 2] - s[n + 1]) / (t2 - t1);
+    const double a = 2.0 * (v12 - v01) / (t2 - t0);
+    peak = std::max(peak, std::fabs(a));
+    EXPECT_LE(std::fabs(a), a_max * (1 + 1e-6) + 1e-9) << "interval " << n << " at t = " << t1;
+  }
+  // not vacuous: the profile uses the limit (it accelerates at a_max from rest)
+  EXPECT_GT(peak, 0.9 * a_max);
+  for (std::size_t n = 0; n < s.size(); ++n) {
+    const double t = line.samples[n].time;
+    EXPECT_LE(s[n], 0.5 * a_max * t * t * (1 + 1e-9) + 1e-12) << "starting faster than a_max allows, t = " << t;
+    EXPECT_LE(length - s[n], 0.5 * a_max * (T - t) * (T - t) * (1 + 1e-9) + 1e-12)
+        << "arriving faster than a_max allows, t = " << t;
+  }
+  // at rest at the end: the last sample is the goal at the duration, with zero joint rates
+  EXPECT_NEAR(line.samples.back().time, T, 1e-12);
+  EXPECT_LT((line.samples.back().commanded - goal).norm(), 1e-12);
+  EXPECT_EQ(line.samples.back().qd, Q::Zero());
+}
+
+TEST(CartesianLine, ToolAccelerationWithinTheLimitOnEveryInterval) {
+  const PaperArm arm;
+  const Q q0 = start_configuration();
+  const Vector3d p0 = arm.tool_position(q0);
+  {  // Fig. 12: 0.4 m along Y, the tool speed cap binds (accelerate, cruise, brake)
+    const Vector3d goal = p0 + Vector3d(0, 0.4, 0);
+    const CartesianLineOptions o;
+    const auto line = mobmanip::plan_cartesian_line(arm, q0, goal, max_velocity(), o);
+    ASSERT_TRUE(line.ok());
+    expect_tool_acceleration_within_limit(line, p0, goal, o.max_tool_acceleration);
+  }
+  {  // tight joint speed limits that change along the line: the profile also brakes before slow stretches
+    const Vector3d goal = p0 + Vector3d(0.1, 0.3, -0.1);
+    CartesianLineOptions o;
+    o.max_tool_speed = 0.2;
+    o.max_tool_acceleration = 0.5;
+    const auto line = mobmanip::plan_cartesian_line(arm, q0, goal, Q(0.5, 0.4, 0.6, 0.8, 1.0), o);
+    ASSERT_TRUE(line.ok());
+    expect_tool_acceleration_within_limit(line, p0, goal, o.max_tool_acceleration);
+  }
+}
+
+// qd is the joint velocity over the next interval: the forward difference of q over time, zero at the end
+// (the arm stops there), and within the joint speed limits.
+TEST(CartesianLine, JointRatesAreTheFiniteDifferencesOfTheJoints) {
+  const PaperArm arm;
+  const Q q0 = start_configuration();
+  const Q vmax(0.5, 0.4, 0.6, 0.8, 1.0);
+  CartesianLineOptions o;
+  o.dt = 0.013;  // not a divisor of the duration: the last interval is shorter
+  const auto line = mobmanip::plan_cartesian_line(arm, q0, arm.tool_position(q0) + Vector3d(0.1, 0.3, -0.1), vmax, o);
+  ASSERT_TRUE(line.ok());
+  ASSERT_GE(line.samples.size(), 3u);
+  double peak = 0.0;
+  for (std::size_t n = 0; n + 1 < line.samples.size(); ++n) {
+    const auto& a = line.samples[n];
+    const auto& b = line.samples[n + 1];
+    const Q fd = (b.q - a.q) / (b.time - a.time);
+    EXPECT_LE((a.qd - fd).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + fd.cwiseAbs().maxCoeff())) << "sample " << n;
+    for (int i = 0; i < 5; ++i) EXPECT_LE(std::fabs(a.qd[i]), vmax[i] * (1 + 1e-9)) << "joint " << i;
+    peak = std::max(peak, a.qd.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(peak, 0.1);  // the joints do move
+  EXPECT_EQ(line.samples.back().qd, Q::Zero());
+}
+
+// The branch jumps: a line passing 3 cm from the base axis turns the base joint by ds / 3 cm per 2 mm
+// sample there. The tool's azimuth is q1 (the arm plane; docs/kinematics.md), so the first sample whose
+// base-joint step exceeds max_joint_jump follows from the geometry alone; the other joints move far less.
+TEST(CartesianLine, BranchJumpNearTheBaseAxisIsReported) {
+  const PaperArm arm;
+  Q q0;
+  q0 << 0.0, 1.9, -1.2, -0.6, 0.0;  // raised and bent: the tool 18 cm in front of the base axis
+  const Vector3d p0 = arm.tool_position(q0);
+  ASSERT_GT(p0.x(), 0.0);
+  const double x0 = 0.03;  // the line x = x0 from y = -0.18 to y = +0.18, at the height of q0's tool
+  Q q_start = q0;
+  const double r = p0.x();
+  ASSERT_GT(r, x0);
+  q_start[0] = -std::acos(x0 / r);  // the same folded arm turned so that its tool is at (x0, -sqrt(r^2 - x0^2))
+  const Vector3d start = arm.tool_position(q_start);
+  ASSERT_NEAR(start.x(), x0, 1e-12);
+  ASSERT_NEAR(std::atan2(start.y(), start.x()), q_start[0], 1e-12);
+  const Vector3d goal(x0, -start.y(), start.z());
+  CartesianLineOptions o;
+  const double length = (goal - start).norm();
+  const int intervals = static_cast<int>(std::ceil(length / o.spacing));
+  o.max_joint_jump = 0.03;
+  // predicted: the first sample k whose azimuth step exceeds the limit
+  int first = -1;
+  double margin = HUGE_VAL;
+  for (int k = 1; k <= intervals && first < 0; ++k) {
+    const Vector3d a = start + (k - 1.0) / intervals * (goal - start),
+                   b = start + double(k) / intervals * (goal - start);
+    const double step = std::fabs(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()));
+    margin = std::min(margin, std::fabs(step - o.max_joint_jump));
+    if (step > o.max_joint_jump) first = k;
+  }
+  ASSERT_GT(first, 1);
+  ASSERT_GT(margin, 1e-4);  // no sample sits on the threshold
+  const auto jump = mobmanip::plan_cartesian_line(arm, q_start, goal, max_velocity(), o);
+  EXPECT_EQ(jump.status, CartesianLineStatus::JointJump) << to_string(jump.status);
+  EXPECT_STREQ(to_string(jump.status), "joint_jump");
+  EXPECT_DOUBLE_EQ(jump.failed_at, (first - 1.0) / intervals);
+  EXPECT_TRUE(jump.samples.empty());
+  // with the default limit the same line plans, and its base joint turns by 2 acos(x0 / r) in all
+  const auto ok = mobmanip::plan_cartesian_line(arm, q_start, goal, max_velocity());
+  ASSERT_EQ(ok.status, CartesianLineStatus::Ok) << to_string(ok.status);
+  EXPECT_NEAR(ok.samples.back().q[0] - q_start[0], 2.0 * std::asin(-start.y() / r), 1e-6);
+}
+
 TEST(CartesianLine, KeepsTheToolAxisWithPositionAxisTask) {
   const PaperArm arm;
   const Q q0 = start_configuration();
