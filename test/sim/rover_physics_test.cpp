@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "mobmanip/icr.hpp"
 #include "mobmanip/rocker_bogie.hpp"
@@ -237,6 +240,173 @@ TEST(Outcomes, RoverDrivingIntoAWallIsStuck) {
   EXPECT_EQ(s.outcome, "stuck");
   EXPECT_LT(s.final_x, 1.0);
   EXPECT_LT(s.sim_time_s, 15.0);
+}
+
+// Outcomes at their thresholds. Each run is a world file from text with a test controller and a duration.
+RunSummary run_with(const std::string& name, const std::string& body, double duration, Controller& controller) {
+  RunOptions o;
+  o.world_path = temp_file(
+      name, "<world name=\"" + name + "\"><rover urdf=\"" + source_path("urdf/rover.urdf") + "\"" + body + "</world>");
+  o.duration = duration;
+  o.controller = &controller;
+  return run_simulation(o);
+}
+
+// Holds the rover still (wheels stopped, steering straight, the arm where it spawned); with a target for
+// arm joint 1 the servo turns that joint towards it. Never finishes, never drives.
+class HoldStill : public Controller {
+ public:
+  explicit HoldStill(double q1_target = std::numeric_limits<double>::quiet_NaN()) : q1_target_(q1_target) {}
+  void update(const RoverState& s, RoverCommand& c) override {
+    if (!started_) {
+      c = RoverCommand{};
+      c.arm_q = s.arm_q;
+      if (std::isfinite(q1_target_)) c.arm_q[0] = q1_target_;
+      started_ = true;
+    }
+  }
+
+ private:
+  double q1_target_;
+  bool started_ = false;
+};
+
+// tipped_over just beyond tip_angle and not just below, for roll and pitch of either sign, at the default
+// angle (60 deg) and at one from the file. Spawned 1 m above the ground the rover falls freely for the
+// 0.2 s of the run, and in free fall no torque turns it: its attitude stays the spawn's.
+TEST(Outcomes, TippedOverJustBeyondTheTipAngleAndNotJustBelow) {
+  for (const auto& [outcome, tip_deg] :
+       {std::pair<std::string, double>{"", 60.0}, {"<outcome tip_angle_deg=\"35\"/>", 35.0}}) {
+    for (const int axis : {0, 1}) {
+      for (const double angle : {tip_deg - 3.0, tip_deg + 3.0, -(tip_deg - 3.0), -(tip_deg + 3.0)}) {
+        const std::string a = std::to_string(angle);
+        const std::string rpy = axis == 0 ? a + " 0 0" : "0 " + a + " 0";
+        HoldStill ctl;
+        const RunSummary s =
+            run_with("tip.world", " position=\"0 0 1\" rpy_deg=\"" + rpy + "\"/><ground/>" + outcome, 0.2, ctl);
+        const double felt = axis == 0 ? s.max_roll_deg : s.max_pitch_deg;
+        if (std::fabs(angle) > tip_deg) {
+          EXPECT_EQ(s.outcome, "tipped_over") << rpy << ", tip " << tip_deg;
+          EXPECT_EQ(s.steps, 1) << "the spawn attitude is beyond the limit: the first step ends the run";
+        } else {
+          EXPECT_EQ(s.outcome, "completed") << rpy << ", tip " << tip_deg;  // no mission: the duration ran out
+          EXPECT_EQ(s.steps, 200);
+          EXPECT_NEAR(felt, std::fabs(angle), 0.1) << rpy << ": the rover stayed just below the limit";
+        }
+      }
+    }
+  }
+}
+
+// Drives straight ahead at 0.3 m/s (the inverse wheel model) and records the body position at every
+// control step.
+class DriveAndRecord : public Controller {
+ public:
+  std::vector<std::pair<double, Eigen::Vector2d>> track;
+  void start(const RoverModel& model, const WorldDescription&) override {
+    wheels_ = wheel_commands_from_twist(RockerBogieModel(model.geometry), Eigen::Vector3d(0.3, 0.0, 0.0));
+  }
+  void update(const RoverState& s, RoverCommand& c) override {
+    if (track.empty()) c.arm_q = s.arm_q;
+    for (std::size_t i = 0; i < kWheelCount; ++i) {
+      c.wheel_rate[i] = wheels_.rate[i];
+      c.steer[i] = wheels_.steering[i];
+    }
+    track.emplace_back(s.time, s.body.translation.head<2>());
+  }
+  bool driving() const override { return true; }
+
+ private:
+  WheelCommand wheels_;
+};
+
+// stuck: declared stuck_time after the rover last made progress (moved more than stuck_distance), not
+// before and not much later. Progress stopped at the last time the body was more than stuck_distance from
+// where it ends; the detector restarts its clock whenever the body has moved stuck_distance, and at
+// 0.3 m/s the last such restart is within stuck_distance / 0.3 m/s of that moment.
+TEST(Outcomes, StuckDeclaredStuckTimeAfterProgressStopped) {
+  const double stuck_time = 3.0, stuck_distance = 0.02;
+  DriveAndRecord ctl;
+  const RunSummary s =
+      run_with("wall.world",
+               "/><ground/><box position=\"3.2 0 0.5\" size=\"0.3 3 1\"/><outcome stuck_time=\"" +
+                   std::to_string(stuck_time) + "\" stuck_distance=\"" + std::to_string(stuck_distance) + "\"/>",
+               20.0, ctl);
+  ASSERT_EQ(s.outcome, "stuck");
+  ASSERT_FALSE(ctl.track.empty());
+  const Eigen::Vector2d end = ctl.track.back().second;
+  double stopped = 0.0;
+  for (const auto& [t, p] : ctl.track)
+    if ((p - end).norm() > stuck_distance) stopped = t;
+  std::printf("stuck: progress stopped at %.3f s at x = %.3f m, declared at %.3f s (stuck_time %.1f s)\n", stopped,
+              end.x(), s.sim_time_s, stuck_time);
+  EXPECT_GT(stopped, 5.0);  // it drove 2 m before it met the wall
+  EXPECT_GT(end.x(), 1.5);
+  const double control_period = 0.01;  // the track's resolution
+  EXPECT_GE(s.sim_time_s - stopped, stuck_time - control_period);
+  EXPECT_LE(s.sim_time_s - stopped, stuck_time + stuck_distance / 0.3 + 2 * control_period);
+}
+
+// diverged: a body faster than max_linear_speed. In free fall from 2 m above the ground every body falls at
+// g t, so a limit L is passed at t = L / g: a limit 3 % below the speed reached at the end of the run ends
+// it there, one 3 % above lets it run to its end.
+TEST(Outcomes, DivergedJustAboveTheLinearSpeedLimitAndNotBelow) {
+  const double g = 9.81, duration = 0.4, dt = 0.001;
+  for (const double f : {0.97, 1.03}) {
+    const double limit = f * g * duration;
+    HoldStill ctl;
+    const RunSummary s = run_with(
+        "fall.world", " position=\"0 0 2\"/><ground/><outcome max_linear_speed=\"" + std::to_string(limit) + "\"/>",
+        duration, ctl);
+    if (f < 1.0) {
+      EXPECT_EQ(s.outcome, "diverged") << "limit " << limit << " m/s";
+      EXPECT_NEAR(s.sim_time_s, limit / g, 2 * dt);
+    } else {
+      EXPECT_EQ(s.outcome, "completed") << "limit " << limit << " m/s";  // no mission: the duration ran out
+      EXPECT_NEAR(s.sim_time_s, duration, 1e-9);
+    }
+  }
+}
+
+// diverged: a body (not a wheel) turning faster than max_angular_speed. In free fall the rover is at rest
+// but for arm joint 1, servoed towards a target 2.5 rad away (and the chassis turning back against it).
+// The second method: the same run stepped here through the run's control loop, its bodies' fastest
+// turn read from the simulation after every step. A limit 3 % below that peak ends the run at the first
+// step beyond it; one 3 % above lets it run to its end.
+TEST(Outcomes, DivergedJustAboveTheAngularSpeedLimitAndNotBelow) {
+  const double duration = 0.5;
+  const std::string body = " position=\"0 0 2\"/><ground/>";
+  std::vector<double> fastest;  // rad/s after each step
+  {
+    const WorldDescription world =
+        parse_world("<world><rover urdf=\"" + source_path("urdf/rover.urdf") + "\"" + body + "</world>",
+                    source_path("worlds/spin.world"));
+    Simulation sim(world, load_rover_model(world.rover.urdf));
+    HoldStill ctl(2.5);
+    ctl.start(sim.model(), sim.world());
+    run_steps(sim, ctl, duration, [&](const RoverState&) {
+      double lin = 0.0, ang = 0.0;
+      sim.max_speeds(lin, ang);
+      fastest.push_back(ang);
+    });
+  }
+  ASSERT_EQ(fastest.size(), 500u);
+  const double peak = *std::max_element(fastest.begin(), fastest.end());
+  ASSERT_GT(peak, 1.0);  // the arm turns (its joint limit is 1.5 rad/s)
+  for (const double f : {0.97, 1.03}) {
+    const double limit = f * peak;
+    HoldStill ctl(2.5);
+    const RunSummary s =
+        run_with("spin.world", body + "<outcome max_angular_speed=\"" + std::to_string(limit) + "\"/>", duration, ctl);
+    if (f < 1.0) {
+      const auto first = std::find_if(fastest.begin(), fastest.end(), [&](double w) { return w > limit; });
+      EXPECT_EQ(s.outcome, "diverged") << "limit " << limit << " rad/s";
+      EXPECT_EQ(s.steps, first - fastest.begin() + 1) << "limit " << limit << " rad/s";
+    } else {
+      EXPECT_EQ(s.outcome, "completed") << "limit " << limit << " rad/s";  // no mission: the duration ran out
+      EXPECT_EQ(s.steps, 500);
+    }
+  }
 }
 
 }  // namespace
