@@ -1,7 +1,8 @@
 // Performance contracts of the simulator (docs/performance-sim.md), measured in CPU time of the running
 // thread so that other processes on the machine do not count: real-time factor >= 20 at dt = 1 ms on
 // rocks.world and terrain.world, and 1000 rocks cost at most twice the step time of 10 in the same area.
-// The real-time factor is only asserted in optimised builds without sanitizers.
+// The real-time factor is only asserted in optimised builds without sanitizers; elsewhere that test is
+// skipped (reported as skipped, with the reason), never passed without its check.
 
 #include <gtest/gtest.h>
 
@@ -39,14 +40,16 @@ constexpr bool kOptimised =
 #endif
 
 TEST(Performance, RealTimeFactorAtLeast20OnRocksAndTerrain) {
+  if (!kOptimised) {
+    GTEST_SKIP() << "the real-time factor is a contract of optimised builds (NDEBUG, no sanitizers); this build is "
+                 << (MOBMANIP_SANITIZED ? "sanitized" : "not optimised (NDEBUG unset)");
+  }
   for (const char* world : {"rocks.world", "terrain.world"}) {
     const RunSummary s = timed_run(world, 8.0);
     std::printf("%s: real-time factor %.1f (cpu), %.1f (wall), %.1f us per step\n", world, s.cpu_real_time_factor,
                 s.real_time_factor, s.mean_step_us);
     EXPECT_EQ(s.steps, 8000);
-    if (kOptimised) {
-      EXPECT_GE(s.cpu_real_time_factor, 20.0) << world;
-    }
+    EXPECT_GE(s.cpu_real_time_factor, 20.0) << world;
   }
 }
 
