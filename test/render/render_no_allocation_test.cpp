@@ -1,6 +1,6 @@
 // The per-frame path allocates nothing once warmed up: Renderer::render + read_rgb, FrameWriter::frame.
 // Counts C++ allocations (operator new) in this process; Mesa and libpng use malloc internally and are
-// not counted.
+// not counted. Each test also makes one allocation on purpose in its counted region, which must be counted.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -39,6 +39,20 @@ ms::ScenePoses poses_at(double t) {
   return mr::testing::box_poses(t, 1.0);
 }
 
+// The operator new calls f makes.
+template <class F>
+long allocations_of(F&& f) {
+  const long before = g_allocations.load();
+  f();
+  return g_allocations.load() - before;
+}
+
+// One operator new (and its delete) that the optimiser cannot remove.
+void allocate_on_purpose() {
+  int* volatile p = new int(3);
+  delete p;
+}
+
 TEST(NoAllocation, RendererFrame) {
   std::string error;
   mr::GlContextOptions co;
@@ -59,12 +73,22 @@ TEST(NoAllocation, RendererFrame) {
   for (int i = 0; i < 5; ++i) frames.push_back(poses_at(0.1 * i));
   renderer->render(frames[0], camera.update(frames[0]));  // warm-up sizes the scratch buffers
   renderer->read_rgb(rgb.data());
-  const long before = g_allocations.load();
-  for (const auto& p : frames) {
-    renderer->render(p, camera.update(p));
-    renderer->read_rgb(rgb.data());
-  }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(allocations_of([&] {
+              for (const auto& p : frames) {
+                renderer->render(p, camera.update(p));
+                renderer->read_rgb(rgb.data());
+              }
+            }),
+            0);
+  // the counter counts: the same frames with one allocation of our own in the middle report exactly it
+  EXPECT_EQ(allocations_of([&] {
+              for (std::size_t i = 0; i < frames.size(); ++i) {
+                renderer->render(frames[i], camera.update(frames[i]));
+                if (i == 2) allocate_on_purpose();
+                renderer->read_rgb(rgb.data());
+              }
+            }),
+            1);
 }
 
 TEST(NoAllocation, FrameWriterFrame) {
@@ -80,9 +104,17 @@ TEST(NoAllocation, FrameWriterFrame) {
   std::vector<ms::ScenePoses> frames;
   for (int i = 0; i < 5; ++i) frames.push_back(poses_at(0.1 * i));
   ASSERT_EQ(sink.frame(frames[0]), mr::RenderStatus::kOk);
-  const long before = g_allocations.load();
-  for (std::size_t i = 1; i < frames.size(); ++i) ASSERT_EQ(sink.frame(frames[i]), mr::RenderStatus::kOk);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(allocations_of([&] {
+              for (std::size_t i = 1; i < 3; ++i) ASSERT_EQ(sink.frame(frames[i]), mr::RenderStatus::kOk);
+            }),
+            0);
+  // the counter counts: two more frames with one allocation of our own between them report exactly it
+  EXPECT_EQ(allocations_of([&] {
+              ASSERT_EQ(sink.frame(frames[3]), mr::RenderStatus::kOk);
+              allocate_on_purpose();
+              ASSERT_EQ(sink.frame(frames[4]), mr::RenderStatus::kOk);
+            }),
+            1);
   EXPECT_EQ(sink.finish(), 5);
   std::filesystem::remove_all(dir);
 }

@@ -1,5 +1,6 @@
 // The step loop does not allocate once warmed up: physics step, contacts, state read-out and the mission
-// controller (drive, arm line, reach). malloc is interposed in this executable and counted while stepping.
+// controller (drive, arm line, reach). malloc is interposed in this executable and counted while stepping;
+// allocations made on purpose in the counted region show that the counter sees them.
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,10 @@ extern "C" void* malloc(std::size_t n) {
 namespace mobmanip::sim::test {
 namespace {
 
-long mallocs_while_stepping(const std::string& world_file, int warm_steps, int counted_steps) {
+// mallocs counted while stepping `counted_steps` after `warm_steps`; with `allocate_on_purpose` the counted
+// region also makes one malloc and one operator new of its own, in the middle of the stepping.
+long mallocs_while_stepping(const std::string& world_file, int warm_steps, int counted_steps,
+                            bool allocate_on_purpose = false) {
   const WorldDescription world = load_world(source_path("worlds/" + world_file));
   Simulation sim(world, load_rover_model(world.rover.urdf));
   MissionController ctl;
@@ -52,6 +56,12 @@ long mallocs_while_stepping(const std::string& world_file, int warm_steps, int c
       sim.set_command(c);
     }
     sim.step();
+    if (allocate_on_purpose && i == warm_steps + counted_steps / 2) {
+      void* volatile block = std::malloc(64);  // volatile: the pair cannot be optimised away
+      std::free(block);
+      int* volatile object = new int(7);
+      delete object;
+    }
   }
   g_counting = false;
   return g_mallocs.load();
@@ -62,6 +72,13 @@ TEST(SimNoAllocation, StepLoopDoesNotAllocateOnceWarm) {
   EXPECT_EQ(mallocs_while_stepping("rocks.world", 3000, 4000), 0) << "rocks: driving among rocks";
   EXPECT_EQ(mallocs_while_stepping("reach.world", 3000, 9000), 0) << "reach: driving, turning, arm IK";
   EXPECT_EQ(mallocs_while_stepping("stairs.world", 3000, 4000), 0) << "stairs";
+}
+
+// The counter counts: the same counted region with two allocations made in it on purpose (a malloc, and
+// an operator new, which allocates through malloc) reports exactly those two.
+TEST(SimNoAllocation, CounterSeesAllocationsMadeInTheCountedRegion) {
+  if (!MOBMANIP_SIM_COUNT_MALLOC) GTEST_SKIP() << "malloc is the sanitizer's in this build";
+  EXPECT_EQ(mallocs_while_stepping("rocks.world", 3000, 1000, true), 2);
 }
 
 }  // namespace
