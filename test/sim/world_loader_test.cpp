@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -72,6 +74,242 @@ TEST(WorldLoader, ParsesEveryElement) {
   EXPECT_NEAR(w.outcome.tip_angle, 50.0 * 3.14159265358979 / 180.0, 1e-12);
   EXPECT_EQ(w.mission.size(), 6u);
   EXPECT_EQ(w.mission[3].type, MissionTask::Type::ArmLine);
+}
+
+// expect_set(what, parsed, expected, default): the parsed value is the one in the file, and the file's value
+// is not the default (so an attribute the loader drops, or stores into another field, fails).
+void expect_set(const std::string& what, double got, double want, double def) {
+  EXPECT_NE(want, def) << what << ": the test value must differ from the default";
+  EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::fabs(want))) << what;
+}
+template <int N>
+void expect_set(const std::string& what, const Eigen::Matrix<double, N, 1>& got,
+                const Eigen::Matrix<double, N, 1>& want, const Eigen::Matrix<double, N, 1>& def) {
+  EXPECT_NE(want, def) << what << ": the test value must differ from the default";
+  EXPECT_LT((got - want).norm(), 1e-12 * std::max(1.0, want.norm())) << what << ": " << got.transpose();
+}
+template <class T>
+void expect_set(const std::string& what, const T& got, const T& want, const T& def) {
+  EXPECT_NE(want, def) << what << ": the test value must differ from the default";
+  EXPECT_EQ(got, want) << what;
+}
+
+// Every attribute of docs/world-format.md, each with a value that is not its default, read into its field.
+TEST(WorldLoader, ParsesEveryAttribute) {
+  const double deg = 3.14159265358979323846 / 180.0;
+  using V2 = Eigen::Vector2d;
+  using V3 = Eigen::Vector3d;
+  using V4 = Eigen::Vector4d;
+  using V5 = Eigen::Matrix<double, 5, 1>;
+  const WorldDescription w = parse_world(
+      "<world name=\"every\" duration=\"7.5\" seed=\"42\">\n"
+      "<physics dt=\"0.0015\" gravity=\"0.5 -0.25 -9.5\" iterations=\"23\" sor=\"1.15\" erp=\"0.35\" cfm=\"2e-6\" "
+      "space=\"quadtree\"/>\n"
+      "<contact mu=\"0.85\" mu2=\"0.65\" slip1=\"0.003\" slip2=\"0.004\" stiffness=\"3e5\" damping=\"1500\" "
+      "obstacle_mu=\"0.45\" max_per_pair=\"7\" surface_layer=\"0.002\" max_correcting_vel=\"0.75\"/>\n"
+      "<rover urdf=\"../urdf/rover.urdf\" position=\"0.5 -0.25 0.05\" rpy_deg=\"2 -3 45\" clearance=\"0.02\" "
+      "speed=\"0.35\" wheel_radius=\"0.11\" wheel_torque=\"33\" steer_gain=\"17\" arm_gain=\"26\" "
+      "passive_friction=\"0.55\" control_rate=\"250\"/>\n"
+      "<ground height=\"0.15\"/>\n"
+      "<heightfield size=\"12 9\" samples=\"61 46\" position=\"1 2 -0.1\" amplitude=\"0.35\" feature=\"3.5\" "
+      "octaves=\"5\" seed=\"8\" flat_radius=\"2.25\"/>\n"
+      "<heightfield png=\"../docs/img/arm_line.png\"/>\n"
+      "<rocks count=\"77\" seed=\"9\" size=\"0.07 0.21\" region=\"1.5 -2.5 6.5 2.5\" density=\"2100\" "
+      "dynamic=\"true\" shape=\"trimesh\" embed=\"0.45\"/>\n"
+      "<stairs position=\"5 1 0\" yaw_deg=\"30\" steps=\"4\" rise=\"0.12\" run=\"0.45\" width=\"1.3\" "
+      "landing=\"2.5\"/>\n"
+      "<ramp position=\"-3 -1 0\" yaw_deg=\"-60\" length=\"2.5\" width=\"1.1\" height=\"0.35\"/>\n"
+      "<box name=\"crate\" position=\"0 3 0.1\" size=\"0.3 0.4 0.5\" rpy_deg=\"10 20 30\" mass=\"2.5\" "
+      "rgba=\"0.1 0.2 0.3 0.4\"/>\n"
+      "<marker name=\"cup\" position=\"1 1 1.5\" radius=\"0.04\" rgba=\"0.5 0.6 0.7 0.8\"/>\n"
+      "<camera name=\"overview\" eye=\"-5 -4 3.5\" target=\"1 0.5 0.25\" fov_deg=\"42\"/>\n"
+      "<outcome tip_angle_deg=\"55\" stuck_time=\"4.5\" stuck_distance=\"0.03\" max_linear_speed=\"12\" "
+      "max_angular_speed=\"250\"/>\n"
+      "<telemetry rate=\"25\"/>\n"
+      "<mission>\n"
+      "<drive_to name=\"go\" position=\"1.5 2.5\" speed=\"0.25\" tolerance=\"0.04\" timeout=\"30\"/>\n"
+      "<turn_in_place name=\"face\" heading_deg=\"80\" rate=\"0.3\" tolerance_deg=\"3\" timeout=\"20\"/>\n"
+      "<arm_line name=\"line\" from=\"0.4 -0.1 0.2\" to=\"0.4 0.1 0.25\" frame=\"body\" speed=\"0.06\" "
+      "tolerance=\"0.004\" timeout=\"15\"/>\n"
+      "<arm_joints name=\"pose\" q_deg=\"5 10 -20 30 -40\" duration=\"2.5\"/>\n"
+      "<reach name=\"grab\" position=\"1 1 0.3\" tolerance=\"0.02\" speed=\"0.07\" timeout=\"25\"/>\n"
+      "<teleop name=\"joy\" duration=\"12\" speed=\"0.45\" rate=\"0.7\" device=\"none\"/>\n"
+      "<wait name=\"rest\" duration=\"1.5\"/>\n"
+      "</mission>\n"
+      "</world>\n",
+      source_path("worlds/every_attribute.world"));
+
+  // <world>
+  expect_set<std::string>("world name", w.name, "every", "every_attribute");  // default: the file stem
+  const WorldDescription none{};
+  expect_set("world duration", w.duration, 7.5, none.duration);
+  expect_set<std::uint64_t>("world seed", w.seed, 42, none.seed);
+
+  const PhysicsSettings p0{};
+  expect_set("physics dt", w.physics.dt, 0.0015, p0.dt);
+  expect_set<3>("physics gravity", w.physics.gravity, V3(0.5, -0.25, -9.5), p0.gravity);
+  expect_set("physics iterations", w.physics.iterations, 23, p0.iterations);
+  expect_set("physics sor", w.physics.sor, 1.15, p0.sor);
+  expect_set("physics erp", w.physics.erp, 0.35, p0.erp);
+  expect_set("physics cfm", w.physics.cfm, 2e-6, p0.cfm);
+  expect_set<std::string>("physics space", w.physics.space, "quadtree", p0.space);
+
+  const ContactSettings k0{};
+  expect_set("contact mu", w.contact.mu, 0.85, k0.mu);
+  expect_set("contact mu2", w.contact.mu2, 0.65, k0.mu2);
+  expect_set("contact slip1", w.contact.slip1, 0.003, k0.slip1);
+  expect_set("contact slip2", w.contact.slip2, 0.004, k0.slip2);
+  expect_set("contact stiffness", w.contact.stiffness, 3e5, k0.stiffness);
+  expect_set("contact damping", w.contact.damping, 1500.0, k0.damping);
+  expect_set("contact obstacle_mu", w.contact.obstacle_mu, 0.45, k0.obstacle_mu);
+  expect_set("contact max_per_pair", w.contact.max_per_pair, 7, k0.max_per_pair);
+  expect_set("contact surface_layer", w.contact.surface_layer, 0.002, k0.surface_layer);
+  expect_set("contact max_correcting_vel", w.contact.max_correcting_vel, 0.75, k0.max_correcting_vel);
+
+  const RoverSpawn r0{};
+  expect_set("rover urdf", w.rover.urdf, source_path("urdf/rover.urdf"), r0.urdf);
+  expect_set<3>("rover position", w.rover.position, V3(0.5, -0.25, 0.05), r0.position);
+  expect_set<3>("rover rpy_deg", w.rover.rpy, V3(2, -3, 45) * deg, r0.rpy);
+  expect_set("rover clearance", w.rover.clearance, 0.02, r0.clearance);
+  expect_set("rover speed", w.rover.speed, 0.35, r0.speed);
+  expect_set("rover wheel_radius", w.rover.wheel_radius, 0.11, r0.wheel_radius);
+  expect_set("rover wheel_torque", w.rover.wheel_torque, 33.0, r0.wheel_torque);
+  expect_set("rover steer_gain", w.rover.steer_gain, 17.0, r0.steer_gain);
+  expect_set("rover arm_gain", w.rover.arm_gain, 26.0, r0.arm_gain);
+  expect_set("rover passive_friction", w.rover.passive_friction, 0.55, r0.passive_friction);
+  expect_set("rover control_rate", w.rover.control_rate, 250.0, r0.control_rate);
+
+  expect_set("ground", w.ground.enabled, true, GroundPlane{}.enabled);
+  expect_set("ground height", w.ground.height, 0.15, GroundPlane{}.height);
+
+  ASSERT_EQ(w.heightfields.size(), 2u);
+  const HeightfieldSpec h0{};
+  const HeightfieldSpec& h = w.heightfields[0];
+  expect_set<2>("heightfield size", h.size, V2(12, 9), h0.size);
+  expect_set("heightfield samples x", h.samples_x, 61, h0.samples_x);
+  expect_set("heightfield samples y", h.samples_y, 46, h0.samples_y);
+  expect_set<3>("heightfield position", h.position, V3(1, 2, -0.1), h0.position);
+  expect_set("heightfield amplitude", h.amplitude, 0.35, h0.amplitude);
+  expect_set("heightfield feature", h.feature, 3.5, h0.feature);
+  expect_set("heightfield octaves", h.octaves, 5, h0.octaves);
+  expect_set<std::uint64_t>("heightfield seed", h.seed, 8, h0.seed);
+  expect_set("heightfield flat_radius", h.flat_radius, 2.25, h0.flat_radius);
+  EXPECT_EQ(h.png, "");
+  expect_set("heightfield png", w.heightfields[1].png, source_path("docs/img/arm_line.png"), h0.png);
+
+  ASSERT_EQ(w.rocks.size(), 1u);
+  const RockField k{}, &rk = w.rocks[0];
+  expect_set("rocks count", rk.count, 77, k.count);
+  expect_set<std::uint64_t>("rocks seed", rk.seed, 9, k.seed);
+  expect_set("rocks size min", rk.size_min, 0.07, k.size_min);
+  expect_set("rocks size max", rk.size_max, 0.21, k.size_max);
+  expect_set<4>("rocks region", rk.region, V4(1.5, -2.5, 6.5, 2.5), k.region);
+  expect_set("rocks density", rk.density, 2100.0, k.density);
+  expect_set("rocks dynamic", rk.dynamic, true, k.dynamic);
+  expect_set<std::string>("rocks shape", rk.shape, "trimesh", k.shape);
+  expect_set("rocks embed", rk.embed, 0.45, k.embed);
+
+  ASSERT_EQ(w.stairs.size(), 1u);
+  const StairsSpec st0{}, &st = w.stairs[0];
+  expect_set<3>("stairs position", st.position, V3(5, 1, 0), st0.position);
+  expect_set("stairs yaw_deg", st.yaw, 30 * deg, st0.yaw);
+  expect_set("stairs steps", st.steps, 4, st0.steps);
+  expect_set("stairs rise", st.rise, 0.12, st0.rise);
+  expect_set("stairs run", st.run, 0.45, st0.run);
+  expect_set("stairs width", st.width, 1.3, st0.width);
+  expect_set("stairs landing", st.landing, 2.5, st0.landing);
+
+  ASSERT_EQ(w.ramps.size(), 1u);
+  const RampSpec ra0{}, &ra = w.ramps[0];
+  expect_set<3>("ramp position", ra.position, V3(-3, -1, 0), ra0.position);
+  expect_set("ramp yaw_deg", ra.yaw, -60 * deg, ra0.yaw);
+  expect_set("ramp length", ra.length, 2.5, ra0.length);
+  expect_set("ramp width", ra.width, 1.1, ra0.width);
+  expect_set("ramp height", ra.height, 0.35, ra0.height);
+
+  ASSERT_EQ(w.boxes.size(), 1u);
+  const BoxSpec b0{}, &b = w.boxes[0];
+  expect_set<std::string>("box name", b.name, "crate", "box_1");
+  expect_set<3>("box position", b.position, V3(0, 3, 0.1), b0.position);
+  expect_set<3>("box size", b.size, V3(0.3, 0.4, 0.5), b0.size);
+  expect_set<3>("box rpy_deg", b.rpy, V3(10, 20, 30) * deg, b0.rpy);
+  expect_set("box mass", b.mass, 2.5, b0.mass);
+  expect_set<Eigen::Vector4f>("box rgba", b.rgba, Eigen::Vector4f(0.1f, 0.2f, 0.3f, 0.4f), b0.rgba);
+
+  ASSERT_EQ(w.markers.size(), 1u);
+  const MarkerSpec m0{}, &m = w.markers[0];
+  expect_set<std::string>("marker name", m.name, "cup", "marker_1");
+  expect_set<3>("marker position", m.position, V3(1, 1, 1.5), m0.position);
+  expect_set("marker radius", m.radius, 0.04, m0.radius);
+  expect_set<Eigen::Vector4f>("marker rgba", m.rgba, Eigen::Vector4f(0.5f, 0.6f, 0.7f, 0.8f), m0.rgba);
+
+  ASSERT_EQ(w.cameras.size(), 1u);
+  const CameraSpec c0{}, &c = w.cameras[0];
+  expect_set<std::string>("camera name", c.name, "overview", c0.name);
+  expect_set<3>("camera eye", c.eye, V3(-5, -4, 3.5), c0.eye);
+  expect_set<3>("camera target", c.target, V3(1, 0.5, 0.25), c0.target);
+  expect_set("camera fov_deg", c.fov_deg, 42.0, c0.fov_deg);
+
+  const OutcomeSettings o0{};
+  expect_set("outcome tip_angle_deg", w.outcome.tip_angle, 55 * deg, o0.tip_angle);
+  expect_set("outcome stuck_time", w.outcome.stuck_time, 4.5, o0.stuck_time);
+  expect_set("outcome stuck_distance", w.outcome.stuck_distance, 0.03, o0.stuck_distance);
+  expect_set("outcome max_linear_speed", w.outcome.max_linear_speed, 12.0, o0.max_linear_speed);
+  expect_set("outcome max_angular_speed", w.outcome.max_angular_speed, 250.0, o0.max_angular_speed);
+
+  expect_set("telemetry rate", w.telemetry_rate, 25.0, none.telemetry_rate);
+
+  // <mission>: the defaults are those of docs/world-format.md ("mission") where a task has its own
+  ASSERT_EQ(w.mission.size(), 7u);
+  using T = MissionTask::Type;
+  const MissionTask t0{};
+  const MissionTask& drive = w.mission[0];
+  EXPECT_EQ(drive.type, T::DriveTo);
+  expect_set<std::string>("drive_to name", drive.name, "go", "drive_to_1");
+  expect_set<3>("drive_to position", drive.point, V3(1.5, 2.5, 0), t0.point);
+  expect_set("drive_to speed", drive.speed, 0.25, t0.speed);  // 0: the rover's
+  expect_set("drive_to tolerance", drive.tolerance, 0.04, t0.tolerance);
+  expect_set("drive_to timeout", drive.timeout, 30.0, t0.timeout);
+  const MissionTask& turn = w.mission[1];
+  EXPECT_EQ(turn.type, T::TurnInPlace);
+  expect_set<std::string>("turn_in_place name", turn.name, "face", "turn_in_place_2");
+  expect_set("turn_in_place heading_deg", turn.heading, 80 * deg, t0.heading);
+  expect_set("turn_in_place rate", turn.rate, 0.3, t0.rate);
+  expect_set("turn_in_place tolerance_deg", turn.tolerance, 3 * deg, 2 * deg);
+  expect_set("turn_in_place timeout", turn.timeout, 20.0, t0.timeout);
+  const MissionTask& line = w.mission[2];
+  EXPECT_EQ(line.type, T::ArmLine);
+  expect_set<std::string>("arm_line name", line.name, "line", "arm_line_3");
+  expect_set<3>("arm_line from", line.from, V3(0.4, -0.1, 0.2), t0.from);
+  expect_set("arm_line has from", line.has_from, true, t0.has_from);
+  expect_set<3>("arm_line to", line.point, V3(0.4, 0.1, 0.25), t0.point);
+  expect_set<std::string>("arm_line frame", line.frame, "body", t0.frame);
+  expect_set("arm_line speed", line.speed, 0.06, 0.05);
+  expect_set("arm_line tolerance", line.tolerance, 0.004, 0.005);
+  expect_set("arm_line timeout", line.timeout, 15.0, t0.timeout);
+  const MissionTask& joints = w.mission[3];
+  EXPECT_EQ(joints.type, T::ArmJoints);
+  expect_set<std::string>("arm_joints name", joints.name, "pose", "arm_joints_4");
+  expect_set<5>("arm_joints q_deg", joints.q, V5(5, 10, -20, 30, -40) * deg, t0.q);
+  expect_set("arm_joints duration", joints.duration, 2.5, 2.0);
+  const MissionTask& reach = w.mission[4];
+  EXPECT_EQ(reach.type, T::Reach);
+  expect_set<std::string>("reach name", reach.name, "grab", "reach_5");
+  expect_set<3>("reach position", reach.point, V3(1, 1, 0.3), t0.point);
+  expect_set("reach tolerance", reach.tolerance, 0.02, 0.01);
+  expect_set("reach speed", reach.speed, 0.07, 0.05);
+  expect_set("reach timeout", reach.timeout, 25.0, t0.timeout);
+  const MissionTask& teleop = w.mission[5];
+  EXPECT_EQ(teleop.type, T::Teleop);
+  expect_set<std::string>("teleop name", teleop.name, "joy", "teleop_6");
+  expect_set("teleop duration", teleop.duration, 12.0, 60.0);
+  expect_set("teleop speed", teleop.speed, 0.45, 0.4);
+  expect_set("teleop rate", teleop.rate, 0.7, 0.6);
+  expect_set<std::string>("teleop device", teleop.device, "none", t0.device);
+  const MissionTask& wait = w.mission[6];
+  EXPECT_EQ(wait.type, T::Wait);
+  expect_set<std::string>("wait name", wait.name, "rest", "wait_7");
+  expect_set("wait duration", wait.duration, 1.5, t0.duration);
 }
 
 TEST(WorldLoader, UnknownElementNamesItsLine) {
