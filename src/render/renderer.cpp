@@ -829,20 +829,28 @@ struct Renderer::Impl {
 
     const double aspect = static_cast<double>(options.width) / options.height;
     const Eigen::Matrix4f view_proj = projection_matrix(view, aspect) * view_matrix(view);
-    const Frustum f = frustum_planes(view_proj);
     const Eigen::Vector3f eye = view.eye.cast<float>();
-    const Eigen::Vector3f zenith = options.sky_zenith, horizon = options.sky_horizon;
 
     gl.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo);
     gl.Viewport(0, 0, options.width, options.height);
-    gl.ClearColor(horizon.x(), horizon.y(), horizon.z(), 1.0f);
+    gl.ClearColor(options.sky_horizon.x(), options.sky_horizon.y(), options.sky_horizon.z(), 1.0f);
     gl.ClearDepth(1.0);
     gl.DepthMask(GL_TRUE);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
 
-    // lit geometry, roughly front to back so that the early depth test skips hidden fragments
+    set_scene_uniforms(view_proj, eye);
+    draw_objects_and_terrain(frustum_planes(view_proj));
+    if (ground_plane) draw_ground_plane(view);
+    draw_overlays(poses, view, view_proj);
+    draw_sky(view_proj, eye);
+    resolve_frame();
+  }
+
+  // the lit-geometry program and its per-frame uniforms
+  void set_scene_uniforms(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye) {
+    const Eigen::Vector3f horizon = options.sky_horizon;
     gl.UseProgram(scene_program);
     gl.UniformMatrix4fv(su.view_proj, 1, GL_FALSE, view_proj.data());
     gl.UniformMatrix4fv(su.light_view_proj, 1, GL_FALSE, light_view_proj.data());
@@ -864,7 +872,10 @@ struct Renderer::Impl {
     gl.Uniform1f(su.shadow_texel, 1.0f / static_cast<float>(options.shadow_map_size));
     gl.Uniform1f(su.normal_offset,
                  3.0f * static_cast<float>(options.shadow_radius) / static_cast<float>(options.shadow_map_size));
+  }
 
+  // lit geometry, roughly front to back so that the early depth test skips hidden fragments
+  void draw_objects_and_terrain(const Frustum& f) {
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
     if (mesh_vao != 0) {
@@ -885,25 +896,27 @@ struct Renderer::Impl {
     gl.Uniform1i(su.grid, options.ground_grid ? 1 : 0);
     stats.triangles += draw_terrain(f, su.model, true);
     gl.Disable(GL_CULL_FACE);
+  }
 
-    if (ground_plane) {
-      // a large quad under the camera target, pushed back so coincident terrain wins the depth test
-      const float extent = static_cast<float>(std::max(200.0, 0.8 * view.far_clip));
-      Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
-      model(0, 0) = model(1, 1) = extent;
-      model(0, 3) = std::round(static_cast<float>(view.target.x()));
-      model(1, 3) = std::round(static_cast<float>(view.target.y()));
-      gl.UniformMatrix4fv(su.model, 1, GL_FALSE, model.data());
-      set_albedo(Eigen::Vector4f(options.ground_rgb.x(), options.ground_rgb.y(), options.ground_rgb.z(), 1.0f));
-      gl.Enable(GL_POLYGON_OFFSET_FILL);
-      gl.PolygonOffset(1.0f, 4.0f);
-      gl.BindVertexArray(ground_vao);
-      gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-      gl.Disable(GL_POLYGON_OFFSET_FILL);
-      stats.triangles += 2;
-    }
+  void draw_ground_plane(const CameraView& view) {
+    // a large quad under the camera target, pushed back so coincident terrain wins the depth test
+    const float extent = static_cast<float>(std::max(200.0, 0.8 * view.far_clip));
+    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+    model(0, 0) = model(1, 1) = extent;
+    model(0, 3) = std::round(static_cast<float>(view.target.x()));
+    model(1, 3) = std::round(static_cast<float>(view.target.y()));
+    gl.UniformMatrix4fv(su.model, 1, GL_FALSE, model.data());
+    set_albedo(Eigen::Vector4f(options.ground_rgb.x(), options.ground_rgb.y(), options.ground_rgb.z(), 1.0f));
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(1.0f, 4.0f);
+    gl.BindVertexArray(ground_vao);
+    gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    stats.triangles += 2;
+  }
 
-    // overlays on top of the geometry they lie on
+  // overlays on top of the geometry they lie on
+  void draw_overlays(const sim::ScenePoses& poses, const CameraView& view, const Eigen::Matrix4f& view_proj) {
     build_overlay(poses, view);
     if (!overlay_vertices.empty()) {
       gl.BindVertexArray(overlay_vao);
@@ -926,8 +939,11 @@ struct Renderer::Impl {
         begin = overlay_ends[line];
       }
     }
+  }
 
-    // sky last: a full-screen triangle on the far plane, shaded only where the depth is still clear
+  // sky last: a full-screen triangle on the far plane, shaded only where the depth is still clear
+  void draw_sky(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye) {
+    const Eigen::Vector3f zenith = options.sky_zenith, horizon = options.sky_horizon;
     gl.DepthFunc(GL_LEQUAL);
     gl.DepthMask(GL_FALSE);
     gl.UseProgram(sky_program);
@@ -942,8 +958,10 @@ struct Renderer::Impl {
     gl.DepthMask(GL_TRUE);
     gl.DepthFunc(GL_LESS);
     gl.BindVertexArray(0);
+  }
 
-    // into the read-back buffer: resolve the samples, or edge-filter, or copy
+  // into the read-back buffer: resolve the samples, or edge-filter, or copy
+  void resolve_frame() {
     if (options.msaa_samples <= 1 && options.edge_antialiasing) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
       gl.Disable(GL_DEPTH_TEST);
