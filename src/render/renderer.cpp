@@ -543,12 +543,25 @@ struct Renderer::Impl {
       message = "GL: could not make the context current";
       return RenderStatus::kContextFailed;
     }
+    if (!valid_scene(scene)) return RenderStatus::kBadInput;
+    release_scene();
+    upload_meshes(scene);
+    for (const auto& hf : scene.heightfields) terrains.push_back(upload_terrain(hf));
+    ground_plane = scene.ground_plane;
+    const Eigen::Vector3f travel = scene.sun_direction.cast<float>();
+    to_light = travel.norm() > 0.0f ? Eigen::Vector3f(-travel.normalized()) : Eigen::Vector3f::UnitZ();
+    return RenderStatus::kOk;
+  }
+
+  // every index in range, every mesh triangles with a normal per vertex, every heightfield whole; else
+  // `message` says what is wrong
+  bool valid_scene(const sim::SceneDescription& scene) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const int m = scene.objects[i].mesh;
       if (m < 0 || static_cast<std::size_t>(m) >= scene.meshes.size()) {
         message = "render: object " + std::to_string(i) + " names mesh " + std::to_string(m) + " of " +
                   std::to_string(scene.meshes.size());
-        return RenderStatus::kBadInput;
+        return false;
       }
     }
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
@@ -560,7 +573,7 @@ struct Renderer::Impl {
         message = "render: mesh " + std::to_string(i) + " has " + std::to_string(mesh.vertices.size()) + " vertices, " +
                   std::to_string(mesh.normals.size()) + " normals and " + std::to_string(mesh.indices.size()) +
                   " indices (some out of range or not triangles)";
-        return RenderStatus::kBadInput;
+        return false;
       }
     }
     for (std::size_t i = 0; i < scene.heightfields.size(); ++i) {
@@ -569,12 +582,14 @@ struct Renderer::Impl {
           hf.heights.size() != static_cast<std::size_t>(hf.samples_x) * static_cast<std::size_t>(hf.samples_y)) {
         message = "render: heightfield " + std::to_string(i) + " needs >= 2 x 2 samples, positive size and " +
                   "samples_x * samples_y heights";
-        return RenderStatus::kBadInput;
+        return false;
       }
     }
-    release_scene();
+    return true;
+  }
 
-    // meshes: one vertex and one index buffer for all
+  // meshes: one vertex and one index buffer for all
+  void upload_meshes(const sim::SceneDescription& scene) {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
     meshes.clear();
@@ -602,51 +617,47 @@ struct Renderer::Impl {
     objects = scene.objects;
     object_world.assign(objects.size(), Eigen::Matrix4f::Identity());
     object_valid.assign(objects.size(), 0);
+  }
 
-    for (const auto& hf : scene.heightfields) {
-      GpuTerrain t;
-      t.mesh = build_terrain_mesh(hf, options.terrain_tile_cells, options.terrain_lod ? 5 : 1);
-      std::vector<Vertex> tv(t.mesh.positions.size());
-      for (std::size_t k = 0; k < tv.size(); ++k) {
-        const auto& p = t.mesh.positions[k];
-        const auto& n = t.mesh.normals[k];
-        tv[k] = {{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}};
-      }
-      t.vao = make_indexed(&t.vbo, &t.ibo, tv, t.mesh.indices);
-      // full-resolution normals as a texture, so coarse levels of detail keep the fine shading
-      std::vector<std::uint8_t> texels(static_cast<std::size_t>(hf.samples_x * hf.samples_y) * 4u);
-      for (std::size_t k = 0; k * 4 < texels.size(); ++k) {
-        const Eigen::Vector3f& n = t.mesh.normals[k];
-        for (int c = 0; c < 3; ++c) {
-          texels[4 * k + static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(127.5f * (n[c] + 1.0f)));
-        }
-        texels[4 * k + 3] = 255;
-      }
-      gl.GenTextures(1, &t.normal_texture);
-      gl.BindTexture(GL_TEXTURE_2D, t.normal_texture);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, hf.samples_x, hf.samples_y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                    texels.data());
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      const double dx = hf.size_x / (hf.samples_x - 1), dy = hf.size_y / (hf.samples_y - 1);
-      const double x_min = hf.centre.x() - 0.5 * hf.size_x, y_min = hf.centre.y() - 0.5 * hf.size_y;
-      t.normals_uv = Eigen::Vector4d(1.0 / (dx * hf.samples_x), 1.0 / (dy * hf.samples_y),
-                                     (0.5 - x_min / dx) / hf.samples_x, (0.5 - y_min / dy) / hf.samples_y)
-                         .cast<float>();
-      t.mesh.positions = {};
-      t.mesh.normals = {};
-      t.mesh.indices = {};
-      t.rgba = hf.rgba;
-      t.level.assign(t.mesh.tiles.size(), 0);
-      t.order.resize(t.mesh.tiles.size());
-      terrains.push_back(std::move(t));
+  // a heightfield as tiled levels of detail, with its full-resolution normals as a texture
+  GpuTerrain upload_terrain(const sim::SceneHeightfield& hf) {
+    GpuTerrain t;
+    t.mesh = build_terrain_mesh(hf, options.terrain_tile_cells, options.terrain_lod ? 5 : 1);
+    std::vector<Vertex> tv(t.mesh.positions.size());
+    for (std::size_t k = 0; k < tv.size(); ++k) {
+      const auto& p = t.mesh.positions[k];
+      const auto& n = t.mesh.normals[k];
+      tv[k] = {{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}};
     }
-    ground_plane = scene.ground_plane;
-    const Eigen::Vector3f travel = scene.sun_direction.cast<float>();
-    to_light = travel.norm() > 0.0f ? Eigen::Vector3f(-travel.normalized()) : Eigen::Vector3f::UnitZ();
-    return RenderStatus::kOk;
+    t.vao = make_indexed(&t.vbo, &t.ibo, tv, t.mesh.indices);
+    // full-resolution normals as a texture, so coarse levels of detail keep the fine shading
+    std::vector<std::uint8_t> texels(static_cast<std::size_t>(hf.samples_x * hf.samples_y) * 4u);
+    for (std::size_t k = 0; k * 4 < texels.size(); ++k) {
+      const Eigen::Vector3f& n = t.mesh.normals[k];
+      for (int c = 0; c < 3; ++c) {
+        texels[4 * k + static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(127.5f * (n[c] + 1.0f)));
+      }
+      texels[4 * k + 3] = 255;
+    }
+    gl.GenTextures(1, &t.normal_texture);
+    gl.BindTexture(GL_TEXTURE_2D, t.normal_texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, hf.samples_x, hf.samples_y, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    const double dx = hf.size_x / (hf.samples_x - 1), dy = hf.size_y / (hf.samples_y - 1);
+    const double x_min = hf.centre.x() - 0.5 * hf.size_x, y_min = hf.centre.y() - 0.5 * hf.size_y;
+    t.normals_uv = Eigen::Vector4d(1.0 / (dx * hf.samples_x), 1.0 / (dy * hf.samples_y),
+                                   (0.5 - x_min / dx) / hf.samples_x, (0.5 - y_min / dy) / hf.samples_y)
+                       .cast<float>();
+    t.mesh.positions = {};
+    t.mesh.normals = {};
+    t.mesh.indices = {};
+    t.rgba = hf.rgba;
+    t.level.assign(t.mesh.tiles.size(), 0);
+    t.order.resize(t.mesh.tiles.size());
+    return t;
   }
 
   // ---- per frame ----
