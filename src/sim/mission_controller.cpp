@@ -321,8 +321,8 @@ struct MissionController::Impl {
   }
 
   Eigen::Vector3d task_point_in_arm(const RoverState& s, const MissionTask& t, const Eigen::Vector3d& p) const {
-    if (t.frame == "world") return to_arm(s, p);
-    if (t.frame == "body") return model.arm_base.rotation.transpose() * (p - model.arm_base.translation);
+    if (t.frame == TaskFrame::World) return to_arm(s, p);
+    if (t.frame == TaskFrame::Body) return model.arm_base.rotation.transpose() * (p - model.arm_base.translation);
     return p;
   }
 
@@ -406,7 +406,7 @@ struct MissionController::Impl {
   void arm_line_step(const RoverState& s, const MissionTask& t, RoverCommand& c) {
     stop_wheels(c);
     if (phase == Phase::Start) {
-      const bool world_frame = t.frame == "world";
+      const bool world_frame = t.frame == TaskFrame::World;
       auto in_frame = [&](const Eigen::Vector3d& p) { return world_frame ? p : task_point_in_arm(s, t, p); };
       const Eigen::Vector3d from = t.has_from ? in_frame(t.from) : (world_frame ? s.tool : to_arm(s, s.tool));
       begin_line(from, in_frame(t.point), world_frame, t.speed);

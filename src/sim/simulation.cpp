@@ -362,7 +362,7 @@ struct Simulation::Impl {
         }
         dSpaceID space = rf.dynamic ? dynamic_space : static_space;
         dGeomID g;
-        if (rf.shape == "trimesh") {
+        if (rf.shape == RockShape::TriMesh) {
           dTriMeshDataID td = dGeomTriMeshDataCreate();
           trimesh_data.push_back(td);
           dGeomTriMeshDataBuildDouble(td, cd.points.data(), 3 * sizeof(dReal), static_cast<int>(shape.points.size()),
@@ -1082,10 +1082,10 @@ Simulation::Simulation(const WorldDescription& world, const RoverModel& model) :
   for (const auto& r : world.ramps) grow(r.position.head<2>(), r.length + r.width);
   for (const auto& b : world.boxes) grow(b.position.head<2>(), b.size.norm());
   for (const auto& t : world.mission) grow(t.point.head<2>(), 2.0);
-  m.use_grid = ph.space == "grid";
+  m.use_grid = ph.space == BroadPhase::Grid;
   if (m.use_grid) {
     m.static_space = dSimpleSpaceCreate(nullptr);  // owns the static geoms; the grid does the broad phase
-  } else if (ph.space == "hash") {
+  } else if (ph.space == BroadPhase::Hash) {
     m.static_space = dHashSpaceCreate(nullptr);
     dHashSpaceSetLevels(m.static_space, -3, 4);
   } else {

@@ -131,15 +131,20 @@ class Element {
     else
       fail(attr(name) + ": expected true or false, got " + quote(v));
   }
-  void choice(const char* name, std::string& out, const std::set<std::string>& options) const {
+  // one of the words `options` lists, stored as the value it stands for
+  template <class T>
+  void choice(const char* name, T& out, std::initializer_list<std::pair<const char*, T>> options) const {
     if (!has(name)) return;
     const std::string v = text(name);
-    if (!options.count(v)) {
-      std::string list;
-      for (const auto& o : options) list += (list.empty() ? "" : "|") + o;
-      fail(attr(name) + ": " + quote(v) + " is not one of " + list);
+    std::string list;
+    for (const auto& [word, value] : options) {
+      if (v == word) {
+        out = value;
+        return;
+      }
+      list += (list.empty() ? "" : "|") + std::string(word);
     }
-    out = v;
+    fail(attr(name) + ": " + quote(v) + " is not one of " + list);
   }
   // a file: a path relative to the world file, an absolute one, or package://mobmanip/... (the project's
   // data folder: urdf/, meshes/, worlds/; see package_path.hpp); it must exist
@@ -249,7 +254,7 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       e.vec3("to", task.point);
       task.has_from = e.has("from");
       e.vec3("from", task.from);
-      e.choice("frame", task.frame, {"arm", "body", "world"});
+      e.choice("frame", task.frame, {{"arm", TaskFrame::Arm}, {"body", TaskFrame::Body}, {"world", TaskFrame::World}});
       task.speed = 0.05;
       e.number("speed", task.speed, 1e-4, 2.0);
       task.tolerance = 0.005;
@@ -285,7 +290,11 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
       e.number("speed", task.speed, 0.01, 5.0);
       task.rate = 0.6;
       e.number("rate", task.rate, 0.01, 5.0);
-      e.choice("device", task.device, {"auto", "joystick", "keyboard", "none"});
+      e.choice("device", task.device,
+               {std::pair<const char*, std::string>{"auto", "auto"},
+                {"joystick", "joystick"},
+                {"keyboard", "keyboard"},
+                {"none", "none"}});
       task.name = e.text("name", task.name);
     } else if (kind == "wait") {
       Element e(t, file, {"name", "duration"});
@@ -319,7 +328,8 @@ void read_physics(const tinyxml2::XMLElement* c, WorldReader& wr) {
   e.number("sor", p.sor, 0.1, 2.0);
   e.number("erp", p.erp, 0.0, 1.0);
   e.number("cfm", p.cfm, 0.0, 1.0);
-  e.choice("space", p.space, {"grid", "quadtree", "hash"});
+  e.choice("space", p.space,
+           {{"grid", BroadPhase::Grid}, {"quadtree", BroadPhase::QuadTree}, {"hash", BroadPhase::Hash}});
 }
 
 void read_contact(const tinyxml2::XMLElement* c, WorldReader& wr) {
@@ -421,7 +431,7 @@ void read_rocks(const tinyxml2::XMLElement* c, WorldReader& wr) {
     r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
   }
   e.number("density", r.density, 1.0, 1e5);
-  e.choice("shape", r.shape, {"convex", "trimesh"});
+  e.choice("shape", r.shape, {{"convex", RockShape::Convex}, {"trimesh", RockShape::TriMesh}});
   e.number("embed", r.embed, 0.0, 0.9);
   wr.w.rocks.push_back(r);
 }
@@ -601,6 +611,28 @@ WorldDescription load_world(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_world(text.str(), path);
+}
+
+const char* to_string(BroadPhase value) {
+  switch (value) {
+    case BroadPhase::Grid: return "grid";
+    case BroadPhase::QuadTree: return "quadtree";
+    case BroadPhase::Hash: return "hash";
+  }
+  return "grid";
+}
+
+const char* to_string(RockShape value) {
+  return value == RockShape::TriMesh ? "trimesh" : "convex";
+}
+
+const char* to_string(TaskFrame value) {
+  switch (value) {
+    case TaskFrame::Arm: return "arm";
+    case TaskFrame::Body: return "body";
+    case TaskFrame::World: return "world";
+  }
+  return "arm";
 }
 
 Eigen::Matrix3d slope_rotation(const PhysicsSettings& p) {

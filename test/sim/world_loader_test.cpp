@@ -65,10 +65,10 @@ TEST(WorldLoader, ParsesEveryElement) {
           "</world>\n",
       source_path("worlds/all.world"));
   EXPECT_DOUBLE_EQ(w.physics.dt, 0.002);
-  EXPECT_EQ(w.physics.space, "hash");
+  EXPECT_EQ(w.physics.space, BroadPhase::Hash);
   EXPECT_EQ(w.contact.max_per_pair, 3);
   EXPECT_EQ(w.heightfields.size(), 1u);
-  EXPECT_EQ(w.rocks[0].shape, "trimesh");
+  EXPECT_EQ(w.rocks[0].shape, RockShape::TriMesh);
   EXPECT_NEAR(w.stairs[0].yaw, 3.14159265358979 / 2, 1e-12);
   EXPECT_EQ(w.boxes[0].mass, 2.0);
   EXPECT_NEAR(w.outcome.tip_angle, 50.0 * 3.14159265358979 / 180.0, 1e-12);
@@ -152,7 +152,7 @@ TEST(WorldLoader, ParsesEveryAttribute) {
   expect_set("physics sor", w.physics.sor, 1.15, p0.sor);
   expect_set("physics erp", w.physics.erp, 0.35, p0.erp);
   expect_set("physics cfm", w.physics.cfm, 2e-6, p0.cfm);
-  expect_set<std::string>("physics space", w.physics.space, "quadtree", p0.space);
+  expect_set<BroadPhase>("physics space", w.physics.space, BroadPhase::QuadTree, p0.space);
 
   const ContactSettings k0{};
   expect_set("contact mu", w.contact.mu, 0.85, k0.mu);
@@ -206,7 +206,7 @@ TEST(WorldLoader, ParsesEveryAttribute) {
   expect_set<4>("rocks region", rk.region, V4(1.5, -2.5, 6.5, 2.5), k.region);
   expect_set("rocks density", rk.density, 2100.0, k.density);
   expect_set("rocks dynamic", rk.dynamic, true, k.dynamic);
-  expect_set<std::string>("rocks shape", rk.shape, "trimesh", k.shape);
+  expect_set<RockShape>("rocks shape", rk.shape, RockShape::TriMesh, k.shape);
   expect_set("rocks embed", rk.embed, 0.45, k.embed);
 
   ASSERT_EQ(w.stairs.size(), 1u);
@@ -283,7 +283,7 @@ TEST(WorldLoader, ParsesEveryAttribute) {
   expect_set<3>("arm_line from", line.from, V3(0.4, -0.1, 0.2), t0.from);
   expect_set("arm_line has from", line.has_from, true, t0.has_from);
   expect_set<3>("arm_line to", line.point, V3(0.4, 0.1, 0.25), t0.point);
-  expect_set<std::string>("arm_line frame", line.frame, "body", t0.frame);
+  expect_set<TaskFrame>("arm_line frame", line.frame, TaskFrame::Body, t0.frame);
   expect_set("arm_line speed", line.speed, 0.06, 0.05);
   expect_set("arm_line tolerance", line.tolerance, 0.004, 0.005);
   expect_set("arm_line timeout", line.timeout, 15.0, t0.timeout);

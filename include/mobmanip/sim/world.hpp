@@ -30,6 +30,28 @@ inline constexpr int kMaxMarkers = 10000;       ///< markers of a world
 inline constexpr double kMaxGravity = 1000.0;   ///< m/s^2, the largest gravity component
 ///@}
 
+/// The broad phase of moving geoms against the static world (<physics space>).
+enum class BroadPhase {
+  Grid,      ///< "grid": the project's uniform grid (static_grid.hpp), the default
+  QuadTree,  ///< "quadtree": ODE's quadtree space
+  Hash,      ///< "hash": ODE's hash space
+};
+/// The shape ODE collides a rock as (<rocks shape>).
+enum class RockShape {
+  Convex,   ///< "convex": a convex hull, through libccd (the default)
+  TriMesh,  ///< "trimesh": a triangle mesh
+};
+/// The frame of an arm line's end points (<arm_line frame>).
+enum class TaskFrame {
+  Arm,    ///< "arm": DH frame 0 of the arm (the default)
+  Body,   ///< "body": the rover body (base_link)
+  World,  ///< "world": fixed in the world while the rover may move
+};
+/// The word a world file uses for each value.
+const char* to_string(BroadPhase value);
+const char* to_string(RockShape value);
+const char* to_string(TaskFrame value);
+
 /// Rigid-body solver settings (<physics>).
 struct PhysicsSettings {
   double dt = 0.001;                         ///< s, the fixed step of dWorldQuickStep
@@ -38,7 +60,7 @@ struct PhysicsSettings {
   double sor = 1.3;                          ///< over-relaxation of quickstep
   double erp = 0.2;                          ///< joint error reduction (world ERP)
   double cfm = 1e-7;                         ///< joint constraint force mixing (world CFM)
-  std::string space = "grid";                ///< static broad phase: grid (ours) | quadtree | hash (ODE's)
+  BroadPhase space = BroadPhase::Grid;       ///< static broad phase
   /// rad, `--set slope_deg`: the ground stands for a uniform slope this steep: gravity is tilted by it
   /// (see slope_rotation()), and the reported roll and pitch are measured against the tilted gravity
   double slope = 0.0;
@@ -113,8 +135,8 @@ struct RockField {
   Eigen::Vector4d region{2.0, -1.5, 8.0, 1.5};  ///< m, x_min y_min x_max y_max
   double density = 2600.0;                      ///< kg/m^3 (rocks with density 0 are static)
   bool dynamic = false;                         ///< rocks move when pushed (else static obstacles)
-  std::string shape = "convex";                 ///< convex | trimesh
-  double embed = 0.3;                           ///< fraction of a rock's height sunk into the ground
+  RockShape shape = RockShape::Convex;
+  double embed = 0.3;  ///< fraction of a rock's height sunk into the ground
 };
 
 /// A straight flight of steps (<stairs>).
@@ -176,13 +198,13 @@ struct MissionTask {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< DriveTo: goal (x, y); Reach: world point; ArmLine: end
   Eigen::Vector3d from = Eigen::Vector3d::Zero();   ///< ArmLine: start (when has_from)
   bool has_from = false;
-  std::string frame = "arm";  ///< ArmLine: frame of from/to: arm (DH frame 0) | body | world
-  double speed = 0.0;         ///< m/s (DriveTo, ArmLine); 0 = default
-  double rate = 0.4;          ///< rad/s (TurnInPlace)
-  double heading = 0.0;       ///< rad (TurnInPlace: absolute world yaw to reach)
-  double tolerance = 0.05;    ///< m (DriveTo, Reach) or rad (TurnInPlace)
-  double duration = 0.0;      ///< s (Wait; ArmJoints: move time)
-  double timeout = 0.0;       ///< s, the task fails when it takes longer; 0 = none
+  TaskFrame frame = TaskFrame::Arm;  ///< ArmLine: frame of from/to
+  double speed = 0.0;                ///< m/s (DriveTo, ArmLine); 0 = default
+  double rate = 0.4;                 ///< rad/s (TurnInPlace)
+  double heading = 0.0;              ///< rad (TurnInPlace: absolute world yaw to reach)
+  double tolerance = 0.05;           ///< m (DriveTo, Reach) or rad (TurnInPlace)
+  double duration = 0.0;             ///< s (Wait; ArmJoints: move time)
+  double timeout = 0.0;              ///< s, the task fails when it takes longer; 0 = none
   Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();  ///< rad (ArmJoints)
   std::string device = "auto";                                          ///< Teleop: auto | joystick | keyboard | none
 };
