@@ -414,10 +414,19 @@ TEST(WorldLoader, OverridesApplyAndRejectBadKeys) {
   }
 }
 
+// As given, then ./worlds/, then the folder passed (run from a folder without worlds/, so that the
+// lookup order is what is tested, wherever the test starts)
 TEST(WorldLoader, FindsWorldsByName) {
+  const std::filesystem::path start = std::filesystem::current_path();
+  const std::filesystem::path empty = std::filesystem::path(temp_file("x", "")).parent_path() / "no_worlds_here";
+  std::filesystem::create_directories(empty);
+  std::filesystem::current_path(empty);
   EXPECT_EQ(find_world_file(source_path("worlds/flat.world"), ""), source_path("worlds/flat.world"));
   EXPECT_EQ(find_world_file("flat.world", source_path("worlds")), source_path("worlds") + "/flat.world");
   EXPECT_EQ(find_world_file("no_such.world", source_path("worlds")), "");
+  std::filesystem::current_path(source_path(""));  // ./worlds/ comes before the folder passed
+  EXPECT_EQ(find_world_file("flat.world", "/elsewhere"), "worlds/flat.world");
+  std::filesystem::current_path(start);
 }
 
 }  // namespace
