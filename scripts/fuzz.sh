@@ -3,7 +3,7 @@
 # a while with its seeds and dictionary (docs/fuzzing.md).
 #
 # Usage: scripts/fuzz.sh TARGET SECONDS [BUILD_DIR]
-#   TARGET     world | urdf | mesh | set
+#   TARGET     world | urdf | urdf_values | mesh | set
 #   SECONDS    fuzzing time (libFuzzer -max_total_time); 0 only builds the harness
 #   BUILD_DIR  the clang build (default: build/fuzz); configured on first use
 #
@@ -17,12 +17,12 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 
-usage() { echo "usage: scripts/fuzz.sh world|urdf|mesh|set SECONDS [BUILD_DIR]" >&2; exit 2; }
+usage() { echo "usage: scripts/fuzz.sh world|urdf|urdf_values|mesh|set SECONDS [BUILD_DIR]" >&2; exit 2; }
 [ $# -ge 2 ] && [ $# -le 3 ] || usage
 target="$1"
 seconds="$2"
 build="${3:-$root/build/fuzz}"
-case "$target" in world|urdf|mesh|set) ;; *) usage ;; esac
+case "$target" in world|urdf|urdf_values|mesh|set) ;; *) usage ;; esac
 case "$seconds" in ''|*[!0-9]*) usage ;; esac
 build="$(mkdir -p "$build" && cd "$build" && pwd)"
 
@@ -53,6 +53,7 @@ mkdir -p "$seeds" "$corpus" "$findings"
 case "$target" in
   world) cp "$root"/worlds/*.world "$seeds"/ ;;
   urdf) cp "$root"/urdf/*.urdf "$seeds"/ ;;
+  urdf_values) ;;  # its regression corpus: edits of urdf/rover.urdf
   mesh) cp "$root"/meshes/*.obj "$seeds"/ ;;
   set) n=0
        while IFS= read -r line || [ -n "$line" ]; do

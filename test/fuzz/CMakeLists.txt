@@ -9,6 +9,7 @@ set(MOBMANIP_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(MOBMANIP_FUZZ_SEEDS_world ${PROJECT_SOURCE_DIR}/worlds)
 set(MOBMANIP_FUZZ_SEEDS_urdf ${PROJECT_SOURCE_DIR}/urdf)
 set(MOBMANIP_FUZZ_SEEDS_mesh ${PROJECT_SOURCE_DIR}/meshes)
+set(MOBMANIP_FUZZ_SEEDS_urdf_values "")
 set(MOBMANIP_FUZZ_SEEDS_set "")
 
 function(mobmanip_fuzz_target target harness)
@@ -28,7 +29,7 @@ if(MOBMANIP_BUILD_FUZZERS)
   endif()
 endif()
 
-foreach(harness world urdf mesh set)
+foreach(harness world urdf urdf_values mesh set)
   mobmanip_fuzz_target(fuzz_replay_${harness} ${harness} replay_main.cpp)
   add_test(NAME fuzz_regression_${harness}
     COMMAND fuzz_replay_${harness} ${MOBMANIP_FUZZ_SEEDS_${harness}} ${MOBMANIP_FUZZ_DIR}/regression/${harness})

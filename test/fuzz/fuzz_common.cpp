@@ -12,6 +12,7 @@
 #include <map>
 
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/model_loader.hpp"
 #include "mobmanip/sim/simulation.hpp"
 
 namespace mobmanip::fuzz {
@@ -95,6 +96,47 @@ void simulate_briefly(sim::WorldDescription world, const sim::RoverModel& model)
   } catch (const sim::InputError& e) {
     check_message(e.what(), "");
   }
+}
+
+namespace {
+
+/// The scratch URDF path, with the meshes link beside its folder.
+const std::string& urdf_input_path() {
+  static const std::string path = [] {
+    const fs::path dir = scratch_dir("urdf");
+    std::error_code ec;
+    fs::create_directories(dir / "urdf", ec);
+    fs::create_directory_symlink(fs::path(source_dir()) / "meshes", dir / "meshes", ec);
+    if (ec) fail("cannot link the meshes into " + dir.string() + ": " + ec.message());
+    return (dir / "urdf" / "input.urdf").string();
+  }();
+  return path;
+}
+
+/// Flat ground, the rover at the origin.
+const sim::WorldDescription& flat_world() {
+  static const sim::WorldDescription world = [] {
+    write_file(urdf_input_path(), "");  // parse_world checks that the rover's file exists
+    return sim::parse_world("<world name=\"fuzz_urdf\" duration=\"1\">\n  <rover urdf=\"" + urdf_input_path() +
+                                "\"/>\n  <ground height=\"0\"/>\n</world>\n",
+                            scratch_dir("urdf") + "/fuzz_urdf.world");
+  }();
+  return world;
+}
+
+}  // namespace
+
+void check_urdf(const std::string& urdf) {
+  const sim::WorldDescription& world = flat_world();
+  write_file(urdf_input_path(), urdf);
+  sim::RoverModel model;
+  try {
+    model = sim::load_rover_model(urdf_input_path());
+  } catch (const sim::InputError& e) {
+    check_message(e.what(), urdf_input_path() + ":");
+    return;
+  }
+  simulate_briefly(world, model);
 }
 
 }  // namespace mobmanip::fuzz

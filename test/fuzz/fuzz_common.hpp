@@ -38,4 +38,10 @@ void check_message(const std::string& message, const std::string& prefix);
 /// most 65 x 65 samples; every size, position and setting stays as given.
 void simulate_briefly(sim::WorldDescription world, const sim::RoverModel& model);
 
+/// \brief The URDF harnesses' run: writes `urdf` to `<scratch>/urdf/input.urdf`, beside `<scratch>/meshes`,
+/// a link to the repository's meshes/ (so the mesh names of urdf/rover.urdf resolve), loads it with
+/// load_rover_model, checks the message of an InputError (one line, starting with the file's path) and
+/// simulates an accepted model on flat ground (simulate_briefly).
+void check_urdf(const std::string& urdf);
+
 }  // namespace mobmanip::fuzz
