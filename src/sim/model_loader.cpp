@@ -4,13 +4,14 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <console_bridge/console.h>
 #include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
-#include <console_bridge/console.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 #include <utility>
 
 #include "mobmanip/sim/error.hpp"
@@ -41,7 +41,9 @@ struct Source {
   }
 };
 
-std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+std::string in_quotes(const std::string& s) {
+  return "'" + s + "'";
+}
 
 std::string format_vector(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -64,7 +66,7 @@ struct XmlIndex {
   std::map<std::string, int> inertia_line;          ///< link name -> line of its <inertial><inertia>
   std::map<std::string, int> inertial_origin_line;  ///< link name -> line of its <inertial><origin>
   std::map<std::string, int> joint_line;
-  std::map<std::string, int> joint_origin_line;     ///< joint name -> line of its <origin>
+  std::map<std::string, int> joint_origin_line;  ///< joint name -> line of its <origin>
   /// link name -> its <visual>s and <collision>s, in document order (urdfdom keeps that order)
   std::map<std::string, std::vector<GeometryLines>> visual_lines, collision_lines;
   std::vector<std::string> links_topological;   ///< root first, then breadth first
@@ -73,11 +75,34 @@ struct XmlIndex {
 
 /// Attributes that hold one or more numbers in URDF.
 bool is_numeric_attribute(const std::string& element, const std::string& attribute) {
-  static const std::set<std::string> kNumeric = {
-      "xyz", "rpy", "size", "radius", "length", "scale", "lower", "upper", "effort", "velocity",
-      "multiplier", "offset", "damping", "friction", "rgba", "ixx", "ixy", "ixz", "iyy", "iyz", "izz",
-      "soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity", "rising", "falling",
-      "reference_position"};
+  static const std::set<std::string> kNumeric = {"xyz",
+                                                 "rpy",
+                                                 "size",
+                                                 "radius",
+                                                 "length",
+                                                 "scale",
+                                                 "lower",
+                                                 "upper",
+                                                 "effort",
+                                                 "velocity",
+                                                 "multiplier",
+                                                 "offset",
+                                                 "damping",
+                                                 "friction",
+                                                 "rgba",
+                                                 "ixx",
+                                                 "ixy",
+                                                 "ixz",
+                                                 "iyy",
+                                                 "iyz",
+                                                 "izz",
+                                                 "soft_lower_limit",
+                                                 "soft_upper_limit",
+                                                 "k_position",
+                                                 "k_velocity",
+                                                 "rising",
+                                                 "falling",
+                                                 "reference_position"};
   if (element == "mass" && attribute == "value") return true;
   return kNumeric.count(attribute) > 0;
 }
@@ -170,7 +195,7 @@ XmlIndex scan_xml(const Source& src, const std::string& text) {
   if (link_order.empty()) src.fail(robot->GetLineNum(), "<robot> has no links");
 
   // the joint tree: every joint names known links, every link has at most one parent
-  std::map<std::string, std::string> parent_joint_of;            // child link -> joint
+  std::map<std::string, std::string> parent_joint_of;                                // child link -> joint
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> children;  // link -> (joint, child)
   for (const auto* e = robot->FirstChildElement("joint"); e != nullptr; e = e->NextSiblingElement("joint")) {
     const std::string name = required_attribute(src, e, "name", "");
@@ -184,10 +209,10 @@ XmlIndex scan_xml(const Source& src, const std::string& text) {
     if (p == nullptr || c == nullptr) src.fail(e->GetLineNum(), owner + " needs a <parent> and a <child>");
     const std::string parent = required_attribute(src, p, "link", owner + ": ");
     const std::string child = required_attribute(src, c, "link", owner + ": ");
-    if (!index.link_line.count(parent))
-      src.fail(p->GetLineNum(), owner + ": unknown parent link " + in_quotes(parent));
+    if (!index.link_line.count(parent)) src.fail(p->GetLineNum(), owner + ": unknown parent link " + in_quotes(parent));
     if (!index.link_line.count(child)) src.fail(c->GetLineNum(), owner + ": unknown child link " + in_quotes(child));
-    if (parent == child) src.fail(e->GetLineNum(), owner + ": link " + in_quotes(child) + " is its own parent (a cycle)");
+    if (parent == child)
+      src.fail(e->GetLineNum(), owner + ": link " + in_quotes(child) + " is its own parent (a cycle)");
     const auto previous = parent_joint_of.find(child);
     if (previous != parent_joint_of.end())
       src.fail(e->GetLineNum(), owner + ": link " + in_quotes(child) + " has two parent joints, " +
@@ -201,8 +226,9 @@ XmlIndex scan_xml(const Source& src, const std::string& text) {
     if (!parent_joint_of.count(l)) roots.push_back(l);
   if (roots.empty()) src.fail(robot->GetLineNum(), "the joint tree has no root link (the joints form a cycle)");
   if (roots.size() > 1)
-    src.fail(index.link_line[roots[1]], "link " + in_quotes(roots[1]) + " has no parent joint: the tree has two roots, " +
-                                            in_quotes(roots[0]) + " and " + in_quotes(roots[1]));
+    src.fail(index.link_line[roots[1]], "link " + in_quotes(roots[1]) +
+                                            " has no parent joint: the tree has two roots, " + in_quotes(roots[0]) +
+                                            " and " + in_quotes(roots[1]));
   if (roots[0] != "base_link")
     src.fail(index.link_line[roots[0]], "the root link is " + in_quotes(roots[0]) + "; it must be 'base_link'");
 
@@ -257,13 +283,16 @@ Frame to_frame(const urdf::Pose& pose) {
 
 // ---- meshes ---------------------------------------------------------------------------------------------
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
 
 /// The file a URDF mesh filename names, per load_rover_model()'s rules.
 fs::path resolve_mesh_path(const std::string& filename, const fs::path& urdf_dir, const Source& src, int line,
                            const std::string& owner) {
   const std::string package_prefix = "package://mobmanip/";
-  if (starts_with(filename, package_prefix)) return (urdf_dir.parent_path() / filename.substr(package_prefix.size())).lexically_normal();
+  if (starts_with(filename, package_prefix))
+    return (urdf_dir.parent_path() / filename.substr(package_prefix.size())).lexically_normal();
   if (starts_with(filename, "package://"))
     src.fail(line, owner + ": mesh " + in_quotes(filename) + ": only package://mobmanip/ is known (no ROS here)");
   const std::string path = starts_with(filename, "file://") ? filename.substr(7) : filename;
@@ -274,8 +303,8 @@ fs::path resolve_mesh_path(const std::string& filename, const fs::path& urdf_dir
 
 /// What append_node() saw that the loader rejects.
 struct MeshFaults {
-  double reach = 0.0;        ///< m, the largest |x|, |y| or |z| of a scaled vertex (infinite for a non-finite one)
-  bool bad_index = false;    ///< a face names a vertex its mesh does not have
+  double reach = 0.0;      ///< m, the largest |x|, |y| or |z| of a scaled vertex (infinite for a non-finite one)
+  bool bad_index = false;  ///< a face names a vertex its mesh does not have
 };
 
 void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
@@ -300,7 +329,8 @@ void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
       // beyond the limit the mesh is rejected; no float conversion of a value a float cannot hold
       out.vertices.push_back(reach <= kMaxModelSize ? Eigen::Vector3f(q.cast<float>()) : Eigen::Vector3f::Zero());
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      if (mesh->HasNormals()) n = normal_map * Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
+      if (mesh->HasNormals())
+        n = normal_map * Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
       const double length = n.norm();
       out.normals.push_back(length > 1e-12 && std::isfinite(length) ? Eigen::Vector3f((n / length).cast<float>())
                                                                     : Eigen::Vector3f::Zero());
@@ -322,10 +352,10 @@ void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
     append_node(scene, node->mChildren[c], transform, scale, out, faults);
 }
 
-Mesh load_mesh(const fs::path& path, const Eigen::Vector3d& scale, const Source& src, int line, const std::string& owner) {
+Mesh load_mesh(const fs::path& path, const Eigen::Vector3d& scale, const Source& src, int line,
+               const std::string& owner) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    src.fail(line, owner + ": mesh file " + in_quotes(path.string()) + " not found");
+  if (!fs::is_regular_file(path, ec)) src.fail(line, owner + ": mesh file " + in_quotes(path.string()) + " not found");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                                               aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
@@ -360,13 +390,17 @@ std::string format_number(double x) {
 }
 
 /// True when x is a size a model may have, in [kMinModelSize, kMaxModelSize] (false for NaN).
-bool is_model_size(double x) { return x >= kMinModelSize && x <= kMaxModelSize; }
+bool is_model_size(double x) {
+  return x >= kMinModelSize && x <= kMaxModelSize;
+}
 bool is_model_size(const Eigen::Vector3d& v) {
   return is_model_size(v.x()) && is_model_size(v.y()) && is_model_size(v.z());
 }
 
 /// "[1e-06, 10000] m", for messages.
-std::string size_range() { return "[" + format_number(kMinModelSize) + ", " + format_number(kMaxModelSize) + "] m"; }
+std::string size_range() {
+  return "[" + format_number(kMinModelSize) + ", " + format_number(kMaxModelSize) + "] m";
+}
 
 /// An <origin> within kMaxModelOffset; `what` names it ("link 'x': <collision> <origin>").
 void check_origin(const Frame& f, const Source& src, int line, const std::string& what) {
@@ -384,12 +418,12 @@ void check_inertial(const Inertial& in, const Source& src, int mass_line, int li
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(in.inertia, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
   if (!(moments[0] > 0.0))
-    src.fail(line, owner + ": inertia is not positive definite (principal moments " + format_vector(moments) +
-                       " kg m^2)");
+    src.fail(line,
+             owner + ": inertia is not positive definite (principal moments " + format_vector(moments) + " kg m^2)");
   const double tolerance = 1e-9 * moments.sum();
   if (moments[0] + moments[1] < moments[2] - tolerance)
-    src.fail(line, owner + ": inertia violates the triangle inequality (principal moments " +
-                       format_vector(moments) + " kg m^2: the two smaller sum to less than the largest)");
+    src.fail(line, owner + ": inertia violates the triangle inequality (principal moments " + format_vector(moments) +
+                       " kg m^2: the two smaller sum to less than the largest)");
 }
 
 /// Table 1 row from a fixed transform Rz(theta) Tz(d) Tx(a) Rx(alpha); false when F is not of that form.
@@ -442,7 +476,8 @@ class Loader {
       }
       if (!urdf) {
         const std::string& reason = log.first_error();
-        src_.fail(line_of_bracketed_name(reason), "urdfdom rejected the file: " + (reason.empty() ? "no reason given" : reason));
+        src_.fail(line_of_bracketed_name(reason),
+                  "urdfdom rejected the file: " + (reason.empty() ? "no reason given" : reason));
       }
     }
     model_.urdf_path = src_.file;
@@ -551,8 +586,9 @@ class Loader {
     const fs::path path = resolve_mesh_path(m.filename, urdf_dir_, src_, line, owner);
     const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
     if (!is_model_size(Eigen::Vector3d(scale.cwiseAbs())))
-      src_.fail(line, owner + ": <mesh> scale " + format_vector(scale) + " is out of range: each |factor| must be in [" +
-                          format_number(kMinModelSize) + ", " + format_number(kMaxModelSize) + "]");
+      src_.fail(line, owner + ": <mesh> scale " + format_vector(scale) +
+                          " is out of range: each |factor| must be in [" + format_number(kMinModelSize) + ", " +
+                          format_number(kMaxModelSize) + "]");
     std::ostringstream key_text;
     key_text.precision(17);
     key_text << path.string() << "|" << scale.x() << " " << scale.y() << " " << scale.z();
@@ -591,8 +627,9 @@ class Loader {
         if (!v || !v->geometry) continue;
         Geometry g =
             read_geometry(*v->geometry, v->origin, name, "visual", geometry_lines(index_.visual_lines, name, k));
-        if (v->material) g.rgba = Eigen::Vector4f(v->material->color.r, v->material->color.g, v->material->color.b,
-                                                  v->material->color.a);
+        if (v->material)
+          g.rgba =
+              Eigen::Vector4f(v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a);
         l.visuals.push_back(g);
       }
       for (std::size_t k = 0; k < ul->collision_array.size(); ++k) {
@@ -618,7 +655,8 @@ class Loader {
         case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
         case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
         case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
-        default: src_.fail(joint_line(name), owner + ": only fixed, revolute, continuous and prismatic joints are supported");
+        default:
+          src_.fail(joint_line(name), owner + ": only fixed, revolute, continuous and prismatic joints are supported");
       }
       j.parent_link = model_.link_index(uj->parent_link_name);
       j.child_link = static_cast<int>(k) + 1;
@@ -670,7 +708,8 @@ class Loader {
 
   int require_joint(const std::string& name, JointType type, const char* role) {
     const int j = model_.joint_index(name);
-    if (j < 0) src_.fail(0, "missing joint " + in_quotes(name) + " (the " + role + "; it must be " + type_name(type) + ")");
+    if (j < 0)
+      src_.fail(0, "missing joint " + in_quotes(name) + " (the " + role + "; it must be " + type_name(type) + ")");
     if (joint(j).type != type)
       src_.fail(joint_line(name), "joint " + in_quotes(name) + " (the " + role + ") must be " + type_name(type) +
                                       ", is " + type_name(joint(j).type));
@@ -707,8 +746,9 @@ class Loader {
     }
     const Joint& right = joint(model_.rocker_joints[kRight]);
     if (right.mimic_joint != model_.rocker_joints[kLeft] || right.mimic_multiplier != -1.0 || right.mimic_offset != 0.0)
-      src_.fail(joint_line(right.name), "joint 'rocker_right_joint' must carry <mimic joint=\"rocker_left_joint\" "
-                                        "multiplier=\"-1\"/> (the differential)");
+      src_.fail(joint_line(right.name),
+                "joint 'rocker_right_joint' must carry <mimic joint=\"rocker_left_joint\" "
+                "multiplier=\"-1\"/> (the differential)");
     for (int i = 0; i < 5; ++i)
       model_.arm_joints[static_cast<std::size_t>(i)] =
           require_joint("arm_joint_" + std::to_string(i + 1), JointType::Revolute, "arm joint");
@@ -725,14 +765,17 @@ class Loader {
       const int j = model_.arm_joints[static_cast<std::size_t>(i)];
       const Joint& jt = joint(j);
       if (jt.parent_link != parent)
-        src_.fail(joint_line(j), "joint " + in_quotes(jt.name) + ": parent link must be " + in_quotes(link(parent).name) +
+        src_.fail(joint_line(j), "joint " + in_quotes(jt.name) + ": parent link must be " +
+                                     in_quotes(link(parent).name) +
                                      " (the arm is one serial chain from 'arm_base' to 'tool')");
       if (!(jt.axis - Eigen::Vector3d::UnitZ()).isZero(1e-9))
-        src_.fail(joint_line(j), "joint " + in_quotes(jt.name) + ": the arm is not in DH form: the axis must be +z (0 0 1) of the joint frame");
+        src_.fail(joint_line(j), "joint " + in_quotes(jt.name) +
+                                     ": the arm is not in DH form: the axis must be +z (0 0 1) of the joint frame");
       parent = jt.child_link;
     }
     const Link& tool = link(model_.tool_link);
-    const Joint* tool_joint = tool.parent_joint >= 0 ? &model_.joints[static_cast<std::size_t>(tool.parent_joint)] : nullptr;
+    const Joint* tool_joint =
+        tool.parent_joint >= 0 ? &model_.joints[static_cast<std::size_t>(tool.parent_joint)] : nullptr;
     if (tool_joint == nullptr || tool_joint->type != JointType::Fixed || tool_joint->parent_link != parent)
       src_.fail(link_line("tool"), "link 'tool' must hang on a fixed joint from " + in_quotes(link(parent).name));
     for (int i = 0; i < 5; ++i) {
@@ -740,8 +783,10 @@ class Loader {
       const Joint& next = i < 4 ? joint(model_.arm_joints[static_cast<std::size_t>(i) + 1]) : *tool_joint;
       DhJoint& row = rows[static_cast<std::size_t>(i)];
       if (!dh_row_from_transform(next.origin, row))
-        src_.fail(joint_line(next.name), "joint " + in_quotes(next.name) + ": the arm is not in DH form: the origin must be "
-                                         "Rz(theta) Tz(d) Tx(a) Rx(alpha) (row " + std::to_string(i + 1) + " of Table 1)");
+        src_.fail(joint_line(next.name), "joint " + in_quotes(next.name) +
+                                             ": the arm is not in DH form: the origin must be "
+                                             "Rz(theta) Tz(d) Tx(a) Rx(alpha) (row " +
+                                             std::to_string(i + 1) + " of Table 1)");
       row.type = mobmanip::JointType::Revolute;
       row.lower = jt.lower;
       row.upper = jt.upper;
@@ -764,11 +809,13 @@ class Loader {
       for (const Geometry& c : wheel.collisions)
         if (c.type == GeometryType::Cylinder && cylinder == nullptr) cylinder = &c;
       if (cylinder == nullptr)
-        src_.fail(link_line(wheel.name), "link " + in_quotes(wheel.name) + ": a wheel needs a <collision> <cylinder> (its radius)");
+        src_.fail(link_line(wheel.name),
+                  "link " + in_quotes(wheel.name) + ": a wheel needs a <collision> <cylinder> (its radius)");
       if (std::fabs(std::fabs(cylinder->origin.rotation.col(2).dot(jt.axis)) - 1.0) > 1e-9 ||
           !cylinder->origin.translation.isZero(1e-9))
-        src_.fail(link_line(wheel.name), "link " + in_quotes(wheel.name) +
-                                             ": the collision cylinder must be centred on the wheel joint, along its axis");
+        src_.fail(link_line(wheel.name),
+                  "link " + in_quotes(wheel.name) +
+                      ": the collision cylinder must be centred on the wheel joint, along its axis");
       g.wheel_radius[w] = cylinder->radius;
     }
     constexpr double kTolerance = 1e-6;
@@ -785,7 +832,8 @@ class Loader {
     g.c = -0.5 * (centre[2].x() + centre[3].x());
     if (!(g.a > 0.0)) fail_layout(0, "the front wheels must be ahead of the middle wheels");
     if (!(g.c > 0.0)) fail_layout(2, "the rear wheels must be behind the middle wheels");
-    const double tracks[3] = {centre[0].y() - centre[5].y(), centre[1].y() - centre[4].y(), centre[2].y() - centre[3].y()};
+    const double tracks[3] = {centre[0].y() - centre[5].y(), centre[1].y() - centre[4].y(),
+                              centre[2].y() - centre[3].y()};
     g.b = (tracks[0] + tracks[1] + tracks[2]) / 3.0;
     for (int p = 0; p < 3; ++p) {
       if (std::fabs(tracks[p] - g.b) > kTolerance) fail_layout(p, "the three axles must have the same track");
@@ -828,6 +876,8 @@ class Loader {
 
 }  // namespace
 
-RoverModel load_rover_model(const std::string& urdf_path) { return Loader(urdf_path).load(); }
+RoverModel load_rover_model(const std::string& urdf_path) {
+  return Loader(urdf_path).load();
+}
 
 }  // namespace mobmanip::sim
