@@ -33,6 +33,8 @@ target_sources(mobmanip_sim PRIVATE
   terrain.cpp
   world_loader.cpp
 )
+add_subdirectory(physics)
+add_subdirectory(tasks)
 
 target_include_directories(mobmanip_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_features(mobmanip_sim PUBLIC cxx_std_17)

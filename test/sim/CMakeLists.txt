@@ -4,6 +4,8 @@ function(mobmanip_add_sim_test name)
   mobmanip_add_test(${name} LIBS mobmanip::sim LABEL sim)
 endfunction()
 mobmanip_add_sim_test(model_loader_test)
+add_subdirectory(physics)
+add_subdirectory(tasks)
 
 # simulator: physics validation, arm in physics, worlds, CLI, determinism
 mobmanip_add_sim_test(rover_physics_test)

@@ -1,0 +1,2 @@
+# The step pipeline's ODE stages (terrain, rover builder, contacts, actuators, readout): the only folder,
+# besides simulation.cpp, that includes ODE. Sources join mobmanip_sim.

@@ -1,0 +1,1 @@
+# Unit tests of the step pipeline's stages (src/sim/physics/), one file per unit.
