@@ -1,0 +1,18 @@
+#pragma once
+// The mission's tasks from the world's descriptions (internal).
+
+#include <memory>
+
+#include "mobmanip/sim/world.hpp"
+#include "task.hpp"
+
+namespace mobmanip::sim::tasks {
+
+/// The task a <mission> element describes, its defaults resolved from the world (the rover's speed).
+std::unique_ptr<Task> make_task(const MissionTask& task, const WorldDescription& world);
+
+/// \brief s, how long the task may take before it fails: its `timeout`, else three times the expected time
+/// (from the pose of `state` for a drive) plus a margin; a task of a given length never before it has passed.
+double task_timeout(const MissionTask& task, const WorldDescription& world, const RoverState& state);
+
+}  // namespace mobmanip::sim::tasks
