@@ -20,6 +20,7 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 # sources, one per line
 target_sources(mobmanip_sim PRIVATE
   control_loop.cpp
+  link_tree.cpp
   model_loader.cpp
   output_file.cpp
   package_path.cpp

@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/link_tree.hpp"
 
 namespace mobmanip::sim {
 namespace {
@@ -484,11 +485,17 @@ class Loader {
     urdf_dir_ = fs::absolute(fs::path(src_.file)).parent_path();
     read_links(*urdf);
     read_joints(*urdf);
-    compute_zero_poses();
+    // link poses at the zero configuration, body frame; the totals over the whole tree
+    const LinkTree tree(model_);
+    LinkTreeData zero(tree);
+    forward_kinematics(tree, zero);
+    const CompositeInertial whole = composite_inertial(tree, zero);
+    model_.total_mass = whole.mass;
+    model_.com_zero = whole.com;
+    zero_pose_ = std::move(zero.pose);
     find_parts();
     derive_arm();
     derive_geometry();
-    derive_mass();
     return std::move(model_);
   }
 
@@ -692,14 +699,6 @@ class Loader {
     }
   }
 
-  void compute_zero_poses() {
-    zero_pose_.assign(model_.links.size(), Frame{});
-    for (std::size_t l = 1; l < model_.links.size(); ++l) {
-      const Joint& j = model_.joints[static_cast<std::size_t>(model_.links[l].parent_joint)];
-      zero_pose_[l] = zero_pose_[static_cast<std::size_t>(j.parent_link)] * j.origin;
-    }
-  }
-
   /// The joint's axis in the body frame at the zero configuration.
   Eigen::Vector3d body_axis(int j) const {
     const Joint& jt = model_.joints[static_cast<std::size_t>(j)];
@@ -850,19 +849,6 @@ class Loader {
       g.steer_min = std::max(g.steer_min, joint(s).lower);
       g.steer_max = std::min(g.steer_max, joint(s).upper);
     }
-  }
-
-  void derive_mass() {
-    double mass = 0.0;
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (std::size_t l = 0; l < model_.links.size(); ++l) {
-      const Inertial& in = model_.links[l].inertial;
-      const Frame& pose = zero_pose_[l];
-      mass += in.mass;
-      moment += in.mass * (pose.rotation * in.com + pose.translation);
-    }
-    model_.total_mass = mass;
-    model_.com_zero = moment / mass;
   }
 
   Source src_;

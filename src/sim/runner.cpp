@@ -10,6 +10,7 @@
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/control_loop.hpp"
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/link_tree.hpp"
 #include "mobmanip/sim/model_loader.hpp"
 #include "mobmanip/sim/output_file.hpp"
 #include "mobmanip/sim/run.hpp"
@@ -131,8 +132,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   const long total_steps = static_cast<long>(std::llround(world.duration / dt));
   const long telemetry_every = every(world.telemetry_rate, dt);
   const long frame_every = opt.fps > 0.0 ? every(opt.fps, dt) : 0;
-  double total_mass = 0.0;
-  for (const auto& l : sim.model().links) total_mass += l.inertial.mass;
+  const double total_mass = LinkTree(sim.model()).total_mass();
   const Eigen::Vector3d gravity = effective_gravity(world.physics);  // tilted on a slope
 
   ControlLoop loop(sim, controller);

@@ -4,6 +4,7 @@ function(mobmanip_add_sim_test name)
   mobmanip_add_test(${name} LIBS mobmanip::sim LABEL sim)
 endfunction()
 mobmanip_add_sim_test(model_loader_test)
+mobmanip_add_sim_test(link_tree_test)
 add_subdirectory(physics)
 add_subdirectory(tasks)
 
