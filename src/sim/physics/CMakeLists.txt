@@ -1,2 +1,7 @@
 # The step pipeline's ODE stages (terrain, rover builder, contacts, actuators, readout): the only folder,
 # besides simulation.cpp, that includes ODE. Sources join mobmanip_sim.
+target_sources(mobmanip_sim PRIVATE
+  differential.cpp
+  rover_builder.cpp
+  terrain_builder.cpp
+)
