@@ -87,10 +87,11 @@ int main(int argc, char** argv) {
   try {
     const mobmanip::sim::RunSummary s = mobmanip::sim::run_simulation(options);
     std::printf("figure eight: %s after %.1f s, %d circles, %.2f m driven, ended %.3f m from the start\n",
-                s.outcome.c_str(), s.sim_time_s, eight.laps(), s.distance_m, std::hypot(s.final_x, s.final_y));
+                mobmanip::sim::outcome_name(s.outcome), s.sim_time_s, eight.laps(), s.distance_m,
+                std::hypot(s.final_x, s.final_y));
     // two circles of radius R: 4 pi R driven, back where it started
-    const bool ok = s.outcome == "completed" && std::fabs(s.distance_m - 4.0 * mobmanip::kPi * 1.2) < 0.5 &&
-                    std::hypot(s.final_x, s.final_y) < 0.3;
+    const bool ok = s.outcome == mobmanip::sim::Outcome::Completed &&
+                    std::fabs(s.distance_m - 4.0 * mobmanip::kPi * 1.2) < 0.5 && std::hypot(s.final_x, s.final_y) < 0.3;
     return ok ? 0 : 1;
   } catch (const mobmanip::sim::InputError& e) {
     std::fprintf(stderr, "custom_controller: %s\n", e.what());

@@ -314,12 +314,12 @@ int main(int argc, char** argv) {
                    "rover_sim: %s: %s after %.2f s simulated, %.2f m driven%s%s\n"
                    "rover_sim: %ld steps, real-time factor %.1f (wall) %.1f (cpu); per step %.1f us: collide %.1f, "
                    "solve %.1f, %.1f contacts\n",
-                   s.world.c_str(), s.outcome.c_str(), s.sim_time_s, s.distance_m,
+                   s.world.c_str(), mobmanip::sim::outcome_name(s.outcome), s.sim_time_s, s.distance_m,
                    a.run.summary_path.empty() ? "" : ", summary ", a.run.summary_path.c_str(), s.steps,
                    s.real_time_factor, s.cpu_real_time_factor, s.mean_step_us, s.mean_collide_us, s.mean_solve_us,
                    s.mean_contacts);
     if (s.interrupted && g_signal != 0) return 128 + g_signal;
-    return s.outcome == "diverged" ? 1 : 0;
+    return s.outcome == mobmanip::sim::Outcome::Diverged ? 1 : 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "rover_sim: %s\n", e.what());
     return 2;

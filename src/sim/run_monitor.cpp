@@ -9,12 +9,30 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <ostream>
 #include <thread>
 
 #include "mobmanip/angles.hpp"
 #include "mobmanip/stability.hpp"
 
-namespace mobmanip::sim::detail {
+namespace mobmanip::sim {
+
+const char* outcome_name(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Completed: return "completed";
+    case Outcome::Timeout: return "timeout";
+    case Outcome::TippedOver: return "tipped_over";
+    case Outcome::Stuck: return "stuck";
+    case Outcome::Diverged: return "diverged";
+  }
+  return "unknown";
+}
+
+std::ostream& operator<<(std::ostream& out, Outcome outcome) {
+  return out << outcome_name(outcome);
+}
+
+namespace detail {
 
 double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d& gravity) {
   std::array<Eigen::Vector3d, kWheelCount> pts;
@@ -39,30 +57,31 @@ double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d&
 OutcomeMonitor::OutcomeMonitor(const OutcomeSettings& settings, const RoverState& start)
     : settings_(settings), stuck_anchor_(start.body.translation.head<2>()) {}
 
-const char* OutcomeMonitor::diverged(const Simulation& sim) const {
+std::optional<Outcome> OutcomeMonitor::diverged(const Simulation& sim) const {
   double lin = 0.0, ang = 0.0;
   sim.max_speeds(lin, ang);
-  if (!sim.finite() || lin > settings_.max_linear_speed || ang > settings_.max_angular_speed) return "diverged";
-  return "";
+  if (!sim.finite() || lin > settings_.max_linear_speed || ang > settings_.max_angular_speed) return Outcome::Diverged;
+  return std::nullopt;
 }
 
-const char* OutcomeMonitor::after_step(const RoverState& s, const Controller& controller) {
+std::optional<Outcome> OutcomeMonitor::after_step(const RoverState& s, const Controller& controller) {
   if (std::fabs(s.roll) > settings_.tip_angle || std::fabs(s.pitch) > settings_.tip_angle ||
       s.body.rotation(2, 2) < 0.0)
-    return "tipped_over";
+    return Outcome::TippedOver;
   // stuck: the controller drives, yet the body stays within stuck_distance for stuck_time
   if (controller.driving()) {
     if ((s.body.translation.head<2>() - stuck_anchor_).norm() > settings_.stuck_distance) {
       stuck_anchor_ = s.body.translation.head<2>();
       stuck_since_ = s.time;
     } else if (s.time - stuck_since_ > settings_.stuck_time) {
-      return "stuck";
+      return Outcome::Stuck;
     }
   } else {
     stuck_anchor_ = s.body.translation.head<2>();
     stuck_since_ = s.time;
   }
-  return controller.finished() ? "completed" : "";
+  if (controller.finished()) return Outcome::Completed;
+  return std::nullopt;
 }
 
 // ---- metrics ----------------------------------------------------------------------------------------------
@@ -141,4 +160,5 @@ void ProgressLine::finish() {
   if (enabled_) std::fprintf(stderr, "\n");
 }
 
-}  // namespace mobmanip::sim::detail
+}  // namespace detail
+}  // namespace mobmanip::sim

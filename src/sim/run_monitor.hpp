@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "mobmanip/sim/controller.hpp"
@@ -21,10 +22,10 @@ double stability_margin(const RoverState& s, double mass, const Eigen::Vector3d&
 class OutcomeMonitor {
  public:
   OutcomeMonitor(const OutcomeSettings& settings, const RoverState& start);
-  /// "diverged" when a value is not finite or a body is faster than the limits, else "".
-  const char* diverged(const Simulation& sim) const;
-  /// "tipped_over", "stuck", "completed" or "" for the state after a step.
-  const char* after_step(const RoverState& s, const Controller& controller);
+  /// Diverged when a value is not finite or a body is faster than the limits, else none.
+  std::optional<Outcome> diverged(const Simulation& sim) const;
+  /// TippedOver, Stuck, Completed or none for the state after a step.
+  std::optional<Outcome> after_step(const RoverState& s, const Controller& controller);
 
  private:
   OutcomeSettings settings_;

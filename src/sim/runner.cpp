@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "mobmanip/angles.hpp"
@@ -85,7 +86,7 @@ std::string summary_json(const RunSummary& s) {
   o << "  \"sim_time_s\": " << json_number(s.sim_time_s) << ",\n";
   o << "  \"wall_time_s\": " << json_number(s.wall_time_s) << ",\n";
   o << "  \"real_time_factor\": " << json_number(s.real_time_factor) << ",\n";
-  o << "  \"outcome\": " << json_string(s.outcome) << ",\n";
+  o << "  \"outcome\": " << json_string(outcome_name(s.outcome)) << ",\n";
   o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
   o << "  \"distance_m\": " << json_number(s.distance_m) << ",\n";
   o << "  \"max_roll_deg\": " << json_number(s.max_roll_deg) << ",\n";
@@ -165,24 +166,24 @@ RunSummary run_simulation(const RunOptions& opt) {
     }
   };
 
-  std::string outcome;
+  std::optional<Outcome> outcome;
   try {
     record(0);
-    for (long step = 0; step < total_steps && outcome.empty(); ++step) {
+    for (long step = 0; step < total_steps && !outcome; ++step) {
       if (opt.interrupt && opt.interrupt->load(std::memory_order_relaxed)) {
         sum.interrupted = true;
-        outcome = "timeout";
+        outcome = Outcome::Timeout;
         break;
       }
       if (loop.step()) pacer.pace(controller.real_time(), sim.state().time);
       outcome = monitor.diverged(sim);
-      if (!outcome.empty()) break;
+      if (outcome) break;
       metrics.after_step(sim);
       record(step + 1);
       outcome = monitor.after_step(sim.state(), controller);
       progress.update(sim.state());
     }
-    if (outcome.empty()) outcome = world.mission.empty() ? "completed" : "timeout";
+    if (!outcome) outcome = world.mission.empty() ? Outcome::Completed : Outcome::Timeout;
   } catch (...) {
     // a run that fails midway keeps what it wrote: the telemetry rows so far, the frames so far
     try {
@@ -194,7 +195,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   }
   progress.finish();
 
-  sum.outcome = outcome;
+  sum.outcome = *outcome;
   fill_end(sim, loop, controller, std::chrono::duration<double>(Clock::now() - wall_start).count(),
            thread_cpu_s() - cpu_start, sum);
   metrics.fill(sum);

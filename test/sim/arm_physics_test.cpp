@@ -52,7 +52,7 @@ TEST(ArmInPhysics, StraightLineAlongYDeviatesAtMost5mm) {
   Recorder rec;
   o.controller = &rec;
   const RunSummary s = run_simulation(o);
-  EXPECT_EQ(s.outcome, "completed");
+  EXPECT_EQ(s.outcome, Outcome::Completed);
   ASSERT_EQ(s.goals.size(), 1u);
   // the part of the run on the line: from the first sample within 2 mm of the start onwards
   const Eigen::Vector3d d = (to - from).normalized();
@@ -89,7 +89,7 @@ TEST(ArmInPhysics, ReachWorldTargetWithin1cm) {
   Recorder rec;
   o.controller = &rec;
   const RunSummary s = run_simulation(o);
-  EXPECT_EQ(s.outcome, "completed");
+  EXPECT_EQ(s.outcome, Outcome::Completed);
   ASSERT_FALSE(rec.states.empty());
   // the tool at the end of the hold that follows the reach
   const double err = (rec.states.back().tool - target).norm();
@@ -111,9 +111,9 @@ namespace {
 TEST(SetKeys, ArmQSetsTheInitialArmJoints) {
   const double q[5] = {0.4, 0.7, -1.1, 0.25, -0.3};
   RunOptions o;
-  o.world_path = temp_file("armq.world", "<world name=\"armq\" duration=\"2\"><rover urdf=\"" +
-                                             source_path("urdf/rover.urdf") +
-                                             "\"/><ground/><mission><wait duration=\"2\"/></mission></world>");
+  o.world_path =
+      temp_file("armq.world", "<world name=\"armq\" duration=\"2\"><rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                  "\"/><ground/><mission><wait duration=\"2\"/></mission></world>");
   o.overrides = {{"arm.q", "0.4,0.7,-1.1,0.25,-0.3"}};
   o.telemetry_path = temp_file("armq.csv", "");
   run_simulation(o);

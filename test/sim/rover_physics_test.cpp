@@ -144,7 +144,7 @@ TEST(Differential, HoldsWhileDrivingOneSideOverABlock) {
                                    "\"/><ground/><box position=\"1.5 0.35 0.05\" size=\"0.6 0.3 0.1\"/>"
                                    "<mission><drive_to position=\"3.5 0\" tolerance=\"0.05\"/></mission></world>");
   const RunSummary s = run_simulation(o);
-  EXPECT_EQ(s.outcome, "completed");
+  EXPECT_EQ(s.outcome, Outcome::Completed);
   EXPECT_GT(s.max_roll_deg, 3.0);  // the block was really under the left wheels
   EXPECT_LT(s.max_differential_error_deg, 0.5);
   std::printf("differential while driving: max roll %.2f deg, largest |pitch - mean| %.4f deg\n", s.max_roll_deg,
@@ -156,7 +156,7 @@ RunSummary run_shipped_world(const std::string& name) {
   RunOptions o;
   o.world_path = source_path("worlds/" + name + ".world");
   const RunSummary s = run_simulation(o);
-  EXPECT_EQ(s.outcome, "completed") << name;
+  EXPECT_EQ(s.outcome, Outcome::Completed) << name;
   EXPECT_EQ(s.goals.size(), 1u) << name;
   EXPECT_TRUE(!s.goals.empty() && s.goals[0].reached) << name;
   std::printf("%s: max roll %.2f deg, max pitch %.2f deg, min force angle %.3f rad, rtf %.1f\n", name.c_str(),
@@ -229,7 +229,7 @@ TEST(Outcomes, RoverOnItsSideHasTippedOver) {
   const RunSummary s = run_text_world("side.world",
                                       " position=\"0 0 0.3\" rpy_deg=\"85 0 0\"/><ground/>"
                                       "<mission><drive_to position=\"3 0\"/></mission>");
-  EXPECT_EQ(s.outcome, "tipped_over");
+  EXPECT_EQ(s.outcome, Outcome::TippedOver);
   EXPECT_GT(s.max_roll_deg, 60.0);
 }
 
@@ -237,7 +237,7 @@ TEST(Outcomes, RoverDrivingIntoAWallIsStuck) {
   const RunSummary s = run_text_world("wall.world",
                                       "/><ground/><box position=\"1.2 0 0.5\" size=\"0.3 3 1\"/>"
                                       "<outcome stuck_time=\"3\"/><mission><drive_to position=\"4 0\"/></mission>");
-  EXPECT_EQ(s.outcome, "stuck");
+  EXPECT_EQ(s.outcome, Outcome::Stuck);
   EXPECT_LT(s.final_x, 1.0);
   EXPECT_LT(s.sim_time_s, 15.0);
 }
@@ -286,10 +286,10 @@ TEST(Outcomes, TippedOverJustBeyondTheTipAngleAndNotJustBelow) {
             run_with("tip.world", " position=\"0 0 1\" rpy_deg=\"" + rpy + "\"/><ground/>" + outcome, 0.2, ctl);
         const double felt = axis == 0 ? s.max_roll_deg : s.max_pitch_deg;
         if (std::fabs(angle) > tip_deg) {
-          EXPECT_EQ(s.outcome, "tipped_over") << rpy << ", tip " << tip_deg;
+          EXPECT_EQ(s.outcome, Outcome::TippedOver) << rpy << ", tip " << tip_deg;
           EXPECT_EQ(s.steps, 1) << "the spawn attitude is beyond the limit: the first step ends the run";
         } else {
-          EXPECT_EQ(s.outcome, "completed") << rpy << ", tip " << tip_deg;  // no mission: the duration ran out
+          EXPECT_EQ(s.outcome, Outcome::Completed) << rpy << ", tip " << tip_deg;  // no mission: the duration ran out
           EXPECT_EQ(s.steps, 200);
           EXPECT_NEAR(felt, std::fabs(angle), 0.1) << rpy << ": the rover stayed just below the limit";
         }
@@ -332,7 +332,7 @@ TEST(Outcomes, StuckDeclaredStuckTimeAfterProgressStopped) {
                "/><ground/><box position=\"3.2 0 0.5\" size=\"0.3 3 1\"/><outcome stuck_time=\"" +
                    std::to_string(stuck_time) + "\" stuck_distance=\"" + std::to_string(stuck_distance) + "\"/>",
                20.0, ctl);
-  ASSERT_EQ(s.outcome, "stuck");
+  ASSERT_EQ(s.outcome, Outcome::Stuck);
   ASSERT_FALSE(ctl.track.empty());
   const Eigen::Vector2d end = ctl.track.back().second;
   double stopped = 0.0;
@@ -359,10 +359,10 @@ TEST(Outcomes, DivergedJustAboveTheLinearSpeedLimitAndNotBelow) {
         "fall.world", " position=\"0 0 2\"/><ground/><outcome max_linear_speed=\"" + std::to_string(limit) + "\"/>",
         duration, ctl);
     if (f < 1.0) {
-      EXPECT_EQ(s.outcome, "diverged") << "limit " << limit << " m/s";
+      EXPECT_EQ(s.outcome, Outcome::Diverged) << "limit " << limit << " m/s";
       EXPECT_NEAR(s.sim_time_s, limit / g, 2 * dt);
     } else {
-      EXPECT_EQ(s.outcome, "completed") << "limit " << limit << " m/s";  // no mission: the duration ran out
+      EXPECT_EQ(s.outcome, Outcome::Completed) << "limit " << limit << " m/s";  // no mission: the duration ran out
       EXPECT_NEAR(s.sim_time_s, duration, 1e-9);
     }
   }
@@ -400,10 +400,10 @@ TEST(Outcomes, DivergedJustAboveTheAngularSpeedLimitAndNotBelow) {
         run_with("spin.world", body + "<outcome max_angular_speed=\"" + std::to_string(limit) + "\"/>", duration, ctl);
     if (f < 1.0) {
       const auto first = std::find_if(fastest.begin(), fastest.end(), [&](double w) { return w > limit; });
-      EXPECT_EQ(s.outcome, "diverged") << "limit " << limit << " rad/s";
+      EXPECT_EQ(s.outcome, Outcome::Diverged) << "limit " << limit << " rad/s";
       EXPECT_EQ(s.steps, first - fastest.begin() + 1) << "limit " << limit << " rad/s";
     } else {
-      EXPECT_EQ(s.outcome, "completed") << "limit " << limit << " rad/s";  // no mission: the duration ran out
+      EXPECT_EQ(s.outcome, Outcome::Completed) << "limit " << limit << " rad/s";  // no mission: the duration ran out
       EXPECT_EQ(s.steps, 500);
     }
   }

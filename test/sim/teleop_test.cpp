@@ -57,7 +57,7 @@ TEST(Teleop, TaskWithoutADeviceEndsAtOnceNotReached) {
                                                "\"/><ground/><mission><teleop name=\"op\" device=\"none\"/>"
                                                "<wait duration=\"0.5\"/></mission></world>");
   const RunSummary s = run_simulation(o);
-  EXPECT_EQ(s.outcome, "completed");
+  EXPECT_EQ(s.outcome, Outcome::Completed);
   ASSERT_EQ(s.goals.size(), 2u);
   EXPECT_EQ(s.goals[0].name, "op");
   EXPECT_FALSE(s.goals[0].reached);

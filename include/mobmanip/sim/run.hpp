@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -66,9 +67,17 @@ struct RunOptions {
   double fps = 30.0;                                           ///< frame rate for frame_sink (sim time)
 };
 
+/// How a run ended: the checks above, in their order (Timeout also when no check ended it).
+enum class Outcome { Completed, Timeout, TippedOver, Stuck, Diverged };
+/// The summary JSON's word for an outcome: "completed", "timeout", "tipped_over", "stuck", "diverged".
+const char* outcome_name(Outcome outcome);
+/// Writes outcome_name(outcome) (test messages, logs).
+std::ostream& operator<<(std::ostream& out, Outcome outcome);
+
 /// The summary of a run (the summary JSON of docs/simulator.md).
 struct RunSummary {
-  std::string world, outcome = "timeout";
+  std::string world;
+  Outcome outcome = Outcome::Timeout;
   std::uint64_t seed = 0;
   double dt = 0.0;
   long steps = 0;
