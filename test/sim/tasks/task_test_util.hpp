@@ -40,6 +40,8 @@ struct KinematicRover {
   const RoverModel& model;
   RoverState state;
   Eigen::Vector3d body_twist = Eigen::Vector3d::Zero();  ///< vx, vy (m/s, body frame), omega (rad/s)
+  /// The twist the command asks for: the same fit with the steering at its commanded angles.
+  Eigen::Vector3d commanded_twist = Eigen::Vector3d::Zero();
 
   explicit KinematicRover(const RoverModel& m, double x = 0.0, double y = 0.0, double yaw = 0.0,
                           const Vec5& q = Vec5::Zero())
@@ -55,27 +57,35 @@ struct KinematicRover {
     state.tool = tool_point(model, state.body, state.arm_q);
   }
 
-  /// Moves for `dt` (s) under `command`.
-  void apply(const RoverCommand& command, double dt) {
+  /// The body twist (vx, vy body frame, omega) of wheel rates at steering angles: each wheel centre's
+  /// velocity (vx - omega y, vy + omega x) rolls along the wheel's heading, in the least-squares sense.
+  Eigen::Vector3d twist_of(const std::array<double, kWheelCount>& rate,
+                           const std::array<double, kWheelCount>& steer) const {
     const RockerBogieGeometry& g = model.geometry;
     Eigen::Matrix<double, 2 * kWheelCount, 3> a;
     Eigen::Matrix<double, 2 * kWheelCount, 1> b;
     for (int i = 0; i < kWheelCount; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      if (g.steerable[k]) {
-        const double step = std::clamp(command.steer[k] - state.steer[k], -kSteerRate * dt, kSteerRate * dt);
-        state.steer[k] += step;
-      }
-      state.wheel_rate[k] = command.wheel_rate[k];
       const Eigen::Vector2d p = g.wheel_position(i);
-      const double u = g.wheel_radius[k] * command.wheel_rate[k];
-      // the wheel centre's velocity (vx - omega y, vy + omega x) rolls along the wheel's heading
+      const double u = g.wheel_radius[k] * rate[k];
+      const double angle = g.steerable[k] ? steer[k] : 0.0;
       a.row(2 * i) << 1.0, 0.0, -p.y();
       a.row(2 * i + 1) << 0.0, 1.0, p.x();
-      b(2 * i) = u * std::cos(state.steer[k]);
-      b(2 * i + 1) = u * std::sin(state.steer[k]);
+      b(2 * i) = u * std::cos(angle);
+      b(2 * i + 1) = u * std::sin(angle);
     }
-    body_twist = a.colPivHouseholderQr().solve(b);
+    return a.colPivHouseholderQr().solve(b);
+  }
+
+  /// Moves for `dt` (s) under `command`.
+  void apply(const RoverCommand& command, double dt) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(kWheelCount); ++k) {
+      if (model.geometry.steerable[k])
+        state.steer[k] += std::clamp(command.steer[k] - state.steer[k], -kSteerRate * dt, kSteerRate * dt);
+      state.wheel_rate[k] = command.wheel_rate[k];
+    }
+    body_twist = twist_of(command.wheel_rate, state.steer);
+    commanded_twist = twist_of(command.wheel_rate, command.steer);
     const double mid_yaw = state.yaw + 0.5 * body_twist.z() * dt;
     const Eigen::Vector2d v_world = Eigen::Rotation2Dd(mid_yaw) * body_twist.head<2>();
     const Eigen::Vector3d& p = state.body.translation;
