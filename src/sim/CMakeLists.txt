@@ -21,10 +21,12 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 target_sources(mobmanip_sim PRIVATE
   control_loop.cpp
   link_tree.cpp
+  mesh_import.cpp
   model_loader.cpp
   output_file.cpp
   package_path.cpp
   mission_controller.cpp
+  rover_parts.cpp
   run_monitor.cpp
   runner.cpp
   simulation.cpp
@@ -32,6 +34,7 @@ target_sources(mobmanip_sim PRIVATE
   teleop.cpp
   world_parameters.cpp
   terrain.cpp
+  urdf_index.cpp
   world_loader.cpp
 )
 add_subdirectory(physics)
