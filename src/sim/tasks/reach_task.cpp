@@ -62,8 +62,7 @@ void ReachTask::advance(double dt) {
 }
 
 TaskResult ReachTask::step(TaskContext& ctx) {
-  if (drive_) {  // to the stand-off point, then face the target
-    hold_arm(ctx.arm_q, ctx.command);
+  if (drive_) {  // to the stand-off point, then face the target (the arm held)
     if (drive_->run(ctx).status != TaskStatus::Running) {
       drive_.reset();
       turn_.emplace(facing_, 0.02, 0.4);
@@ -71,7 +70,6 @@ TaskResult ReachTask::step(TaskContext& ctx) {
     return TaskResult::running();
   }
   if (turn_) {
-    hold_arm(ctx.arm_q, ctx.command);
     if (turn_->run(ctx).status != TaskStatus::Running) {
       turn_.reset();
       phase_ = Phase::Plan;
