@@ -10,13 +10,16 @@ endif()
 
 add_library(mobmanip_render STATIC
   camera.cpp
+  draw_passes.cpp
   frame_writer.cpp
   gl_api.cpp
   gl_context.cpp
   heightfield_mesh.cpp
+  overlays.cpp
   png_io.cpp
   primitives.cpp
   renderer.cpp
+  scene_upload.cpp
   video_writer.cpp)
 add_library(mobmanip::render ALIAS mobmanip_render)
 target_link_libraries(mobmanip_render PUBLIC mobmanip::mobmanip PRIVATE PNG::PNG)
