@@ -80,41 +80,33 @@ inline double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3
   return (a + s * ab - p).norm();
 }
 
-/// \brief Plans the tool's straight-line motion from its position at q_start to `goal`.
-///
-/// \param[in] model Kinematic model (see ik.hpp), with `Frame tool_pose(const JointVector&) const`.
-/// \param[in] q_start Start configuration (within limits); the line starts at its tool position.
-/// \param[in] goal End point of the line (m, model reference frame).
-/// \param[in] max_velocity Joint velocity limits (rad/s or m/s), all positive.
-template <class Model>
-CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::Matrix<double, Model::kDof, 1>& q_start,
-                                               const Eigen::Vector3d& goal,
-                                               const Eigen::Matrix<double, Model::kDof, 1>& max_velocity,
-                                               const CartesianLineOptions& options = {}) {
-  constexpr int N = Model::kDof;
-  using Vec = Eigen::Matrix<double, N, 1>;
-  CartesianLine<N> out;
-  const bool opts_ok = options.spacing > 0.0 && options.dt > 0.0 && options.max_tool_speed > 0.0 &&
-                       options.max_tool_acceleration > 0.0 && options.max_joint_jump > 0.0 &&
-                       std::isfinite(options.spacing + options.dt + options.max_tool_speed +
-                                     options.max_tool_acceleration + options.max_joint_jump) &&
-                       options.spacing >= 1e-6;  // at most ~1e6 samples per metre
-  if (!opts_ok || !q_start.allFinite() || !goal.allFinite() || !max_velocity.allFinite() ||
-      !(max_velocity.array() > 0.0).all() || (q_start.array() < model.lower_limits().array()).any() ||
-      (q_start.array() > model.upper_limits().array()).any()) {
-    return out;
-  }
-  const Frame start = model.tool_pose(q_start);
-  const Eigen::Vector3d p0 = start.translation;
-  const double length = (goal - p0).norm();
-  if (!(length / options.spacing < 1e7)) return out;  // too many samples to plan
-  // at least two intervals: a rest-to-rest move needs time to accelerate and to brake
-  const int intervals = std::max(2, static_cast<int>(std::ceil(length / options.spacing)));
+namespace detail {
 
-  // 1. continuation along the line
-  std::vector<Vec> qs;
-  qs.reserve(static_cast<std::size_t>(intervals) + 1);
-  qs.push_back(q_start);
+/// True when the options are positive and finite and the spacing at least 1 um (at most ~1e6 samples per metre).
+inline bool cartesian_line_options_valid(const CartesianLineOptions& o) {
+  return o.spacing > 0.0 && o.dt > 0.0 && o.max_tool_speed > 0.0 && o.max_tool_acceleration > 0.0 &&
+         o.max_joint_jump > 0.0 &&
+         std::isfinite(o.spacing + o.dt + o.max_tool_speed + o.max_tool_acceleration + o.max_joint_jump) &&
+         o.spacing >= 1e-6;
+}
+
+/// True when the seed, goal and velocity limits are finite, the limits positive and the seed within the joint limits.
+template <class Model>
+bool cartesian_line_input_valid(const Model& model, const Eigen::Matrix<double, Model::kDof, 1>& q_start,
+                                const Eigen::Vector3d& goal,
+                                const Eigen::Matrix<double, Model::kDof, 1>& max_velocity) {
+  return q_start.allFinite() && goal.allFinite() && max_velocity.allFinite() && (max_velocity.array() > 0.0).all() &&
+         (q_start.array() >= model.lower_limits().array()).all() &&
+         (q_start.array() <= model.upper_limits().array()).all();
+}
+
+/// \brief Step 1, continuation: the IK of every sample of the line from `start` to `goal`, each seeded by the
+/// previous one with no restarts; `qs` gets `intervals` + 1 configurations on success. On failure, sets
+/// `out`'s status and failed_at and returns false.
+template <class Model, int N = Model::kDof>
+bool continue_along_line(const Model& model, const Frame& start, const Eigen::Vector3d& goal, int intervals,
+                         const CartesianLineOptions& options, std::vector<Eigen::Matrix<double, N, 1>>& qs,
+                         CartesianLine<N>& out) {
   IkOptions ik;
   ik.task = options.task;
   ik.tolerance = 1e-10;
@@ -122,25 +114,29 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
   ik.max_iterations = 50;
   ik.max_step = options.max_joint_jump;
   Frame target = start;
+  const Eigen::Vector3d p0 = start.translation;
   for (int k = 1; k <= intervals; ++k) {
     const double s = static_cast<double>(k) / intervals;
     target.translation = p0 + s * (goal - p0);
     const auto r = solve_ik(model, target, qs.back(), ik);
-    if (!r.ok()) {
-      out.status = CartesianLineStatus::IkFailed;
+    const bool jumped = r.ok() && (r.q - qs.back()).cwiseAbs().maxCoeff() > options.max_joint_jump;
+    if (!r.ok() || jumped) {
+      out.status = jumped ? CartesianLineStatus::JointJump : CartesianLineStatus::IkFailed;
       out.failed_at = static_cast<double>(k - 1) / intervals;
-      return out;
-    }
-    if ((r.q - qs.back()).cwiseAbs().maxCoeff() > options.max_joint_jump) {
-      out.status = CartesianLineStatus::JointJump;
-      out.failed_at = static_cast<double>(k - 1) / intervals;
-      return out;
+      return false;
     }
     qs.push_back(r.q);
   }
+  return true;
+}
 
-  // 2. path-speed profile (tool speed along the line, m/s) under joint velocity and acceleration limits
-  const double ds = length / intervals;  // m per interval
+/// \brief Step 2, path-speed profile: the tool speed (m/s) at each sample, capped so that no joint exceeds
+/// its velocity limit (|dq_i/dl| v <= v_max_i) and by max_tool_speed, then a forward and a backward pass
+/// under max_tool_acceleration so that the motion starts and stops at rest. `ds`: m per interval.
+template <int N>
+std::vector<double> line_speed_profile(const std::vector<Eigen::Matrix<double, N, 1>>& qs, double ds,
+                                       const Eigen::Matrix<double, N, 1>& max_velocity,
+                                       const CartesianLineOptions& options) {
   std::vector<double> vmax(qs.size(), options.max_tool_speed);
   for (std::size_t k = 0; k + 1 < qs.size(); ++k) {
     // joint rates per metre of path on this interval: dq/dl = (q_{k+1} - q_k) / ds
@@ -159,21 +155,33 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
   for (std::size_t k = qs.size() - 1; k-- > 0;)  // backward: stop at rest
     v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2.0 * options.max_tool_acceleration * ds));
   v.front() = 0.0;
-  // time at each sample: constant acceleration between samples, dt_k = 2 ds / (v_k + v_{k+1})
-  std::vector<double> t(qs.size(), 0.0);
-  for (std::size_t k = 0; k + 1 < qs.size(); ++k) {
+  return v;
+}
+
+/// The time (s) at each sample of a speed profile: constant acceleration between samples, dt_k = 2 ds / (v_k + v_k+1).
+inline std::vector<double> line_sample_times(const std::vector<double>& v, double ds) {
+  std::vector<double> t(v.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < v.size(); ++k) {
     const double sum = v[k] + v[k + 1];
     t[k + 1] = t[k] + (ds > 0.0 && sum > 0.0 ? 2.0 * ds / sum : 0.0);
   }
-  out.duration = t.back();
+  return t;
+}
 
-  // 3. resample at dt: the path position at each time (constant acceleration inside each interval), then
-  // the joints interpolated at that position between the two IK samples around it
-  const int steps = static_cast<int>(std::ceil(out.duration / options.dt - 1e-9));
+/// \brief Step 3, resampling at dt: the path position at each time (constant acceleration inside each
+/// interval), the joints interpolated at that position between the two IK samples around it, FK of those
+/// joints and their distance from the line, then the joint velocities over each output interval.
+template <class Model, int N = Model::kDof>
+void resample_line(const Model& model, const std::vector<Eigen::Matrix<double, N, 1>>& qs, const std::vector<double>& v,
+                   const std::vector<double>& t, const Eigen::Vector3d& p0, const Eigen::Vector3d& goal, double ds,
+                   double dt, CartesianLine<N>& out) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  const int intervals = static_cast<int>(qs.size()) - 1;
+  const int steps = static_cast<int>(std::ceil(out.duration / dt - 1e-9));
   out.samples.reserve(static_cast<std::size_t>(steps) + 1);
   std::size_t seg = 0;
   for (int n = 0; n <= steps; ++n) {
-    const double time = std::min(n * options.dt, out.duration);
+    const double time = std::min(n * dt, out.duration);
     while (seg + 2 < t.size() && t[seg + 1] < time) ++seg;
     const double span = t[seg + 1] - t[seg];
     const double tau = std::clamp(time - t[seg], 0.0, span);
@@ -193,6 +201,43 @@ CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::
     out.samples[n].qd = h > 0.0 ? Vec((out.samples[n + 1].q - out.samples[n].q) / h) : Vec::Zero();
   }
   out.samples.back().qd.setZero();
+}
+
+}  // namespace detail
+
+/// \brief Plans the tool's straight-line motion from its position at q_start to `goal`.
+///
+/// \param[in] model Kinematic model (see ik.hpp), with `Frame tool_pose(const JointVector&) const`.
+/// \param[in] q_start Start configuration (within limits); the line starts at its tool position.
+/// \param[in] goal End point of the line (m, model reference frame).
+/// \param[in] max_velocity Joint velocity limits (rad/s or m/s), all positive.
+template <class Model>
+CartesianLine<Model::kDof> plan_cartesian_line(const Model& model, const Eigen::Matrix<double, Model::kDof, 1>& q_start,
+                                               const Eigen::Vector3d& goal,
+                                               const Eigen::Matrix<double, Model::kDof, 1>& max_velocity,
+                                               const CartesianLineOptions& options = {}) {
+  constexpr int N = Model::kDof;
+  CartesianLine<N> out;
+  if (!detail::cartesian_line_options_valid(options) ||
+      !detail::cartesian_line_input_valid(model, q_start, goal, max_velocity)) {
+    return out;
+  }
+  const Frame start = model.tool_pose(q_start);
+  const Eigen::Vector3d p0 = start.translation;
+  const double length = (goal - p0).norm();
+  if (!(length / options.spacing < 1e7)) return out;  // too many samples to plan
+  // at least two intervals: a rest-to-rest move needs time to accelerate and to brake
+  const int intervals = std::max(2, static_cast<int>(std::ceil(length / options.spacing)));
+
+  std::vector<Eigen::Matrix<double, N, 1>> qs;
+  qs.reserve(static_cast<std::size_t>(intervals) + 1);
+  qs.push_back(q_start);
+  if (!detail::continue_along_line(model, start, goal, intervals, options, qs, out)) return out;
+  const double ds = length / intervals;  // m per interval
+  const std::vector<double> v = detail::line_speed_profile<N>(qs, ds, max_velocity, options);
+  const std::vector<double> t = detail::line_sample_times(v, ds);
+  out.duration = t.back();
+  detail::resample_line(model, qs, v, t, p0, goal, ds, options.dt, out);
   out.status = CartesianLineStatus::Ok;
   out.failed_at = 1.0;
   return out;

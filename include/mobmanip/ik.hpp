@@ -146,6 +146,298 @@ inline bool all_finite(const Frame& f) {
 
 }  // namespace detail
 
+namespace detail {
+
+/// True when the options are usable: a positive finite tolerance, budgets, step and damping, and finite
+/// non-negative weights.
+inline bool ik_options_valid(const IkOptions& o) {
+  const bool finite = std::isfinite(o.tolerance) && std::isfinite(o.max_step) && std::isfinite(o.time_budget_s) &&
+                      std::isfinite(o.initial_damping) && o.weights.allFinite();
+  return finite && o.tolerance > 0.0 && o.max_iterations > 0 && o.max_attempts > 0 && o.max_step > 0.0 &&
+         (o.weights.array() >= 0.0).all() && o.time_budget_s >= 0.0 && o.initial_damping > 0.0;
+}
+
+/// True when the seed and the target are finite and, for a task with orientation, the target's rotation is one.
+template <int N>
+bool ik_input_valid(const Frame& target, const Eigen::Matrix<double, N, 1>& q0, IkTask task) {
+  if (!q0.allFinite() || !target.translation.allFinite()) return false;
+  return task == IkTask::Position || (target.rotation.allFinite() && is_rotation(target.rotation));
+}
+
+/// How one attempt (one descent from one start) ended.
+enum class IkAttemptEnd {
+  Converged,  ///< the error is below tolerance
+  Stalled,    ///< stopped converging (too slow a decrease, or no step that lowers the cost)
+  Exhausted,  ///< spent max_iterations
+};
+
+/// \brief The steps of solve_ik(): evaluation, restart screening, one attempt, one iteration of each method
+/// and the acceptance of a step. Holds the validated options, the row weights and the best iterate so far.
+template <class Model>
+class IkSolver {
+ public:
+  static constexpr int N = Model::kDof;
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat6N = Eigen::Matrix<double, 6, N>;
+  using MatNN = Eigen::Matrix<double, N, N>;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  using Clock = std::chrono::steady_clock;
+
+  /// \param[in] options Already checked by ik_options_valid().
+  IkSolver(const Model& model, const Frame& target, const IkOptions& options)
+      : model_(model), target_(target), options_(options), lo_(model.lower_limits()), hi_(model.upper_limits()) {
+    // rows with weight 0 are free: they count neither in the cost nor in convergence
+    w_ = options.weights;
+    if (options.task == IkTask::Position) w_.template tail<3>().setZero();
+    use_position_ = (w_.template head<3>().array() > 0.0).any();
+    use_orientation_ = (w_.template tail<3>().array() > 0.0).any();
+    active_ = (w_.array() > 0.0).template cast<double>();
+  }
+
+  /// False when no row has a positive weight (nothing to solve for).
+  bool has_task() const { return use_position_ || use_orientation_; }
+
+  /// The workspace bound: true when every position row counts and the target lies beyond reach_bound().
+  bool provably_unreachable() const {
+    const bool full_position = (w_.template head<3>().array() > 0.0).all();
+    return full_position && (target_.translation - model_.reach_centre()).norm() > model_.reach_bound() * (1.0 + 1e-9);
+  }
+
+  /// The answer for an unreachable target: the (clamped) seed and its position error.
+  IkResult<N> unreachable(const Vec& q0) const {
+    IkResult<N> r;
+    r.status = IkStatus::Unreachable;
+    r.q = q0;
+    clamp(r.q);
+    Frame pose;
+    typename Model::Jacobian J;
+    model_.pose_and_jacobian(r.q, pose, J);
+    r.position_error = (target_.translation - pose.translation).norm();
+    return r;
+  }
+
+  /// \brief Attempts from the seed, then from screened random restarts, until one converges or the
+  /// attempt or time budget is spent.
+  IkResult<N> run(const Vec& q0) {
+    result_.q = q0;
+    Vec q = q0;
+    clamp(q);
+    SplitMix64 rng(options_.seed);
+    const auto start = Clock::now();
+    bool all_stalled = true;
+    for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
+      if (attempt > 0) {
+        if (out_of_time(start)) {
+          result_.status = IkStatus::Timeout;
+          return result_;
+        }
+        q = screen_restart(rng);
+      }
+      result_.attempts = attempt + 1;
+      const IkAttemptEnd end = run_attempt(q);
+      if (end == IkAttemptEnd::Converged) {
+        result_.status = IkStatus::Converged;
+        return result_;
+      }
+      all_stalled = all_stalled && end == IkAttemptEnd::Stalled;
+    }
+    // give back the best iterate: re-evaluate its errors
+    evaluate(result_.q, *cur_);
+    record(result_.q);
+    result_.status = all_stalled ? IkStatus::Stalled : IkStatus::MaxIterations;
+    return result_;
+  }
+
+ private:
+  /// One configuration's evaluation: pose, Jacobian, task error (6) and rows (6 x N), weighted cost.
+  struct Eval {
+    Frame pose;
+    Mat6N J, Jt;
+    Vec6 e;
+    double cost;
+  };
+
+  void clamp(Vec& q) const {
+    if (options_.enforce_limits) q = q.cwiseMax(lo_).cwiseMin(hi_);
+  }
+  void limit_step(Vec& dq) const {
+    const double m = dq.cwiseAbs().maxCoeff();
+    if (m > options_.max_step) dq *= options_.max_step / m;
+  }
+  bool out_of_time(Clock::time_point start) const {
+    return options_.time_budget_s > 0.0 &&
+           std::chrono::duration<double>(Clock::now() - start).count() > options_.time_budget_s;
+  }
+
+  void evaluate(const Vec& q, Eval& ev) const {
+    if constexpr (has_position_and_jacobian<Model>::value) {
+      if (options_.task == IkTask::Position) {  // orientation rows unused: skip the orientation work
+        Eigen::Matrix<double, 3, N> Jp;
+        model_.position_and_jacobian(q, ev.pose.translation, Jp);
+        ev.e.template head<3>() = target_.translation - ev.pose.translation;
+        ev.e.template tail<3>().setZero();
+        ev.Jt.template topRows<3>() = Jp;
+        ev.Jt.template bottomRows<3>().setZero();
+        ev.cost = ev.e.dot(w_.asDiagonal() * ev.e);
+        return;
+      }
+    }
+    model_.pose_and_jacobian(q, ev.pose, ev.J);
+    task_error<N>(options_.task, target_, ev.pose, ev.J, ev.e, ev.Jt);
+    ev.cost = ev.e.dot(w_.asDiagonal() * ev.e);
+  }
+  bool converged(const Eval& ev) const {
+    const bool pos_ok =
+        !use_position_ || ev.e.template head<3>().cwiseProduct(active_.template head<3>()).norm() <= options_.tolerance;
+    const bool rot_ok = !use_orientation_ ||
+                        ev.e.template tail<3>().cwiseProduct(active_.template tail<3>()).norm() <= options_.tolerance;
+    return pos_ok && rot_ok;
+  }
+  /// Stores q and the current evaluation's errors as the answer.
+  void record(const Vec& q) {
+    result_.q = q;
+    result_.position_error = cur_->e.template head<3>().cwiseProduct(active_.template head<3>()).norm();
+    result_.orientation_error = cur_->e.template tail<3>().cwiseProduct(active_.template tail<3>()).norm();
+  }
+
+  /// Restart screening: the lowest-cost of a few random configurations (one FK each: cheap next to an attempt).
+  Vec screen_restart(SplitMix64& rng) {
+    Vec q = Vec::Zero();
+    double best_sample = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < std::max(1, options_.restart_candidates); ++c) {
+      Vec qs;
+      for (int i = 0; i < N; ++i) {
+        const double l = std::isfinite(lo_[i]) ? lo_[i] : -kPi, h = std::isfinite(hi_[i]) ? hi_[i] : kPi;
+        qs[i] = rng.uniform(l, h);
+      }
+      evaluate(qs, *cand_);
+      if (cand_->cost < best_sample) {
+        best_sample = cand_->cost;
+        q = qs;
+      }
+    }
+    return q;
+  }
+
+  /// \brief One attempt from q: iterations until convergence, a stall or the iteration budget. An attempt
+  /// that no longer converges fast (less than a 25% cost decrease over the last three iterations) is
+  /// abandoned for a restart.
+  IkAttemptEnd run_attempt(Vec& q) {
+    evaluate(q, *cur_);
+    double lambda = options_.initial_damping;
+    double cost_history[4] = {0, 0, 0, 0};  // cost at it - 4 .. it - 1 (ring)
+    for (int it = 0;; ++it) {
+      if (it >= 6 && cur_->cost > 0.75 * cost_history[(it - 3) & 3]) return IkAttemptEnd::Stalled;
+      cost_history[it & 3] = cur_->cost;
+      if (cur_->cost < best_cost_) {
+        best_cost_ = cur_->cost;
+        record(q);
+      }
+      if (converged(*cur_)) {
+        record(q);
+        return IkAttemptEnd::Converged;
+      }
+      if (it == options_.max_iterations) return IkAttemptEnd::Exhausted;
+      ++result_.iterations;
+      const bool moved = options_.method == IkMethod::NewtonRaphson ? newton_iteration(q) : lm_iteration(q, lambda);
+      if (!moved) return IkAttemptEnd::Stalled;
+    }
+  }
+
+  /// Newton-Raphson: q += J^+ e on the weighted rows, the minimum-norm least-squares step. False when stuck.
+  bool newton_iteration(Vec& q) {
+    const Vec6 sw = w_.cwiseSqrt();
+    const Mat6N A = sw.asDiagonal() * cur_->Jt;
+    Eigen::JacobiSVD<Mat6N> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    svd.setThreshold(1e-10);
+    Vec dq = svd.solve(Vec6(sw.asDiagonal() * cur_->e));
+    limit_step(dq);
+    Vec qn = q + dq;
+    clamp(qn);
+    if ((qn - q).cwiseAbs().maxCoeff() < 1e-15) return false;
+    q = qn;
+    evaluate(q, *cur_);
+    return true;
+  }
+
+  /// \brief Levenberg-Marquardt: (J^T W J + lambda (diag + eps)) dq = J^T W e, or its dual form for the
+  /// redundant position task, raising lambda until a step is accepted. False when no step helps.
+  bool lm_iteration(Vec& q, double& lambda) {
+    const bool dual = options_.task == IkTask::Position && N > 3;
+    MatNN A;
+    Vec g;
+    if (!dual) {
+      const Mat6N WJ = w_.asDiagonal() * cur_->Jt;
+      A.noalias() = cur_->Jt.transpose() * WJ;
+      g.noalias() = WJ.transpose() * cur_->e;
+    }
+    for (;;) {
+      Vec dq;
+      if (!(dual ? dual_step(lambda, dq) : normal_step(A, g, lambda, dq))) {
+        lambda *= 10.0;  // not positive definite to working precision: more damping
+        continue;
+      }
+      limit_step(dq);
+      Vec qn = q + dq;
+      clamp(qn);
+      if ((qn - q).cwiseAbs().maxCoeff() < 1e-14 || lambda > 1e8) return false;
+      if (accept(qn, q, lambda)) return true;
+      lambda *= 10.0;
+    }
+  }
+
+  /// The damped normal equations: (A + lambda (diag A + 1e-6)) dq = g. False when the factorisation fails.
+  static bool normal_step(const MatNN& A, const Vec& g, double lambda, Vec& dq) {
+    MatNN H = A;
+    H.diagonal().array() += lambda * (A.diagonal().array() + 1e-6);
+    return cholesky_solve<N>(H, g, dq);
+  }
+
+  /// \brief The redundant position task's damped least squares in dual form on the weighted rows
+  /// Js = W^1/2 J, es = W^1/2 e: dq = Js^T (Js Js^T + mu I)^-1 es, mu = lambda trace(Js Js^T) / 3, a 3x3 solve
+  /// giving minimum-norm steps (the same minimiser as the normal equations with mu I).
+  bool dual_step(double lambda, Vec& dq) const {
+    const Eigen::Vector3d sw = w_.template head<3>().cwiseSqrt();
+    const Eigen::Matrix<double, 3, N> Js = sw.asDiagonal() * cur_->Jt.template topRows<3>();
+    Eigen::Matrix3d M = Js * Js.transpose();
+    M.diagonal().array() += lambda * (M.trace() / 3.0 + 1e-12);
+    Eigen::Vector3d y;
+    const Eigen::Vector3d es = sw.cwiseProduct(cur_->e.template head<3>());
+    if (!cholesky_solve<3>(M, es, y)) return false;
+    dq = Js.transpose() * y;
+    return true;
+  }
+
+  /// \brief Acceptance: the step to qn counts only if the cost drops; then qn becomes the iterate and the
+  /// damping falls.
+  ///
+  /// No damping floor above rounding: near a singular solution the smallest singular value of J shrinks
+  /// with the error, and any fixed damping would end up dominating it (linear convergence that the stall
+  /// test then abandons), so lambda may fall to pure Gauss-Newton.
+  bool accept(const Vec& qn, Vec& q, double& lambda) {
+    evaluate(qn, *cand_);
+    if (!(cand_->cost < cur_->cost)) return false;
+    q = qn;
+    std::swap(cur_, cand_);
+    lambda = std::max(lambda * 0.2, std::numeric_limits<double>::epsilon());
+    return true;
+  }
+
+  const Model& model_;
+  const Frame& target_;
+  const IkOptions& options_;
+  const Vec lo_, hi_;
+  Vec6 w_, active_;
+  bool use_position_ = false, use_orientation_ = false;
+  Eval buffers_[2];
+  Eval* cur_ = &buffers_[0];   // the current iterate's evaluation
+  Eval* cand_ = &buffers_[1];  // a candidate's (swapped in when a step is accepted)
+  double best_cost_ = std::numeric_limits<double>::infinity();
+  IkResult<N> result_;
+};
+
+}  // namespace detail
+
 /// \brief Solves the IK of `model` for `target` from the seed `q0`.
 ///
 /// \param[in] model Any kinematic model (see the file comment), e.g. DhChain<5> or PaperArm.
@@ -157,238 +449,15 @@ inline bool all_finite(const Frame& f) {
 template <class Model>
 IkResult<Model::kDof> solve_ik(const Model& model, const Frame& target, const Eigen::Matrix<double, Model::kDof, 1>& q0,
                                const IkOptions& options = {}) {
-  constexpr int N = Model::kDof;
-  using Vec = Eigen::Matrix<double, N, 1>;
-  using Mat6N = Eigen::Matrix<double, 6, N>;
-  using MatNN = Eigen::Matrix<double, N, N>;
-  using Clock = std::chrono::steady_clock;
-
-  IkResult<N> result;
-  result.q = q0;
-  const bool opts_ok = std::isfinite(options.tolerance) && options.tolerance > 0.0 && options.max_iterations > 0 &&
-                       options.max_attempts > 0 && std::isfinite(options.max_step) && options.max_step > 0.0 &&
-                       options.weights.allFinite() && (options.weights.array() >= 0.0).all() &&
-                       std::isfinite(options.time_budget_s) && options.time_budget_s >= 0.0 &&
-                       std::isfinite(options.initial_damping) && options.initial_damping > 0.0;
-  if (!opts_ok || !q0.allFinite() || !target.translation.allFinite() ||
-      (options.task != IkTask::Position && !target.rotation.allFinite())) {
-    result.status = IkStatus::InvalidInput;
-    return result;
+  IkResult<Model::kDof> invalid;
+  invalid.q = q0;
+  if (!detail::ik_options_valid(options) || !detail::ik_input_valid<Model::kDof>(target, q0, options.task)) {
+    return invalid;
   }
-
-  if (options.task != IkTask::Position && !detail::is_rotation(target.rotation)) {
-    result.status = IkStatus::InvalidInput;  // not a rotation matrix
-    return result;
-  }
-  const Vec lo = model.lower_limits(), hi = model.upper_limits();
-  auto clamp = [&](Vec& q) {
-    if (options.enforce_limits) q = q.cwiseMax(lo).cwiseMin(hi);
-  };
-
-  // weights per row; orientation rows off for the position task
-  Eigen::Matrix<double, 6, 1> w = options.weights;
-  if (options.task == IkTask::Position) w.template tail<3>().setZero();
-  const bool use_position = (w.template head<3>().array() > 0.0).any();
-  const bool use_orientation = (w.template tail<3>().array() > 0.0).any();
-  // rows with weight 0 are free: they count neither in the cost nor in convergence
-  const Eigen::Matrix<double, 6, 1> active = (w.array() > 0.0).template cast<double>();
-  if (!use_position && !use_orientation) {
-    result.status = IkStatus::InvalidInput;  // nothing to solve for
-    return result;
-  }
-
-  // the workspace bound: the tool is never farther than reach_bound() from reach_centre()
-  const bool full_position = (w.template head<3>().array() > 0.0).all();
-  if (full_position && (target.translation - model.reach_centre()).norm() > model.reach_bound() * (1.0 + 1e-9)) {
-    result.status = IkStatus::Unreachable;
-    clamp(result.q);
-    Frame pose;
-    typename Model::Jacobian J;
-    model.pose_and_jacobian(result.q, pose, J);
-    result.position_error = (target.translation - pose.translation).norm();
-    return result;
-  }
-
-  // the current iterate's evaluation, and a candidate's (swapped in when a step is accepted)
-  struct Eval {
-    Frame pose;
-    Mat6N J, Jt;
-    Eigen::Matrix<double, 6, 1> e;
-    double cost;
-  };
-  Eval buffers[2];
-  Eval* cur = &buffers[0];
-  Eval* cand = &buffers[1];
-  auto evaluate = [&](const Vec& qq, Eval& ev) {
-    if constexpr (detail::has_position_and_jacobian<Model>::value) {
-      if (options.task == IkTask::Position) {  // orientation rows unused: skip the orientation work
-        Eigen::Matrix<double, 3, N> Jp;
-        model.position_and_jacobian(qq, ev.pose.translation, Jp);
-        ev.e.template head<3>() = target.translation - ev.pose.translation;
-        ev.e.template tail<3>().setZero();
-        ev.Jt.template topRows<3>() = Jp;
-        ev.Jt.template bottomRows<3>().setZero();
-        ev.cost = ev.e.dot(w.asDiagonal() * ev.e);
-        return;
-      }
-    }
-    model.pose_and_jacobian(qq, ev.pose, ev.J);
-    detail::task_error<N>(options.task, target, ev.pose, ev.J, ev.e, ev.Jt);
-    ev.cost = ev.e.dot(w.asDiagonal() * ev.e);
-  };
-  auto converged = [&]() {
-    const Eigen::Matrix<double, 6, 1>& e = cur->e;
-    const bool pos_ok =
-        !use_position || e.template head<3>().cwiseProduct(active.template head<3>()).norm() <= options.tolerance;
-    const bool rot_ok =
-        !use_orientation || e.template tail<3>().cwiseProduct(active.template tail<3>()).norm() <= options.tolerance;
-    return pos_ok && rot_ok;
-  };
-  auto record = [&](const Vec& q) {
-    const Eigen::Matrix<double, 6, 1>& e = cur->e;
-    result.q = q;
-    result.position_error = e.template head<3>().cwiseProduct(active.template head<3>()).norm();
-    result.orientation_error = e.template tail<3>().cwiseProduct(active.template tail<3>()).norm();
-  };
-  auto limit_step = [&](Vec& dq) {
-    const double m = dq.cwiseAbs().maxCoeff();
-    if (m > options.max_step) dq *= options.max_step / m;
-  };
-
-  detail::SplitMix64 rng(options.seed);
-  const auto start = Clock::now();
-  double best_cost = std::numeric_limits<double>::infinity();
-  bool all_stalled = true;
-  Vec q = q0;
-  clamp(q);
-
-  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-    if (attempt > 0) {
-      if (options.time_budget_s > 0.0 &&
-          std::chrono::duration<double>(Clock::now() - start).count() > options.time_budget_s) {
-        result.status = IkStatus::Timeout;
-        return result;
-      }
-      // restart from the best of a few random configurations (one FK each: cheap next to an attempt)
-      double best_sample = std::numeric_limits<double>::infinity();
-      for (int c = 0; c < std::max(1, options.restart_candidates); ++c) {
-        Vec qs;
-        for (int i = 0; i < N; ++i) {
-          const double l = std::isfinite(lo[i]) ? lo[i] : -kPi, h = std::isfinite(hi[i]) ? hi[i] : kPi;
-          qs[i] = rng.uniform(l, h);
-        }
-        evaluate(qs, *cand);
-        if (cand->cost < best_sample) {
-          best_sample = cand->cost;
-          q = qs;
-        }
-      }
-    }
-    result.attempts = attempt + 1;
-    evaluate(q, *cur);
-    double lambda = options.initial_damping;
-    bool stalled = false;
-    double cost_history[4] = {0, 0, 0, 0};  // cost at it - 4 .. it - 1 (ring)
-    for (int it = 0;; ++it) {
-      // an attempt that no longer converges fast is abandoned for a restart: less than a 25%
-      // cost decrease over the last three iterations
-      if (it >= 6 && cur->cost > 0.75 * cost_history[(it - 3) & 3]) {
-        stalled = true;
-        break;
-      }
-      cost_history[it & 3] = cur->cost;
-      if (cur->cost < best_cost) {
-        best_cost = cur->cost;
-        record(q);
-      }
-      if (converged()) {
-        record(q);
-        result.status = IkStatus::Converged;
-        return result;
-      }
-      if (it == options.max_iterations) break;
-      ++result.iterations;
-      const Mat6N WJ = w.asDiagonal() * cur->Jt;
-      Vec dq;
-      if (options.method == IkMethod::NewtonRaphson) {
-        // q += J^+ e on the weighted rows: the minimum-norm least-squares step
-        const Eigen::Matrix<double, 6, 1> sw = w.cwiseSqrt();
-        const Mat6N A = sw.asDiagonal() * cur->Jt;
-        Eigen::JacobiSVD<Mat6N> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        svd.setThreshold(1e-10);
-        dq = svd.solve(Eigen::Matrix<double, 6, 1>(sw.asDiagonal() * cur->e));
-        limit_step(dq);
-        Vec qn = q + dq;
-        clamp(qn);
-        if ((qn - q).cwiseAbs().maxCoeff() < 1e-15) {
-          stalled = true;
-          break;
-        }
-        q = qn;
-        evaluate(q, *cur);
-        continue;
-      }
-      // Levenberg-Marquardt: (J^T W J + lambda (diag + eps)) dq = J^T W e, or its dual form for the
-      // redundant position task; a step counts only if the cost drops
-      const bool dual = options.task == IkTask::Position && N > 3;
-      MatNN A;
-      Vec g;
-      if (!dual) {
-        A.noalias() = cur->Jt.transpose() * WJ;
-        g.noalias() = WJ.transpose() * cur->e;
-      }
-      for (;;) {
-        if (dual) {
-          // redundant position task: the damped least-squares (dual) form on the weighted rows
-          // Js = W^1/2 J, es = W^1/2 e: dq = Js^T (Js Js^T + mu I)^-1 es, mu = lambda trace(Js Js^T) / 3,
-          // a 3x3 solve giving minimum-norm steps (the same minimiser as the normal equations with mu I)
-          const Eigen::Vector3d sw = w.template head<3>().cwiseSqrt();
-          const Eigen::Matrix<double, 3, N> Js = sw.asDiagonal() * cur->Jt.template topRows<3>();
-          Eigen::Matrix3d M = Js * Js.transpose();
-          M.diagonal().array() += lambda * (M.trace() / 3.0 + 1e-12);
-          Eigen::Vector3d y;
-          const Eigen::Vector3d es = sw.cwiseProduct(cur->e.template head<3>());
-          if (!detail::cholesky_solve<3>(M, es, y)) {
-            lambda *= 10.0;
-            continue;
-          }
-          dq = Js.transpose() * y;
-        } else {
-          MatNN H = A;
-          H.diagonal().array() += lambda * (A.diagonal().array() + 1e-6);
-          if (!detail::cholesky_solve<N>(H, g, dq)) {
-            lambda *= 10.0;
-            continue;
-          }
-        }
-        limit_step(dq);
-        Vec qn = q + dq;
-        clamp(qn);
-        if ((qn - q).cwiseAbs().maxCoeff() < 1e-14 || lambda > 1e8) {
-          stalled = true;
-          break;
-        }
-        evaluate(qn, *cand);
-        if (cand->cost < cur->cost) {
-          q = qn;
-          std::swap(cur, cand);
-          // no damping floor above rounding: near a singular solution the smallest singular value of J
-          // shrinks with the error, and any fixed damping would end up dominating it (linear convergence
-          // that the stall test then abandons), so lambda may fall to pure Gauss-Newton
-          lambda = std::max(lambda * 0.2, std::numeric_limits<double>::epsilon());
-          break;
-        }
-        lambda *= 10.0;
-      }
-      if (stalled) break;
-    }
-    all_stalled = all_stalled && stalled;
-  }
-  // give back the best iterate: re-evaluate its errors
-  evaluate(result.q, *cur);
-  record(result.q);
-  result.status = all_stalled ? IkStatus::Stalled : IkStatus::MaxIterations;
-  return result;
+  detail::IkSolver<Model> solver(model, target, options);
+  if (!solver.has_task()) return invalid;
+  if (solver.provably_unreachable()) return solver.unreachable(q0);
+  return solver.run(q0);
 }
 
 /// Convenience: a target frame from a position only (for IkTask::Position).
