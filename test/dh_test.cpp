@@ -267,4 +267,62 @@ TEST(DhChain, DefaultChainIsValid) {
   EXPECT_LT((f.rotation - Eigen::AngleAxisd(0.1, Vector3d::UnitZ()).toRotationMatrix()).norm(), 1e-15);
 }
 
+// A continuous joint is a revolute joint without limits: the same FK and Jacobian, limits (-inf, inf).
+TEST(DhChainJointTypes, ContinuousIsRevoluteWithoutLimits) {
+  std::array<DhJoint, 5> rows = mobmanip::PaperArm::make_chain(kP).joints();
+  rows[4].type = mobmanip::JointType::Continuous;
+  const DhChain<5> revolute = mobmanip::PaperArm::make_chain(kP), continuous(rows);
+  EXPECT_EQ(continuous.joint(4).lower, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(continuous.joint(4).upper, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(continuous.joint(3).upper, kP.upper[3]);  // the other rows keep theirs
+  Q5 q(0.3, -0.7, 1.1, 0.4, 2.5);
+  EXPECT_TRUE(continuous.within_limits((Q5() << 0.3, -0.7, 1.1, 0.4, 40.0).finished()));
+  for (double q5 : {-7.0, 0.0, 2.5, 40.0}) {
+    q[4] = q5;
+    DhChain<5>::Jacobian Jr, Jc;
+    Frame fr, fc;
+    revolute.pose_and_jacobian(q, fr, Jr);
+    continuous.pose_and_jacobian(q, fc, Jc);
+    EXPECT_LT((to_matrix(fr) - to_matrix(fc)).norm(), 1e-15);
+    EXPECT_LT((Jr - Jc).norm(), 1e-15);
+    EXPECT_LT((to_matrix(mobmanip::dh_transform(rows[4], q5)) - paper_T(5, q5)).norm(), 1e-12);
+  }
+}
+
+// A fixed joint has no variable: q_i changes nothing, its Jacobian column is zero, its limits are [0, 0], and
+// the chain equals the revolute one frozen at theta.
+TEST(DhChainJointTypes, FixedHasNoJointVariable) {
+  std::array<DhJoint, 5> rows = mobmanip::PaperArm::make_chain(kP).joints();
+  rows[3].type = mobmanip::JointType::Fixed;
+  rows[3].theta = 0.4;  // the fixed angle
+  const DhChain<5> fixed(rows), arm = mobmanip::PaperArm::make_chain(kP);
+  EXPECT_EQ(fixed.joint(3).lower, 0.0);
+  EXPECT_EQ(fixed.joint(3).upper, 0.0);
+  EXPECT_FALSE(fixed.within_limits((Q5() << 0.1, 0.2, 0.3, 0.01, 0.5).finished()));
+  mobmanip::detail::SplitMix64 rng(17);
+  for (int k = 0; k < 100; ++k) {
+    Q5 q = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    Q5 frozen = q;
+    frozen[3] = 0.4;  // the revolute arm at the fixed angle
+    const Frame expected = arm.tool_pose(frozen);
+    DhChain<5>::Jacobian J;
+    Frame f;
+    fixed.pose_and_jacobian(q, f, J);
+    EXPECT_LT((to_matrix(f) - to_matrix(expected)).norm(), 1e-14);
+    EXPECT_EQ(J.col(3).norm(), 0.0);
+    check_jacobian_fd(fixed, q, J, 1e-8);
+    EXPECT_LT((to_matrix(mobmanip::dh_transform(rows[3], q[3])) - paper_T(4, 0.4)).norm(), 1e-12);
+    EXPECT_LE((f.translation - fixed.reach_centre()).norm(), fixed.reach_bound() + 1e-12);
+  }
+}
+
+TEST(DhChainJointTypes, NamesAreTheUrdfSpellings) {
+  EXPECT_STREQ(mobmanip::to_string(mobmanip::JointType::Fixed), "fixed");
+  EXPECT_STREQ(mobmanip::to_string(mobmanip::JointType::Revolute), "revolute");
+  EXPECT_STREQ(mobmanip::to_string(mobmanip::JointType::Continuous), "continuous");
+  EXPECT_STREQ(mobmanip::to_string(mobmanip::JointType::Prismatic), "prismatic");
+  EXPECT_TRUE(mobmanip::is_rotational(mobmanip::JointType::Continuous));
+  EXPECT_FALSE(mobmanip::is_rotational(mobmanip::JointType::Fixed));
+}
+
 }  // namespace

@@ -4,8 +4,9 @@
 ///
 /// Convention (standard DH, as in the paper's Table 1): the transform from frame i-1 to frame i is
 ///   T_i = Rz(theta_i) * Tz(d_i) * Tx(a_i) * Rx(alpha_i),
-/// with, for a revolute joint, theta_i = q_i + theta_offset_i, and for a prismatic joint,
-/// d_i = q_i + d_offset_i. Joint i moves about (or along) the z axis of frame i-1.
+/// with, for a revolute (or continuous) joint, theta_i = q_i + theta_offset_i, for a prismatic joint,
+/// d_i = q_i + d_offset_i, and for a fixed joint both constant (q_i ignored). Joint i moves about (or along)
+/// the z axis of frame i-1.
 ///
 /// Frames: "base" is frame 0 of the chain, given in the caller's reference frame (the "world" of the
 /// returned poses) by `DhChain::base()`; the tool frame is frame N followed by `DhChain::tool()`.
@@ -20,16 +21,17 @@
 
 #include "mobmanip/constants.hpp"
 #include "mobmanip/detail/sincos.hpp"
+#include "mobmanip/joint_type.hpp"
 
 namespace mobmanip {
 
-/// How a joint moves.
-enum class JointType { Revolute, Prismatic };
-
-/// One row of a DH table plus the joint's limits.
+/// \brief One row of a DH table plus the joint's limits.
+///
+/// A Continuous joint is a revolute one without limits and a Fixed joint has no joint variable: DhChain's
+/// constructor sets their limits to (-inf, inf) and [0, 0] respectively.
 struct DhJoint {
   JointType type = JointType::Revolute;
-  double theta = 0.0;  ///< rad; the offset added to q for a revolute joint, the fixed angle otherwise
+  double theta = 0.0;  ///< rad; the offset added to q for a revolute or continuous joint, the fixed angle otherwise
   double d = 0.0;      ///< m; the offset added to q for a prismatic joint, the fixed length otherwise
   double a = 0.0;      ///< m; link length along x_i
   double alpha = 0.0;  ///< rad; link twist about x_i
@@ -64,7 +66,7 @@ struct Frame {
 ///       first column (0, 0, -1) and third column (c4, s4, 0) belong to a different rotation. The correct
 ///       T34 is [c4 0 -s4 l4 c4; s4 0 c4 l4 s4; 0 -1 0 0] (docs/kinematics.md, correction K1).
 inline Frame dh_transform(const DhJoint& j, double q) {
-  const double theta = j.type == JointType::Revolute ? j.theta + q : j.theta;
+  const double theta = is_rotational(j.type) ? j.theta + q : j.theta;
   const double d = j.type == JointType::Prismatic ? j.d + q : j.d;
   const double ct = std::cos(theta), st = std::sin(theta);
   const double ca = std::cos(j.alpha), sa = std::sin(j.alpha);
@@ -102,12 +104,24 @@ class DhChain {
 
   /// N revolute joints with all DH parameters zero (a valid, if useless, chain).
   DhChain() : DhChain(std::array<DhJoint, N>{}) {}
-  /// \param[in] joints The DH rows, base to tip.
+  /// \param[in] joints The DH rows, base to tip. A Continuous row's limits become (-inf, inf) and a Fixed
+  ///                   row's [0, 0] (its q is ignored).
   /// \param[in] base Frame 0 in the reference ("world") frame.
   /// \param[in] tool The tool frame in frame N.
   explicit DhChain(const std::array<DhJoint, N>& joints, const Frame& base = Frame{}, const Frame& tool = Frame{})
       : joints_(joints), base_(base), tool_(tool) {
     for (int i = 0; i < N; ++i) {
+      DhJoint& j = joints_[static_cast<std::size_t>(i)];
+      if (j.type == JointType::Continuous) {
+        j.lower = -std::numeric_limits<double>::infinity();
+        j.upper = std::numeric_limits<double>::infinity();
+      } else if (j.type == JointType::Fixed) {
+        j.lower = 0.0;
+        j.upper = 0.0;
+      }
+      motion_[static_cast<std::size_t>(i)] = is_rotational(j.type)            ? Motion::Turn
+                                             : j.type == JointType::Prismatic ? Motion::Slide
+                                                                              : Motion::None;
       cos_alpha_[i] = std::cos(joints_[i].alpha);
       sin_alpha_[i] = std::sin(joints_[i].alpha);
       cos_theta_[i] = std::cos(joints_[i].theta);
@@ -156,7 +170,7 @@ class DhChain {
       const DhJoint& j = joints_[static_cast<std::size_t>(i)];
       double d = std::fabs(j.d);
       if (j.type == JointType::Prismatic) d = std::max(std::fabs(j.d + j.lower), std::fabs(j.d + j.upper));
-      if (i == 0 && j.type == JointType::Revolute) d = 0.0;
+      if (i == 0 && j.type != JointType::Prismatic) d = 0.0;
       r += std::sqrt(j.a * j.a + d * d);
     }
     return r;
@@ -175,17 +189,18 @@ class DhChain {
   /// \brief Geometric Jacobian of the tool frame from frames computed by forward_kinematics().
   ///
   /// Rows 0-2: linear velocity of the tool origin; rows 3-5: angular velocity; both in the reference
-  /// frame. Column i: revolute [z_{i-1} x (p_tool - o_{i-1}); z_{i-1}], prismatic [z_{i-1}; 0].
+  /// frame. Column i: revolute [z_{i-1} x (p_tool - o_{i-1}); z_{i-1}], prismatic [z_{i-1}; 0], fixed 0.
   void jacobian_from_frames(const DhData<N>& data, Jacobian& J) const {
     const Eigen::Vector3d& p = data.tool.translation;
     for (int i = 0; i < N; ++i) {
       const Frame& f = data.frames[static_cast<std::size_t>(i)];
       const Eigen::Vector3d z = f.rotation.col(2);
-      if (joints_[static_cast<std::size_t>(i)].type == JointType::Revolute) {
+      const Motion m = motion_[static_cast<std::size_t>(i)];
+      if (m == Motion::Turn) {
         J.template block<3, 1>(0, i) = z.cross(p - f.translation);
         J.template block<3, 1>(3, i) = z;
       } else {
-        J.template block<3, 1>(0, i) = z;
+        J.template block<3, 1>(0, i) = m == Motion::Slide ? z : Eigen::Vector3d::Zero();
         J.template block<3, 1>(3, i).setZero();
       }
     }
@@ -213,12 +228,13 @@ class DhChain {
   void apply_joint(int i, double q, Frame& f) const {
     const DhJoint& j = joints_[static_cast<std::size_t>(i)];
     double ct, st, d = j.d;
-    if (j.type == JointType::Revolute) {
+    const Motion m = motion_[static_cast<std::size_t>(i)];
+    if (m == Motion::Turn) {
       detail::sincos(j.theta + q, st, ct);
     } else {
       ct = cos_theta_[i];
       st = sin_theta_[i];
-      d += q;
+      if (m == Motion::Slide) d += q;
     }
     const double ca = cos_alpha_[i], sa = sin_alpha_[i];
     const Eigen::Vector3d x0 = f.rotation.col(0), y0 = f.rotation.col(1), z0 = f.rotation.col(2);
@@ -231,7 +247,11 @@ class DhChain {
   }
 
  private:
+  /// What q_i does to row i, classified once from its JointType.
+  enum class Motion : unsigned char { Turn, Slide, None };
+
   std::array<DhJoint, N> joints_{};
+  std::array<Motion, N> motion_{};
   Frame base_{};
   Frame tool_{};
   std::array<double, N> cos_alpha_{}, sin_alpha_{}, cos_theta_{}, sin_theta_{};

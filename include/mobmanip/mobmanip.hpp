@@ -8,6 +8,7 @@
 #include "mobmanip/dh.hpp"
 #include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/joint_type.hpp"
 #include "mobmanip/paper_arm.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"

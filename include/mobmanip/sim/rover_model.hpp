@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mobmanip/dh.hpp"
+#include "mobmanip/joint_type.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 
 namespace mobmanip::sim {
@@ -55,7 +56,8 @@ struct Link {
   int parent_joint = -1;  ///< index into RoverModel::joints; -1 for the root
 };
 
-enum class JointType { Fixed, Revolute, Continuous, Prismatic };
+/// The joint types of the URDF: the kinematics library's one enumeration (mobmanip/joint_type.hpp).
+using mobmanip::JointType;
 
 struct Joint {
   std::string name;
