@@ -1,7 +1,11 @@
 # The step pipeline's ODE stages (terrain, rover builder, contacts, actuators, readout): the only folder,
 # besides simulation.cpp, that includes ODE. Sources join mobmanip_sim.
 target_sources(mobmanip_sim PRIVATE
+  actuators.cpp
+  contact_merge.cpp
+  contacts.cpp
   differential.cpp
+  readout.cpp
   rover_builder.cpp
   terrain_builder.cpp
 )

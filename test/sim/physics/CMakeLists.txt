@@ -12,3 +12,6 @@ endfunction()
 
 mobmanip_add_physics_test(terrain_builder_test)
 mobmanip_add_physics_test(differential_test)
+mobmanip_add_physics_test(contact_merge_test)
+mobmanip_add_physics_test(actuators_test)
+mobmanip_add_physics_test(readout_test)

@@ -55,7 +55,7 @@ struct BuiltRover {
   }
 };
 
-TEST(Differential, TheRockersTurnOppositelyAndTheBodyPitchIsTheirMean) {
+TEST(DifferentialLinkage, TheRockersTurnOppositelyAndTheBodyPitchIsTheirMean) {
   BuiltRover r;
   ASSERT_NE(r.rover.diff_bar, nullptr);
   r.hold_right_rocker();

@@ -1,0 +1,78 @@
+#pragma once
+// The actuators (internal): wheel velocity motors, and position servos on the steering and arm joints,
+// each an ODE joint motor (a target velocity reached with at most a force or torque).
+
+#include <ode/ode.h>
+
+#include <array>
+#include <vector>
+
+#include "mobmanip/sim/rover_model.hpp"
+#include "mobmanip/sim/simulation.hpp"
+
+namespace mobmanip::sim::physics {
+
+struct Rover;
+
+/// The gains of a position servo.
+struct ServoGains {
+  double proportional = 0.0;    ///< 1/s: motor velocity per rad of error
+  double integral = 0.0;        ///< 1/s^2: motor velocity per rad s of accumulated error
+  double integral_limit = 0.3;  ///< rad/s: the most the integral term adds (anti-windup)
+};
+
+/// \brief The servo gains of a proportional gain: the integral gain gain^2 / 4 (critically damped),
+/// which removes the steady-state error an iterative solver leaves when a joint carries a load (gravity on
+/// the arm), its term capped at 0.3 rad/s.
+ServoGains critically_damped_gains(double proportional);
+
+/// What a servo asks of its joint motor this step.
+struct MotorCommand {
+  double velocity = 0.0;   ///< rad/s (m/s): the motor's target velocity
+  double max_force = 0.0;  ///< N m (N): the most the motor may apply to reach it
+};
+
+/// \brief A position servo as a velocity motor:
+///   v = qd_ff + kp e + ki I,  e = clamp(target, lower, upper) - q,  I = clamp(I + e dt, +-limit / ki),
+/// v clamped to +-max_velocity, the motor's force to max_force.
+struct ServoLaw {
+  ServoGains gains;
+  bool clamp_target = false;        ///< targets are clamped to [lower, upper]
+  double lower = 0.0, upper = 0.0;  ///< rad, the joint's limits
+  double max_velocity = 10.0;       ///< rad/s
+  double max_force = 50.0;          ///< N m
+
+  /// \brief The motor command for joint position `q` (rad) towards `target` (rad) with feed-forward rate
+  /// `qd_ff` (rad/s), over a step of `dt` (s); `integral` (rad s) is the servo's accumulated error, updated.
+  MotorCommand update(double q, double target, double qd_ff, double dt, double& integral) const;
+};
+
+/// The servo of a joint: its limits (revolute ones bound the target), speed (else 10 rad/s) and effort
+/// (else 50 N m) from the URDF, `gains` as given.
+ServoLaw servo_law_for(const Joint& joint, const ServoGains& gains);
+
+/// \brief The rover's actuators, applied each step before the collision: wheel motors at the commanded
+/// rates with the wheels' effort, the steering servos (steer_gain) and the arm servos (arm_gain).
+class Actuators {
+ public:
+  Actuators(const RoverModel& model, const RoverSpawn& spawn, const Rover& rover);
+
+  /// Sets every motor for `command`, the joints at `joint_position` (rad or m, per model joint); no allocation.
+  void apply(const RoverCommand& command, const std::vector<double>& joint_position, double dt);
+
+ private:
+  struct Servo {
+    dJointID joint = nullptr;  // null: no such joint
+    std::size_t index = 0;     // model joint
+    ServoLaw law;
+    double integral = 0.0;  // rad s
+  };
+  void drive(Servo& s, double q, double target, double qd_ff, double dt);
+
+  std::array<dJointID, kWheelCount> wheel_joint_{};
+  std::array<double, kWheelCount> wheel_effort_{};  // N m
+  std::array<Servo, kWheelCount> steer_{};
+  std::array<Servo, 5> arm_{};
+};
+
+}  // namespace mobmanip::sim::physics

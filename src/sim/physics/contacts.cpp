@@ -1,0 +1,138 @@
+// Contact generation: broad phase calls, the narrow phase, wheel contact merging, contact joints.
+
+#include "contacts.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "geom_tag.hpp"
+#include "ode_convert.hpp"
+#include "rover_builder.hpp"
+#include "terrain_builder.hpp"
+
+namespace mobmanip::sim::physics {
+
+ContactStage::ContactStage(const WorldDescription& world, const Rover& rover, dWorldID ode_world)
+    : settings_(world.contact), ode_world_(ode_world), wheel_joint_(rover.wheel_joint), group_(dJointGroupCreate(0)) {
+  const double hk = world.physics.dt * world.contact.stiffness, c = world.contact.damping;
+  erp_ = hk / (hk + c);
+  cfm_ = 1.0 / (hk + c);
+  buffer_.resize(static_cast<std::size_t>(std::max(1, world.contact.max_per_pair)));
+  points_.resize(buffer_.size());
+  merge_count_.resize(buffer_.size());
+}
+
+void ContactStage::collide(const Rover& rover, Terrain& terrain) {
+  wheels_.contacts = 0;
+  wheels_.touch.fill(false);
+  const auto static_space = reinterpret_cast<dGeomID>(terrain.static_space());
+  if (terrain.uses_grid()) {
+    for (dGeomID g : rover.geoms) terrain.grid().query(g, [&](dGeomID st) { collide_pair(g, st); });
+  } else {
+    for (dGeomID g : rover.geoms) dSpaceCollide2(g, static_space, this, &near_callback);
+  }
+  if (terrain.dynamic_obstacles().empty()) return;
+  dSpaceCollide(terrain.dynamic_space(), this, &near_callback);
+  for (const auto& d : terrain.dynamic_obstacles()) {
+    if (terrain.uses_grid())
+      terrain.grid().query(d.geom, [&](dGeomID st) { collide_pair(d.geom, st); });
+    else
+      dSpaceCollide2(d.geom, static_space, this, &near_callback);
+  }
+  dSpaceCollide2(reinterpret_cast<dGeomID>(terrain.dynamic_space()), reinterpret_cast<dGeomID>(rover.space.get()), this,
+                 &near_callback);
+}
+
+void ContactStage::near_callback(void* data, dGeomID o1, dGeomID o2) {
+  static_cast<ContactStage*>(data)->collide_pair(o1, o2);
+}
+
+void ContactStage::collide_pair(dGeomID o1, dGeomID o2) {
+  dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
+  if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+  const double r1 = geom_bound(o1), r2 = geom_bound(o2);
+  if (r1 > 0.0 && r2 > 0.0) {  // bounding spheres apart: no contact
+    const dReal* c1 = dGeomGetPosition(o1);
+    const dReal* c2 = dGeomGetPosition(o2);
+    const double dx = c1[0] - c2[0], dy = c1[1] - c2[1], dz = c1[2] - c2[2];
+    if (dx * dx + dy * dy + dz * dz > (r1 + r2) * (r1 + r2)) return;
+  }
+  int n = dCollide(o1, o2, settings_.max_per_pair, &buffer_[0].geom, sizeof(dContact));
+  if (n <= 0) return;
+  const int w1 = wheel_of_tag(geom_tag(o1));
+  const int wheel = w1 >= 0 ? w1 : wheel_of_tag(geom_tag(o2));
+  if (wheel >= 0 && n > 1) n = merge(n);
+  Eigen::Vector3d axle = Eigen::Vector3d::Zero();
+  if (wheel >= 0) {
+    dVector3 a;
+    dJointGetHingeAxis(wheel_joint_[static_cast<std::size_t>(wheel)], a);
+    axle = to_eigen(a);
+    wheels_.touch[static_cast<std::size_t>(wheel)] = true;
+    wheels_.point[static_cast<std::size_t>(wheel)] = to_eigen(buffer_[0].geom.pos);
+  }
+  for (int i = 0; i < n; ++i) {
+    dContact& c = buffer_[static_cast<std::size_t>(i)];
+    set_surface(c, wheel, axle);
+    dJointID j = dJointCreateContact(ode_world_, group_.get(), &c);
+    dJointAttach(j, b1, b2);
+  }
+  wheels_.contacts += n;
+}
+
+// merges buffer_[0 .. n) (one wheel against one geom) through the plain-data merge
+int ContactStage::merge(int n) {
+  for (int i = 0; i < n; ++i) {
+    const dContactGeom& g = buffer_[static_cast<std::size_t>(i)].geom;
+    points_[static_cast<std::size_t>(i)] = ContactPoint{to_eigen(g.pos), to_eigen(g.normal), g.depth};
+  }
+  const int out = merge_wheel_contacts(points_.data(), merge_count_.data(), n);
+  for (int k = 0; k < out; ++k) {
+    dContactGeom& g = buffer_[static_cast<std::size_t>(k)].geom;
+    const ContactPoint& p = points_[static_cast<std::size_t>(k)];
+    for (int a = 0; a < 3; ++a) {
+      g.pos[a] = p.pos[a];
+      g.normal[a] = p.normal[a];
+    }
+    g.depth = p.depth;
+  }
+  return out;
+}
+
+// soft contact; a wheel's friction along its rolling direction (fdir1: perpendicular to the axle and the
+// normal) and its axle, an obstacle's isotropic
+void ContactStage::set_surface(dContact& c, int wheel, const Eigen::Vector3d& axle) const {
+  const auto& k = settings_;
+  c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  c.surface.soft_erp = erp_;
+  c.surface.soft_cfm = cfm_;
+  c.surface.bounce = 0.0;
+  c.surface.bounce_vel = 0.0;
+  if (wheel < 0) {
+    c.surface.mu = k.obstacle_mu;
+    return;
+  }
+  Eigen::Vector3d roll = axle.cross(to_eigen(c.geom.normal));
+  const double len = roll.norm();
+  if (!(len > 1e-6)) {
+    c.surface.mu = std::min(k.mu, k.mu2);  // touching the wheel's flat side
+    return;
+  }
+  roll /= len;
+  c.surface.mode |= dContactMu2 | dContactFDir1;
+  c.fdir1[0] = roll.x();
+  c.fdir1[1] = roll.y();
+  c.fdir1[2] = roll.z();
+  c.fdir1[3] = 0.0;
+  c.surface.mu = k.mu;
+  c.surface.mu2 = k.mu2;
+  if (k.slip1 > 0.0) {
+    c.surface.mode |= dContactSlip1;
+    c.surface.slip1 = k.slip1;
+  }
+  if (k.slip2 > 0.0) {
+    c.surface.mode |= dContactSlip2;
+    c.surface.slip2 = k.slip2;
+  }
+}
+
+}  // namespace mobmanip::sim::physics

@@ -1,0 +1,62 @@
+#pragma once
+// Contact generation (internal): the rover and the dynamic obstacles against the static world and each
+// other, narrow phase, wheel contact merging, and one ODE contact joint per point with the world's
+// friction model (wheels: rolling and lateral friction along the rolling direction).
+
+#include <ode/ode.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "contact_merge.hpp"
+#include "mobmanip/rocker_bogie_geometry.hpp"
+#include "mobmanip/sim/world.hpp"
+#include "ode_handles.hpp"
+
+namespace mobmanip::sim::physics {
+
+class Terrain;
+struct Rover;
+
+/// What one step's contacts touched (plain data, for the state readout).
+struct WheelContacts {
+  std::array<bool, kWheelCount> touch{};             ///< the wheel touched something this step
+  std::array<Eigen::Vector3d, kWheelCount> point{};  ///< m, world: its (first merged) contact point
+  int contacts = 0;                                  ///< contact points this step
+};
+
+/// \brief Makes each step's contact joints, in a joint group of its own.
+/// Invariant: between collide() and clear() the group holds this step's contact joints; otherwise it is empty.
+class ContactStage {
+ public:
+  /// Soft contacts from the world's spring-damper (ERP = h k / (h k + c), CFM = 1 / (h k + c)).
+  ContactStage(const WorldDescription& world, const Rover& rover, dWorldID ode_world);
+  ContactStage(const ContactStage&) = delete;
+  ContactStage& operator=(const ContactStage&) = delete;
+
+  /// Collides the rover's geoms and the dynamic obstacles with the terrain and with each other; no allocation.
+  void collide(const Rover& rover, Terrain& terrain);
+  /// Removes this step's contact joints (after the solver step).
+  void clear() { dJointGroupEmpty(group_.get()); }
+  /// What the last collide() touched.
+  const WheelContacts& wheels() const { return wheels_; }
+
+ private:
+  static void near_callback(void* data, dGeomID o1, dGeomID o2);
+  void collide_pair(dGeomID o1, dGeomID o2);
+  int merge(int n);
+  void set_surface(dContact& c, int wheel, const Eigen::Vector3d& axle) const;
+
+  ContactSettings settings_;
+  double erp_ = 0.2, cfm_ = 1e-5;
+  dWorldID ode_world_;
+  std::array<dJointID, kWheelCount> wheel_joint_{};  // their axles give the rolling direction
+  JointGroupHandle group_;
+  std::vector<dContact> buffer_;
+  std::vector<ContactPoint> points_;  // scratch of the merge
+  std::vector<int> merge_count_;
+  WheelContacts wheels_;
+};
+
+}  // namespace mobmanip::sim::physics
