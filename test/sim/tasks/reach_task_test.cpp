@@ -16,12 +16,6 @@ namespace {
 using tasks::ReachTask;
 using tasks::TaskStatus;
 
-double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d d = b - a;
-  const double u = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (p - (a + u * d)).norm();
-}
-
 // the tool frame's z axis (the axis the IK aligns) in the world, for the commanded joints
 Eigen::Vector3d tool_axis(const TaskHarness& h) {
   return (h.rover.state.body * h.model.arm_base * h.model.arm.tool_pose(h.command.arm_q)).rotation.col(2);

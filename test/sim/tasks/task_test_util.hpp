@@ -29,6 +29,13 @@ inline Eigen::Vector3d tool_point(const RoverModel& model, const Frame& body, co
   return (body * model.arm_base * model.arm.tool_pose(q)).translation;
 }
 
+/// m, the distance of p from the segment a - b.
+inline double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double u = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (p - (a + u * d)).norm();
+}
+
 /// \brief A rover that does what it is told, on flat ground, with the body origin at a fixed height: the
 /// steering slews to its targets at kSteerRate; the body moves as a rigid body whose wheels roll without
 /// slipping, its twist the least-squares fit of the six wheels' rolling velocities (r * rate along each
