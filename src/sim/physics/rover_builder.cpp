@@ -12,6 +12,7 @@
 #include "geom_tag.hpp"
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/link_tree.hpp"
 #include "mobmanip/sim/simulation.hpp"
 #include "ode_convert.hpp"
 #include "terrain_builder.hpp"
@@ -21,6 +22,26 @@ namespace {
 
 std::size_t idx(int i) {
   return static_cast<std::size_t>(i);
+}
+
+// the rover's forward kinematics at spawn: every link's world pose with the joints at `q` (rad or m, one
+// per model joint; empty = all 0) and link 0 at `base`
+std::vector<Frame> link_poses(const LinkTree& tree, const std::vector<double>& q, const Frame& base) {
+  LinkTreeData data(tree);
+  if (q.empty())
+    forward_kinematics(tree, data, base);
+  else
+    forward_kinematics(tree, data, Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())),
+                       base);
+  return data.pose;
+}
+
+// the links grouped into body `body`, in index order
+std::vector<int> body_links(const Rover& r, int body) {
+  std::vector<int> links;
+  for (std::size_t l = 0; l < r.link_body.size(); ++l)
+    if (r.link_body[l] == body) links.push_back(static_cast<int>(l));
+  return links;
 }
 
 // joints that make no ODE joint: fixed ones, and the rockers and bogies when the suspension is locked
@@ -88,11 +109,11 @@ std::vector<double> initial_joint_positions(const RoverModel& model, const Rover
 }
 
 // spawn: the body frame at the requested pose, lifted so the lowest wheel clears the terrain
-Frame spawn_base(const RoverModel& model, const RoverSpawn& spawn, const std::vector<double>& q0,
+Frame spawn_base(const RoverModel& model, const LinkTree& tree, const RoverSpawn& spawn, const std::vector<double>& q0,
                  const Terrain& terrain) {
   Frame base{rotation_from_rpy(spawn.rpy), spawn.position};
   base.translation.z() = 0.0;
-  const std::vector<Frame> T0 = link_poses(model, q0, base);
+  const std::vector<Frame> T0 = link_poses(tree, q0, base);
   double lift = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < kWheelCount; ++i) {
     const int wl = model.joints[idx(model.wheel_joints[idx(i)])].child_link;
@@ -105,9 +126,12 @@ Frame spawn_base(const RoverModel& model, const RoverSpawn& spawn, const std::ve
 }
 
 // ODE bodies with the mass properties of their links, in the root link frame, placed by T
-void create_bodies(const RoverModel& model, const std::vector<Frame>& T, dWorldID world, Rover& r) {
+void create_bodies(const RoverModel& model, const LinkTree& tree, const std::vector<Frame>& T, dWorldID world,
+                   Rover& r) {
   for (std::size_t b = 0; b < r.bodies.size(); ++b) {
-    const MassProperties mp = group_mass_properties(model, r.link_body, r.link_in_root, static_cast<int>(b));
+    // mass, centre of mass and inertia about it of the body's links, in its root link frame
+    CompositeInertial mp = composite_inertial(tree, r.link_in_root, body_links(r, static_cast<int>(b)));
+    if (mp.mass < 1e-6) mp.com = Eigen::Vector3d::Zero();  // massless: the root link's origin
     // a massless link: a token mass so ODE has something to integrate
     r.bodies[b].mass = mp.mass < 1e-6 ? 0.01 : mp.mass;
     r.bodies[b].com = mp.com;
@@ -277,54 +301,6 @@ void apply_rover_overrides(const RoverSpawn& spawn, RoverModel& model) {
       if (wj >= 0) model.joints[idx(wj)].effort = spawn.wheel_torque;
 }
 
-std::vector<Frame> link_poses(const RoverModel& model, const std::vector<double>& q, const Frame& base) {
-  std::vector<Frame> T(model.links.size());
-  std::vector<bool> done(model.links.size(), false);
-  T[0] = base;
-  done[0] = true;
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (std::size_t j = 0; j < model.joints.size(); ++j) {
-      const Joint& jt = model.joints[j];
-      const auto p = idx(jt.parent_link), c = idx(jt.child_link);
-      if (!done[p] || done[c]) continue;
-      T[c] = T[p] * jt.origin;
-      const double q0 = q.empty() ? 0.0 : q[j];
-      if (q0 != 0.0) {
-        if (jt.type == JointType::Prismatic)
-          T[c].translation += T[c].rotation * (q0 * jt.axis.normalized());
-        else
-          T[c].rotation = T[c].rotation * Eigen::AngleAxisd(q0, jt.axis.normalized()).toRotationMatrix();
-      }
-      done[c] = true;
-      progress = true;
-    }
-  }
-  return T;
-}
-
-MassProperties group_mass_properties(const RoverModel& model, const std::vector<int>& link_body,
-                                     const std::vector<Frame>& link_in_root, int body) {
-  MassProperties mp;
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (std::size_t l = 0; l < model.links.size(); ++l) {
-    if (link_body[l] != body) continue;
-    const Inertial& in = model.links[l].inertial;
-    mp.mass += in.mass;
-    c += in.mass * (link_in_root[l].rotation * in.com + link_in_root[l].translation);
-  }
-  if (mp.mass >= 1e-6) mp.com = c / mp.mass;  // else massless: the root link's origin
-  for (std::size_t l = 0; l < model.links.size(); ++l) {
-    if (link_body[l] != body) continue;
-    const Inertial& in = model.links[l].inertial;
-    const Eigen::Matrix3d& R = link_in_root[l].rotation;
-    const Eigen::Vector3d d = R * in.com + link_in_root[l].translation - mp.com;
-    mp.inertia +=
-        R * in.inertia * R.transpose() + in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  return mp;
-}
-
 Rover build_rover(const RoverModel& model, const RoverSpawn& spawn, const Terrain& terrain, dWorldID world,
                   const std::string& world_path) {
   check_rover_model(model, world_path);
@@ -332,8 +308,10 @@ Rover build_rover(const RoverModel& model, const RoverSpawn& spawn, const Terrai
   r.space.reset(dSimpleSpaceCreate(nullptr));
   group_links_into_bodies(model, spawn.suspension_locked, r);
   r.joint_initial = initial_joint_positions(model, spawn);
-  const std::vector<Frame> T = link_poses(model, r.joint_initial, spawn_base(model, spawn, r.joint_initial, terrain));
-  create_bodies(model, T, world, r);
+  const LinkTree tree(model);
+  const std::vector<Frame> T =
+      link_poses(tree, r.joint_initial, spawn_base(model, tree, spawn, r.joint_initial, terrain));
+  create_bodies(model, tree, T, world, r);
   create_geoms(model, r);
   create_joints(model, spawn.suspension_locked, T, world, r);
   wire_joints(model, spawn, r);

@@ -27,13 +27,6 @@ struct RoverBody {
   bool wheel = false;                             ///< a wheel's body (it spins by design)
 };
 
-/// Mass properties of a group of links, in its root link frame.
-struct MassProperties {
-  double mass = 0.0;                                  ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2, about `com`
-};
-
 /// \brief The rover's bodies, geoms and joints in one ODE world.
 /// Invariant: link_body, link_in_root have one entry per model link; joint_ids, joint_initial one per
 /// model joint (joint_ids null for a joint merged into a body); the geoms live in `space`.
@@ -58,15 +51,6 @@ struct Rover {
 
 /// Applies the <rover> overrides (wheel radius, wheel torque) to the model.
 void apply_rover_overrides(const RoverSpawn& spawn, RoverModel& model);
-
-/// \brief World pose of every link with the joints at `q` (rad or m, one per model joint; empty = all 0)
-/// and link 0 at `base`: the rover's forward kinematics at spawn.
-std::vector<Frame> link_poses(const RoverModel& model, const std::vector<double>& q, const Frame& base);
-
-/// \brief Mass, centre of mass and inertia (about it) of the links whose link_body is `body`, in the frame
-/// of that body's root link (link_in_root: each link's frame there).
-MassProperties group_mass_properties(const RoverModel& model, const std::vector<int>& link_body,
-                                     const std::vector<Frame>& link_in_root, int body);
 
 /// \brief Builds the rover of `model` in `world` at the spawn of `spawn`, its wheels `spawn.clearance`
 /// above `terrain`. \throws InputError for a model without links or wheel joints (message prefixed with
