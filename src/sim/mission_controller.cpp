@@ -21,6 +21,7 @@ struct MissionController::Impl {
   std::size_t current = 0;                            // index of the running task
   double task_time = 0.0;                             // s since the current task became current
   double timeout = 0.0;                               // s, the current task's budget
+  bool budgeted = false;                              // the current task's budget is known
   tasks::Vec5 arm_q = tasks::Vec5::Zero();            // rad, the arm's commanded joints, across tasks
   bool arm_initialised = false;
   std::vector<GoalReport> reports;
@@ -35,6 +36,7 @@ struct MissionController::Impl {
     reports.push_back(GoalReport{world.mission[current].name, reached, error});
     ++current;
     task_time = 0.0;
+    budgeted = false;
   }
 
   void update(const RoverState& s, RoverCommand& c) {
@@ -48,7 +50,10 @@ struct MissionController::Impl {
       return;
     }
     const MissionTask& t = world.mission[current];
-    if (task_time == 0.0) timeout = tasks::task_timeout(t, world, s);
+    if (!budgeted) {  // at the task's first step
+      timeout = tasks::task_timeout(t, world, s);
+      budgeted = true;
+    }
     if (task_time > timeout) {
       tasks::stop_wheels(c);
       next(false, task().error(s));
