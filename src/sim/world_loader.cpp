@@ -10,171 +10,25 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
-#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "text.hpp"
+#include "world_element.hpp"
+#include "world_schema.hpp"
 
 namespace mobmanip::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::Element;
 using detail::format_number;
 using detail::quote;
-
-// One element being read: checks that only known attributes are present and parses them.
-class Element {
- public:
-  Element(const tinyxml2::XMLElement* e, const std::string& file, std::set<std::string> allowed) : e_(e), file_(file) {
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      if (!allowed.count(a->Name())) {
-        std::string list;
-        for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
-        fail("unknown attribute '" + std::string(a->Name()) + "' of <" + e->Name() +
-             "> (allowed: " + (list.empty() ? "none" : list) + ")");
-      }
-    }
-  }
-
-  [[noreturn]] void fail(const std::string& msg) const {
-    throw InputError(file_ + ":" + std::to_string(e_->GetLineNum()) + ": " + msg);
-  }
-  int line() const { return e_->GetLineNum(); }
-  bool has(const char* name) const { return e_->Attribute(name) != nullptr; }
-
-  std::string text(const char* name, const std::string& fallback = "") const {
-    const char* v = e_->Attribute(name);
-    return v ? std::string(v) : fallback;
-  }
-
-  // a list of finite numbers, each within +-bound; exactly `n` of them when n > 0
-  std::vector<double> numbers(const char* name, int n, double bound = HUGE_VAL) const {
-    const char* v = e_->Attribute(name);
-    std::vector<double> out;
-    std::istringstream in(v ? v : "");
-    std::string tok;
-    while (in >> tok) {
-      double x = 0.0;
-      if (!detail::parse_finite(tok, x)) fail(attr(name) + ": bad number " + quote(tok));
-      if (std::fabs(x) > bound)
-        fail(attr(name) + ": " + format_number(x) + " is beyond the limit of +-" + format_number(bound) +
-             " (docs/world-format.md, limits)");
-      out.push_back(x);
-      if (out.size() > 64) fail(attr(name) + ": too many numbers");
-    }
-    if (n > 0 && static_cast<int>(out.size()) != n)
-      fail(attr(name) + ": expected " + std::to_string(n) + " numbers, got " + std::to_string(out.size()) + " (" +
-           quote(v ? v : "") + ")");
-    return out;
-  }
-  // "attribute 'size' of <box>", the start of a message about an attribute
-  std::string attr(const char* name) const { return "attribute '" + std::string(name) + "' of <" + e_->Name() + ">"; }
-  void number(const char* name, double& out, double lo = -HUGE_VAL, double hi = HUGE_VAL) const {
-    if (!has(name)) return;
-    const double x = numbers(name, 1)[0];
-    if (x < lo || x > hi)
-      fail(attr(name) + ": " + format_number(x) + " is out of range [" + format_number(lo) + ", " + format_number(hi) +
-           "]");
-    out = x;
-  }
-  void angle(const char* name, double& out_rad, double lo_deg = -HUGE_VAL, double hi_deg = HUGE_VAL) const {
-    double d = out_rad / kDegToRad;
-    number(name, d, lo_deg, hi_deg);
-    out_rad = d * kDegToRad;
-  }
-  void integer(const char* name, int& out, int lo, int hi) const {
-    if (!has(name)) return;
-    const double x = numbers(name, 1)[0];
-    if (x != std::floor(x)) fail(attr(name) + ": " + quote(text(name)) + " is not an integer");
-    double d = x;
-    number(name, d, lo, hi);
-    out = static_cast<int>(d);
-  }
-  void seed(const char* name, std::uint64_t& out) const {
-    if (!has(name)) return;
-    int v = 0;
-    integer(name, v, 0, 2147483647);
-    out = static_cast<std::uint64_t>(v);
-  }
-  // three numbers; a position (the default bound) lies within +-kMaxCoordinate of the origin
-  void vec3(const char* name, Eigen::Vector3d& out, double bound = kMaxCoordinate) const {
-    if (!has(name)) return;
-    const auto v = numbers(name, 3, bound);
-    out = Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-  void angles3(const char* name, Eigen::Vector3d& out_rad) const {
-    if (!has(name)) return;
-    const auto v = numbers(name, 3, 360.0);
-    out_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kDegToRad;
-  }
-  void rgba(const char* name, Eigen::Vector4f& out) const {
-    if (!has(name)) return;
-    const auto v = numbers(name, 4);
-    for (int i = 0; i < 4; ++i) {
-      if (v[static_cast<std::size_t>(i)] < 0.0 || v[static_cast<std::size_t>(i)] > 1.0)
-        fail(attr(name) + ": colour components are in [0, 1]");
-      out[i] = static_cast<float>(v[static_cast<std::size_t>(i)]);
-    }
-  }
-  void boolean(const char* name, bool& out) const {
-    if (!has(name)) return;
-    const std::string v = text(name);
-    if (v == "true" || v == "1")
-      out = true;
-    else if (v == "false" || v == "0")
-      out = false;
-    else
-      fail(attr(name) + ": expected true or false, got " + quote(v));
-  }
-  // one of the words `options` lists, stored as the value it stands for
-  template <class T>
-  void choice(const char* name, T& out, std::initializer_list<std::pair<const char*, T>> options) const {
-    if (!has(name)) return;
-    const std::string v = text(name);
-    std::string list;
-    for (const auto& [word, value] : options) {
-      if (v == word) {
-        out = value;
-        return;
-      }
-      list += (list.empty() ? "" : "|") + std::string(word);
-    }
-    fail(attr(name) + ": " + quote(v) + " is not one of " + list);
-  }
-  // a file: a path relative to the world file, an absolute one, or package://mobmanip/... (the project's
-  // data folder: urdf/, meshes/, worlds/; see package_path.hpp); it must exist
-  void path(const char* name, std::string& out, const std::string& world_dir) const {
-    if (!has(name)) return;
-    const std::string v = text(name);
-    if (v.empty()) fail(attr(name) + " is empty");
-    fs::path p;
-    if (is_package_uri(v)) {
-      std::string searched;
-      p = resolve_package_uri(v, &searched);
-      if (p.empty()) fail("file not found: " + quote(v) + " (looked in " + searched + ")");
-    } else {
-      if (has_uri_scheme(v)) fail(attr(name) + ": " + quote(v) + ": only package://mobmanip/ paths are known");
-      p = fs::path(v);
-      if (p.is_relative()) p = fs::path(world_dir) / p;
-    }
-    p = p.lexically_normal();
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) fail("file not found: " + quote(v) + " (" + p.string() + ")");
-    out = p.string();
-  }
-  void require(const char* name) const {
-    if (!has(name)) fail("<" + std::string(e_->Name()) + "> needs the attribute '" + name + "'");
-  }
-
- private:
-  const tinyxml2::XMLElement* e_;
-  const std::string& file_;
-};
 
 void check_no_children(const tinyxml2::XMLElement* e, const std::string& file) {
   if (const tinyxml2::XMLElement* c = e->FirstChildElement())
@@ -215,6 +69,26 @@ void unique_name(const std::string& file, int line, const std::string& kind, con
   if (!fresh)
     throw InputError(where + "<" + kind + "> name " + quote(name) + " is already used on line " +
                      std::to_string(it->second));
+}
+
+// The attributes <element> takes: the schema's (world_parameters.cpp) and `others`.
+std::set<std::string> attributes(const std::string& element, std::initializer_list<const char*> others) {
+  std::set<std::string> out(others.begin(), others.end());
+  for (const auto& row : detail::schema_rows())
+    if (row.info.element == element) out.insert(row.info.attribute);
+  return out;
+}
+
+// Every schema attribute of <element> that `e` has, range-checked as its row says, into element `index`
+// of its kind in the world (0 for a one-off element).
+void read_schema_attributes(const Element& e, const std::string& element, WorldDescription& w, std::size_t index = 0) {
+  for (const auto& row : detail::schema_rows()) {
+    if (row.info.element != element) continue;
+    double value = row.get(w, index);
+    const double hi = row.element_max ? std::min(row.info.max, row.element_max(w, index, nullptr)) : row.info.max;
+    e.scalar(row.info.attribute.c_str(), value, row.info.min, hi, row.info.type == ParameterType::Integer);
+    row.set(w, index, value);
+  }
 }
 
 void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldDescription& w) {
@@ -320,52 +194,26 @@ struct WorldReader {
 };
 
 void read_physics(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"dt", "gravity", "iterations", "sor", "erp", "cfm", "space"});
+  Element e(c, wr.path, attributes("physics", {"gravity", "space"}));
   auto& p = wr.w.physics;
-  e.number("dt", p.dt, kMinDt, kMaxDt);
+  read_schema_attributes(e, "physics", wr.w);
   e.vec3("gravity", p.gravity, kMaxGravity);
-  e.integer("iterations", p.iterations, 1, 500);
-  e.number("sor", p.sor, 0.1, 2.0);
-  e.number("erp", p.erp, 0.0, 1.0);
-  e.number("cfm", p.cfm, 0.0, 1.0);
   e.choice("space", p.space,
            {{"grid", BroadPhase::Grid}, {"quadtree", BroadPhase::QuadTree}, {"hash", BroadPhase::Hash}});
 }
 
 void read_contact(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path,
-            {"mu", "mu2", "slip1", "slip2", "stiffness", "damping", "obstacle_mu", "max_per_pair", "surface_layer",
-             "max_correcting_vel"});
-  auto& k = wr.w.contact;
-  e.number("mu", k.mu, 0.0, 100.0);
-  e.number("mu2", k.mu2, 0.0, 100.0);
-  e.number("slip1", k.slip1, 0.0, 1.0);
-  e.number("slip2", k.slip2, 0.0, 1.0);
-  e.number("stiffness", k.stiffness, 1.0, 1e12);
-  e.number("damping", k.damping, 0.0, 1e12);
-  e.number("obstacle_mu", k.obstacle_mu, 0.0, 100.0);
-  e.integer("max_per_pair", k.max_per_pair, 1, 16);
-  e.number("surface_layer", k.surface_layer, 0.0, 0.1);
-  e.number("max_correcting_vel", k.max_correcting_vel, 0.0, 100.0);
+  read_schema_attributes(Element(c, wr.path, attributes("contact", {})), "contact", wr.w);
 }
 
 void read_rover(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path,
-            {"urdf", "position", "rpy_deg", "clearance", "speed", "wheel_radius", "wheel_torque", "steer_gain",
-             "arm_gain", "passive_friction", "control_rate"});
+  Element e(c, wr.path, attributes("rover", {"urdf", "position", "rpy_deg"}));
   e.require("urdf");
   auto& r = wr.w.rover;
   e.path("urdf", r.urdf, wr.dir);
   e.vec3("position", r.position);
   e.angles3("rpy_deg", r.rpy);
-  e.number("clearance", r.clearance, 0.0, 5.0);
-  e.number("speed", r.speed, 0.0, 5.0);
-  e.number("wheel_radius", r.wheel_radius, 0.01, 2.0);
-  e.number("wheel_torque", r.wheel_torque, 0.0, 1e5);
-  e.number("steer_gain", r.steer_gain, 0.1, 1e3);
-  e.number("arm_gain", r.arm_gain, 0.1, 1e3);
-  e.number("passive_friction", r.passive_friction, 0.0, 1e3);
-  e.number("control_rate", r.control_rate, 1.0, 10000.0);
+  read_schema_attributes(e, "rover", wr.w);
 }
 
 void read_ground(const tinyxml2::XMLElement* c, WorldReader& wr) {
@@ -375,8 +223,7 @@ void read_ground(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 void read_heightfield(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path,
-            {"png", "size", "samples", "position", "amplitude", "feature", "octaves", "seed", "flat_radius"});
+  Element e(c, wr.path, attributes("heightfield", {"png", "size", "samples", "position"}));
   HeightfieldSpec h;
   h.line = e.line();
   e.path("png", h.png, wr.dir);
@@ -402,21 +249,15 @@ void read_heightfield(const tinyxml2::XMLElement* c, WorldReader& wr) {
            format_number(h.size.y() / (h.samples_y - 1)) + " m are smaller than " + format_number(kMinHeightfieldCell) +
            " m (fewer samples or a larger size)");
   e.vec3("position", h.position);
-  e.number("amplitude", h.amplitude, 0.0, 100.0);
-  e.number("feature", h.feature, 1e-3, 1e4);
-  e.integer("octaves", h.octaves, 1, 8);
-  e.seed("seed", h.seed);
-  e.number("flat_radius", h.flat_radius, 0.0, 1e4);
   wr.w.heightfields.push_back(h);
+  read_schema_attributes(e, "heightfield", wr.w, wr.w.heightfields.size() - 1);
 }
 
 void read_rocks(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"count", "seed", "size", "region", "density", "dynamic", "shape", "embed"});
+  Element e(c, wr.path, attributes("rocks", {"size", "region", "dynamic", "shape"}));
   RockField r;
   r.line = e.line();
   e.boolean("dynamic", r.dynamic);
-  e.integer("count", r.count, 0, r.dynamic ? kMaxDynamicRocks : kMaxStaticRocks);
-  e.seed("seed", r.seed);
   if (e.has("size")) {
     const auto s = e.numbers("size", 2);
     if (s[0] < kMinExtent || s[1] < s[0] || s[1] > 10.0)
@@ -430,36 +271,27 @@ void read_rocks(const tinyxml2::XMLElement* c, WorldReader& wr) {
       e.fail("attribute 'region' of <rocks>: expected x_min y_min x_max y_max with max > min");
     r.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
   }
-  e.number("density", r.density, 1.0, 1e5);
   e.choice("shape", r.shape, {{"convex", RockShape::Convex}, {"trimesh", RockShape::TriMesh}});
-  e.number("embed", r.embed, 0.0, 0.9);
   wr.w.rocks.push_back(r);
+  read_schema_attributes(e, "rocks", wr.w, wr.w.rocks.size() - 1);
 }
 
 void read_stairs(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"position", "yaw_deg", "steps", "rise", "run", "width", "landing"});
+  Element e(c, wr.path, attributes("stairs", {"position"}));
   StairsSpec s;
   s.line = e.line();
   e.vec3("position", s.position);
-  e.angle("yaw_deg", s.yaw, -360.0, 360.0);
-  e.integer("steps", s.steps, 1, 200);
-  e.number("rise", s.rise, kMinExtent, 5.0);
-  e.number("run", s.run, 0.01, 50.0);
-  e.number("width", s.width, 0.01, 100.0);
-  e.number("landing", s.landing, 0.0, 1000.0);
   wr.w.stairs.push_back(s);
+  read_schema_attributes(e, "stairs", wr.w, wr.w.stairs.size() - 1);
 }
 
 void read_ramp(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"position", "yaw_deg", "length", "width", "height"});
+  Element e(c, wr.path, attributes("ramp", {"position"}));
   RampSpec r;
   r.line = e.line();
   e.vec3("position", r.position);
-  e.angle("yaw_deg", r.yaw, -360.0, 360.0);
-  e.number("length", r.length, 0.01, 1000.0);
-  e.number("width", r.width, 0.01, 1000.0);
-  e.number("height", r.height, kMinExtent, 100.0);
   wr.w.ramps.push_back(r);
+  read_schema_attributes(e, "ramp", wr.w, wr.w.ramps.size() - 1);
 }
 
 void read_box(const tinyxml2::XMLElement* c, WorldReader& wr) {
@@ -514,18 +346,11 @@ void read_camera(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 void read_outcome(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"tip_angle_deg", "stuck_time", "stuck_distance", "max_linear_speed", "max_angular_speed"});
-  auto& o = wr.w.outcome;
-  e.angle("tip_angle_deg", o.tip_angle, 1.0, 180.0);
-  e.number("stuck_time", o.stuck_time, 0.1, 1e6);
-  e.number("stuck_distance", o.stuck_distance, 0.0, 100.0);
-  e.number("max_linear_speed", o.max_linear_speed, 0.1, 1e6);
-  e.number("max_angular_speed", o.max_angular_speed, 0.1, 1e7);
+  read_schema_attributes(Element(c, wr.path, attributes("outcome", {})), "outcome", wr.w);
 }
 
 void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"rate"});
-  e.number("rate", wr.w.telemetry_rate, 0.1, 10000.0);
+  read_schema_attributes(Element(c, wr.path, attributes("telemetry", {})), "telemetry", wr.w);
 }
 
 // The elements of <world> (but <mission>): each read by its own function; `once` elements may appear once.
@@ -568,10 +393,9 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
   const std::string dir = fs::path(w.path).parent_path().string();
   w.name = fs::path(path).stem().string();
   {
-    Element e(root, path, {"name", "duration", "seed"});
+    Element e(root, path, attributes("world", {"name"}));
     w.name = e.text("name", w.name);
-    e.number("duration", w.duration, 0.0, 1e6);
-    e.seed("seed", w.seed);
+    read_schema_attributes(e, "world", w);
   }
 
   WorldReader reader{path, dir, w, {}, {}};

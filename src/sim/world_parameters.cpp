@@ -1,193 +1,325 @@
-// The parameter schema of `--set KEY=VALUE`: one row per key (type, unit, default, range, help, what it
-// changes), from which applying an override, `--set help` and `--set help --json` are all produced.
+// The parameter schema: one row per world-file attribute and `--set KEY=VALUE` key (element, attribute,
+// key, type, unit, default, range, help, where the value lives), from which the world file reader's
+// numeric attributes, applying an override, `--set help` and `--set help --json` are all produced.
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "text.hpp"
+#include "world_schema.hpp"
 
 namespace mobmanip::sim {
 namespace {
 
 using detail::format_number;
 using detail::quote;
+using detail::SchemaRow;
+using W = WorldDescription;
+using T = ParameterType;
 constexpr double kTwoPi = 2.0 * kPi;
+constexpr const char* kNoKey = "";  // a world-file attribute that `--set` does not reach
 
-struct Parameter {
-  ParameterInfo info;
-  /// the element the key needs, or "" when the world has it (checked before apply)
-  std::function<bool(const WorldDescription&)> present;
-  /// applies the parsed value(s) (one for scalars, `count` for lists)
-  std::function<void(WorldDescription&, const std::vector<double>&)> apply;
+/// Where a row's value lives: an element and attribute of the world file, and the field they fill.
+struct Place {
+  const char* element = "";
+  const char* attribute = "";
+  const char* applies_to = "";  // for a repeated element: --set needs at least one
+  double stored_default = 0.0;  // the field's default, as stored
+  std::function<std::size_t(const W&)> count;
+  std::function<double(const W&, std::size_t)> get;  // as stored
+  std::function<void(W&, std::size_t, double)> set;  // as stored
 };
 
-bool always(const WorldDescription&) {
-  return true;
+template <class Field>
+double as_double(Field v) {
+  return static_cast<double>(v);
 }
 
-// a scalar key
-Parameter scalar(const char* key, ParameterType type, const char* unit, double lo, double hi, double def,
-                 const std::string& help, std::function<void(WorldDescription&, double)> set,
-                 const char* applies_to = "", std::function<bool(const WorldDescription&)> present = always) {
-  Parameter p;
-  p.info.key = key;
-  p.info.type = type;
-  p.info.unit = unit;
-  p.info.min = lo;
-  p.info.max = hi;
-  p.info.default_value = def;
-  p.info.applies_to = applies_to;
-  p.info.help = help;
-  p.present = std::move(present);
-  p.apply = [set = std::move(set)](WorldDescription& w, const std::vector<double>& v) { set(w, v[0]); };
-  return p;
+// an attribute of <world> or <telemetry>, a field of WorldDescription itself
+template <class Field>
+Place of_world(const char* element, const char* attribute, Field W::*field) {
+  return {element,
+          attribute,
+          "",
+          as_double(W{}.*field),
+          [](const W&) -> std::size_t { return 1; },
+          [field](const W& w, std::size_t) { return as_double(w.*field); },
+          [field](W& w, std::size_t, double v) { w.*field = static_cast<Field>(v); }};
 }
 
-Parameter number(const char* key, const char* unit, double lo, double hi, double def, const char* help,
-                 std::function<void(WorldDescription&, double)> set) {
-  return scalar(key, ParameterType::Number, unit, lo, hi, def, help, std::move(set));
+// an attribute of a one-off element (<physics>, <contact>, <rover>, <outcome>): a field of its settings
+template <class Part, class Field>
+Place of_part(const char* element, const char* attribute, Part W::*part, Field Part::*field) {
+  return {element,
+          attribute,
+          "",
+          as_double(Part{}.*field),
+          [](const W&) -> std::size_t { return 1; },
+          [part, field](const W& w, std::size_t) { return as_double(w.*part.*field); },
+          [part, field](W& w, std::size_t, double v) { w.*part.*field = static_cast<Field>(v); }};
 }
 
-// a key that changes every element of one kind (every <stairs>, every <rocks>)
-template <class Member>
-Parameter each(const char* key, ParameterType type, const char* unit, double lo, double hi, double def,
-               const std::string& help, const char* element, Member member,
-               std::function<void(WorldDescription&, double)> set) {
-  return scalar(key, type, unit, lo, hi, def, help, std::move(set), element,
-                [member](const WorldDescription& w) { return !(w.*member).empty(); });
+// an attribute of a repeated element (<stairs>, <rocks>, ...): a field of each; --set changes every one
+template <class Spec, class Field>
+Place of_each(const char* element, const char* attribute, std::vector<Spec> W::*list, Field Spec::*field) {
+  return {element,
+          attribute,
+          element,
+          as_double(Spec{}.*field),
+          [list](const W& w) { return (w.*list).size(); },
+          [list, field](const W& w, std::size_t i) { return as_double((w.*list)[i].*field); },
+          [list, field](W& w, std::size_t i, double v) { (w.*list)[i].*field = static_cast<Field>(v); }};
 }
 
-Parameter from_model(Parameter p) {  // the default comes from the URDF
-  p.info.has_default = false;
-  return p;
+// the columns every row has
+ParameterInfo info_of(const char* key, T type, const char* unit, double lo, double hi, double def,
+                      const std::string& help) {
+  ParameterInfo info;
+  info.key = key;
+  info.type = type;
+  info.unit = unit;
+  info.min = lo;
+  info.max = hi;
+  info.default_value = def;
+  info.help = help;
+  return info;
 }
 
-const std::vector<Parameter>& table() {
-  const PhysicsSettings ph;
-  const ContactSettings ct;
-  const RoverSpawn rv;
-  const StairsSpec st;
-  const RockField rf;
-  const HeightfieldSpec hf;
-  const OutcomeSettings oc;
-  const WorldDescription wd;
-  using T = ParameterType;
-  static const std::vector<Parameter> rows = {
-      number("physics.dt", "s", kMinDt, kMaxDt, ph.dt, "physics step", [](auto& w, double v) { w.physics.dt = v; }),
-      scalar("physics.iterations", T::Integer, "", 1, 500, ph.iterations, "quickstep solver iterations",
-             [](auto& w, double v) { w.physics.iterations = static_cast<int>(v); }),
-      number("physics.sor", "", 0.1, 2.0, ph.sor, "quickstep over-relaxation",
-             [](auto& w, double v) { w.physics.sor = v; }),
-      number("physics.erp", "", 0.0, 1.0, ph.erp, "joint error reduction (ERP)",
-             [](auto& w, double v) { w.physics.erp = v; }),
-      number("physics.cfm", "", 0.0, 1.0, ph.cfm, "joint constraint force mixing (CFM)",
-             [](auto& w, double v) { w.physics.cfm = v; }),
-      number("friction", "", 0.0, 100.0, ct.mu, "wheel friction: contact.mu and contact.mu2 together",
-             [](auto& w, double v) { w.contact.mu = w.contact.mu2 = v; }),
-      number("contact.mu", "", 0.0, 100.0, ct.mu, "wheel friction along the rolling direction",
-             [](auto& w, double v) { w.contact.mu = v; }),
-      number("contact.mu2", "", 0.0, 100.0, ct.mu2, "wheel friction along the axle",
-             [](auto& w, double v) { w.contact.mu2 = v; }),
-      number("contact.slip1", "m/(s N)", 0.0, 1.0, ct.slip1, "longitudinal force-dependent slip",
-             [](auto& w, double v) { w.contact.slip1 = v; }),
-      number("contact.slip2", "m/(s N)", 0.0, 1.0, ct.slip2, "lateral force-dependent slip",
-             [](auto& w, double v) { w.contact.slip2 = v; }),
-      number("contact.stiffness", "N/m", 1.0, 1e12, ct.stiffness, "normal contact stiffness",
-             [](auto& w, double v) { w.contact.stiffness = v; }),
-      number("contact.damping", "N s/m", 0.0, 1e12, ct.damping, "normal contact damping",
-             [](auto& w, double v) { w.contact.damping = v; }),
-      number("contact.obstacle_mu", "", 0.0, 100.0, ct.obstacle_mu, "friction of non-wheel contacts",
-             [](auto& w, double v) { w.contact.obstacle_mu = v; }),
-      number("speed", "m/s", 0.0, 5.0, rv.speed, "cruise speed of drive tasks",
-             [](auto& w, double v) { w.rover.speed = v; }),
-      from_model(number("wheel_radius", "m", 0.01, 2.0, 0.0, "radius of every wheel (default: the URDF's)",
-                        [](auto& w, double v) { w.rover.wheel_radius = v; })),
-      from_model(number("wheel_torque", "N m", 0.0, 1e5, 0.0,
-                        "wheel motor torque limit (default and 0: the URDF's effort limit)",
-                        [](auto& w, double v) { w.rover.wheel_torque = v; })),
-      number("rover.x", "m", -kMaxCoordinate, kMaxCoordinate, rv.position.x(), "spawn x",
-             [](auto& w, double v) { w.rover.position.x() = v; }),
-      number("rover.y", "m", -kMaxCoordinate, kMaxCoordinate, rv.position.y(), "spawn y",
-             [](auto& w, double v) { w.rover.position.y() = v; }),
-      number("rover.yaw_deg", "deg", -360.0, 360.0, rv.rpy.z() / kDegToRad, "spawn heading",
-             [](auto& w, double v) { w.rover.rpy.z() = v * kDegToRad; }),
-      number("rover.control_rate", "Hz", 1.0, 10000.0, rv.control_rate, "controller rate",
-             [](auto& w, double v) { w.rover.control_rate = v; }),
-      each("step_height", T::Number, "m", kMinExtent, 5.0, st.rise, "rise of every stairs step", "stairs",
-           &WorldDescription::stairs, [](auto& w, double v) {
-             for (auto& s : w.stairs) s.rise = v;
-           }),
-      each("stairs.run", T::Number, "m", 0.01, 50.0, st.run, "tread depth of every stairs step", "stairs",
-           &WorldDescription::stairs, [](auto& w, double v) {
-             for (auto& s : w.stairs) s.run = v;
-           }),
-      each("rocks.count", T::Integer, "", 0, kMaxStaticRocks, rf.count,
-           "rocks of every rock field (a dynamic field takes at most " + std::to_string(kMaxDynamicRocks) + ")", "rocks",
-           &WorldDescription::rocks, [](auto& w, double v) {
-             for (const auto& r : w.rocks)  // every field checked before any changes: a rejected value changes nothing
-               if (r.dynamic && v > kMaxDynamicRocks)
-                 throw InputError("option --set: rocks.count=" + format_number(v) + ": the dynamic rock field of line " +
-                                  std::to_string(r.line) + " takes at most " + std::to_string(kMaxDynamicRocks));
-             for (auto& r : w.rocks) r.count = static_cast<int>(v);
-           }),
-      each("rocks.size_max", T::Number, "m", kMinExtent, 10.0, rf.size_max, "largest rock diameter", "rocks",
-           &WorldDescription::rocks, [](auto& w, double v) {
-             for (auto& r : w.rocks) {
-               r.size_max = v;
-               r.size_min = std::min(r.size_min, v);
-             }
-           }),
-      each("terrain.amplitude", T::Number, "m", 0.0, 100.0, hf.amplitude, "amplitude of every heightfield",
-           "heightfield", &WorldDescription::heightfields, [](auto& w, double v) {
-             for (auto& h : w.heightfields) h.amplitude = v;
-           }),
-      scalar("suspension.locked", T::Boolean, "", 0, 1, rv.suspension_locked ? 1 : 0,
-             "1: rocker and bogie joints held rigid at their spawn angles, 0: free",
-             [](auto& w, double v) { w.rover.suspension_locked = v != 0.0; }),
-      number("slope_deg", "deg", 0.0, 89.0, ph.slope / kDegToRad, "ground slope: gravity tilted as on a uniform slope",
-             [](auto& w, double v) { w.physics.slope = v * kDegToRad; }),
-      number("slope_dir_deg", "deg", -360.0, 360.0, ph.slope_dir / kDegToRad,
-             "uphill direction of slope_deg, from world +x towards +y",
-             [](auto& w, double v) { w.physics.slope_dir = v * kDegToRad; }),
-      number("telemetry.rate", "Hz", 0.1, 10000.0, wd.telemetry_rate, "telemetry rows per simulated second",
-             [](auto& w, double v) { w.telemetry_rate = v; }),
-      number("outcome.tip_angle_deg", "deg", 1.0, 180.0, oc.tip_angle / kDegToRad, "tip-over angle of roll or pitch",
-             [](auto& w, double v) { w.outcome.tip_angle = v * kDegToRad; }),
-      number("outcome.stuck_time", "s", 0.1, 1e6, oc.stuck_time, "time without progress that counts as stuck",
-             [](auto& w, double v) { w.outcome.stuck_time = v; }),
+// a row whose value is `scale` times what the file and --set write
+SchemaRow row(const char* key, T type, const char* unit, double lo, double hi, const std::string& help, Place p,
+              double scale = 1.0) {
+  SchemaRow r;
+  r.info = info_of(key, type, unit, lo, hi, p.stored_default / scale, help);
+  r.info.applies_to = p.applies_to;
+  r.info.element = p.element;
+  r.info.attribute = p.attribute;
+  r.scale = scale;
+  r.count = std::move(p.count);
+  r.get = [get = std::move(p.get), scale](const W& w, std::size_t i) { return get(w, i) / scale; };
+  r.set = [set = std::move(p.set), scale](W& w, std::size_t i, double v) { set(w, i, v * scale); };
+  return r;
+}
+
+SchemaRow number(const char* key, const char* unit, double lo, double hi, const std::string& help, Place p) {
+  return row(key, T::Number, unit, lo, hi, help, std::move(p));
+}
+SchemaRow integer(const char* key, double lo, double hi, const std::string& help, Place p) {
+  return row(key, T::Integer, "", lo, hi, help, std::move(p));
+}
+// written in degrees, stored in radians
+SchemaRow degrees(const char* key, double lo, double hi, const std::string& help, Place p) {
+  return row(key, T::Number, "deg", lo, hi, help, std::move(p), kDegToRad);
+}
+// a seed: an integer in [0, 2^31 - 1]
+SchemaRow seed(const std::string& help, Place p) {
+  return integer(kNoKey, 0, 2147483647, help, std::move(p));
+}
+
+// a --set key that is not one attribute: `set` gets the checked value
+SchemaRow derived(const char* key, T type, const char* unit, double lo, double hi, double def, const std::string& help,
+                  std::function<void(W&, double)> set) {
+  SchemaRow r;
+  r.info = info_of(key, type, unit, lo, hi, def, help);
+  r.apply = [set = std::move(set)](W& w, const std::vector<double>& v) { set(w, v[0]); };
+  return r;
+}
+
+// a --set key that is not one attribute, on every element of a repeated kind (the world needs one)
+template <class Spec>
+SchemaRow derived_each(const char* key, const char* unit, double lo, double hi, double def, const std::string& help,
+                       const char* element, std::vector<Spec> W::*list, std::function<void(W&, double)> set) {
+  SchemaRow r = derived(key, T::Number, unit, lo, hi, def, help, std::move(set));
+  r.info.applies_to = element;
+  r.count = [list](const W& w) { return (w.*list).size(); };
+  return r;
+}
+
+SchemaRow from_model(SchemaRow r) {  // the default comes from the URDF
+  r.info.has_default = false;
+  return r;
+}
+
+// a dynamic rock field takes fewer rocks than a static one
+SchemaRow with_dynamic_rock_limit(SchemaRow r) {
+  r.element_max = [](const W& w, std::size_t i, std::string* what) {
+    const RockField& f = w.rocks[i];
+    if (what) *what = "the dynamic rock field of line " + std::to_string(f.line);
+    return static_cast<double>(f.dynamic ? kMaxDynamicRocks : kMaxStaticRocks);
   };
-  return rows;
+  return r;
 }
 
 // arm.q=a,b,c,d,e: the one list key (the joint limits are checked when the rover model is loaded)
-Parameter arm_q_row() {
-  Parameter p;
-  p.info.key = "arm.q";
-  p.info.type = ParameterType::List;
-  p.info.unit = "rad";
-  p.info.min = -kTwoPi;
-  p.info.max = kTwoPi;
-  p.info.default_value = 0.0;
-  p.info.count = 5;
-  p.info.help = "initial arm joints a,b,c,d,e within the joint limits; the servos hold them";
-  p.present = always;
-  p.apply = [](WorldDescription& w, const std::vector<double>& q) {
+SchemaRow arm_q_row() {
+  SchemaRow r;
+  r.info = info_of("arm.q", T::List, "rad", -kTwoPi, kTwoPi, 0.0,
+                   "initial arm joints a,b,c,d,e within the joint limits; the servos hold them");
+  r.info.count = 5;
+  r.apply = [](W& w, const std::vector<double>& q) {
     for (int i = 0; i < 5; ++i) w.rover.arm_q[i] = q[static_cast<std::size_t>(i)];
     w.rover.has_arm_q = true;
   };
-  return p;
+  return r;
 }
 
-const std::vector<Parameter>& all_rows() {
-  static const std::vector<Parameter> rows = [] {
-    std::vector<Parameter> r = table();
-    r.push_back(arm_q_row());
-    return r;
-  }();
+// place(attribute, field) for the attributes of one kind of element
+template <class Part>
+auto in_one(const char* element, Part W::*part) {
+  return [=](const char* attribute, auto field) { return of_part(element, attribute, part, field); };
+}
+template <class Spec>
+auto in_each(const char* element, std::vector<Spec> W::*list) {
+  return [=](const char* attribute, auto field) { return of_each(element, attribute, list, field); };
+}
+const auto physics = in_one("physics", &W::physics);
+const auto contact = in_one("contact", &W::contact);
+const auto rover = in_one("rover", &W::rover);
+const auto outcome = in_one("outcome", &W::outcome);
+const auto heightfield = in_each("heightfield", &W::heightfields);
+const auto rocks = in_each("rocks", &W::rocks);
+const auto stairs = in_each("stairs", &W::stairs);
+const auto ramp = in_each("ramp", &W::ramps);
+
+using P = PhysicsSettings;
+using C = ContactSettings;
+using R = RoverSpawn;
+using O = OutcomeSettings;
+
+// <world>, <physics>, <contact>
+std::vector<SchemaRow> solver_rows() {
+  const ContactSettings ct;
+  return {
+      number(kNoKey, "s", 0.0, 1e6, "run length", of_world("world", "duration", &W::duration)),
+      seed("base seed, mixed into every random element", of_world("world", "seed", &W::seed)),
+      number("physics.dt", "s", kMinDt, kMaxDt, "physics step", physics("dt", &P::dt)),
+      integer("physics.iterations", 1, 500, "quickstep solver iterations", physics("iterations", &P::iterations)),
+      number("physics.sor", "", 0.1, 2.0, "quickstep over-relaxation", physics("sor", &P::sor)),
+      number("physics.erp", "", 0.0, 1.0, "joint error reduction (ERP)", physics("erp", &P::erp)),
+      number("physics.cfm", "", 0.0, 1.0, "joint constraint force mixing (CFM)", physics("cfm", &P::cfm)),
+      derived("friction", T::Number, "", 0.0, 100.0, ct.mu, "wheel friction: contact.mu and contact.mu2 together",
+              [](W& w, double v) { w.contact.mu = w.contact.mu2 = v; }),
+      number("contact.mu", "", 0.0, 100.0, "wheel friction along the rolling direction", contact("mu", &C::mu)),
+      number("contact.mu2", "", 0.0, 100.0, "wheel friction along the axle", contact("mu2", &C::mu2)),
+      number("contact.slip1", "m/(s N)", 0.0, 1.0, "longitudinal force-dependent slip", contact("slip1", &C::slip1)),
+      number("contact.slip2", "m/(s N)", 0.0, 1.0, "lateral force-dependent slip", contact("slip2", &C::slip2)),
+      number("contact.stiffness", "N/m", 1.0, 1e12, "normal contact stiffness", contact("stiffness", &C::stiffness)),
+      number("contact.damping", "N s/m", 0.0, 1e12, "normal contact damping", contact("damping", &C::damping)),
+      number("contact.obstacle_mu", "", 0.0, 100.0, "friction of non-wheel contacts",
+             contact("obstacle_mu", &C::obstacle_mu)),
+      integer(kNoKey, 1, 16, "contact points kept per geom pair", contact("max_per_pair", &C::max_per_pair)),
+      number(kNoKey, "m", 0.0, 0.1, "penetration allowed before it is corrected",
+             contact("surface_layer", &C::surface_layer)),
+      number(kNoKey, "m/s", 0.0, 100.0, "cap on the velocity that removes penetration",
+             contact("max_correcting_vel", &C::max_correcting_vel)),
+  };
+}
+
+// <rover>, and its spawn pose
+std::vector<SchemaRow> rover_rows() {
+  const RoverSpawn rv;
+  return {
+      number(kNoKey, "m", 0.0, 5.0, "gap under the lowest wheel at spawn", rover("clearance", &R::clearance)),
+      number("speed", "m/s", 0.0, 5.0, "cruise speed of drive tasks", rover("speed", &R::speed)),
+      from_model(number("wheel_radius", "m", 0.01, 2.0, "radius of every wheel (default: the URDF's)",
+                        rover("wheel_radius", &R::wheel_radius))),
+      from_model(number("wheel_torque", "N m", 0.0, 1e5,
+                        "wheel motor torque limit (default and 0: the URDF's effort limit)",
+                        rover("wheel_torque", &R::wheel_torque))),
+      number(kNoKey, "1/s", 0.1, 1e3, "steering servo gain", rover("steer_gain", &R::steer_gain)),
+      number(kNoKey, "1/s", 0.1, 1e3, "arm servo gain", rover("arm_gain", &R::arm_gain)),
+      number(kNoKey, "N m", 0.0, 1e3, "Coulomb friction of the rocker and bogie hinges",
+             rover("passive_friction", &R::passive_friction)),
+      derived("rover.x", T::Number, "m", -kMaxCoordinate, kMaxCoordinate, rv.position.x(), "spawn x",
+              [](W& w, double v) { w.rover.position.x() = v; }),
+      derived("rover.y", T::Number, "m", -kMaxCoordinate, kMaxCoordinate, rv.position.y(), "spawn y",
+              [](W& w, double v) { w.rover.position.y() = v; }),
+      derived("rover.yaw_deg", T::Number, "deg", -360.0, 360.0, rv.rpy.z() / kDegToRad, "spawn heading",
+              [](W& w, double v) { w.rover.rpy.z() = v * kDegToRad; }),
+      number("rover.control_rate", "Hz", 1.0, 10000.0, "controller rate", rover("control_rate", &R::control_rate)),
+  };
+}
+
+// <stairs>, <ramp>, <rocks>, <heightfield>
+std::vector<SchemaRow> terrain_rows() {
+  return {
+      degrees(kNoKey, -360.0, 360.0, "climbing direction", stairs("yaw_deg", &StairsSpec::yaw)),
+      integer(kNoKey, 1, 200, "number of steps", stairs("steps", &StairsSpec::steps)),
+      number("step_height", "m", kMinExtent, 5.0, "rise of every stairs step", stairs("rise", &StairsSpec::rise)),
+      number("stairs.run", "m", 0.01, 50.0, "tread depth of every stairs step", stairs("run", &StairsSpec::run)),
+      number(kNoKey, "m", 0.01, 100.0, "stairs width", stairs("width", &StairsSpec::width)),
+      number(kNoKey, "m", 0.0, 1000.0, "length of the platform at the top", stairs("landing", &StairsSpec::landing)),
+      degrees(kNoKey, -360.0, 360.0, "uphill direction", ramp("yaw_deg", &RampSpec::yaw)),
+      number(kNoKey, "m", 0.01, 1000.0, "horizontal length", ramp("length", &RampSpec::length)),
+      number(kNoKey, "m", 0.01, 1000.0, "ramp width", ramp("width", &RampSpec::width)),
+      number(kNoKey, "m", kMinExtent, 100.0, "rise at the top edge", ramp("height", &RampSpec::height)),
+      with_dynamic_rock_limit(
+          integer("rocks.count", 0, kMaxStaticRocks,
+                  "rocks of every rock field (a dynamic field takes at most " + std::to_string(kMaxDynamicRocks) + ")",
+                  rocks("count", &RockField::count))),
+      seed("rock placement seed", rocks("seed", &RockField::seed)),
+      number(kNoKey, "kg/m^3", 1.0, 1e5, "rock density", rocks("density", &RockField::density)),
+      number(kNoKey, "", 0.0, 0.9, "fraction of a static rock's height below the terrain",
+             rocks("embed", &RockField::embed)),
+      derived_each("rocks.size_max", "m", kMinExtent, 10.0, RockField{}.size_max, "largest rock diameter", "rocks",
+                   &W::rocks,
+                   [](W& w, double v) {
+                     for (auto& r : w.rocks) {
+                       r.size_max = v;
+                       r.size_min = std::min(r.size_min, v);
+                     }
+                   }),
+      number("terrain.amplitude", "m", 0.0, 100.0, "amplitude of every heightfield",
+             heightfield("amplitude", &HeightfieldSpec::amplitude)),
+      number(kNoKey, "m", 1e-3, 1e4, "wavelength of the coarsest noise octave",
+             heightfield("feature", &HeightfieldSpec::feature)),
+      integer(kNoKey, 1, 8, "noise octaves", heightfield("octaves", &HeightfieldSpec::octaves)),
+      seed("noise seed", heightfield("seed", &HeightfieldSpec::seed)),
+      number(kNoKey, "m", 0.0, 1e4, "radius around the spawn where the noise fades to 0",
+             heightfield("flat_radius", &HeightfieldSpec::flat_radius)),
+  };
+}
+
+// the experiment keys (docs/simulator.md), <telemetry>, <outcome>, arm.q
+std::vector<SchemaRow> run_rows() {
+  const RoverSpawn rv;
+  const PhysicsSettings ph;
+  return {
+      derived("suspension.locked", T::Boolean, "", 0, 1, rv.suspension_locked ? 1 : 0,
+              "1: rocker and bogie joints held rigid at their spawn angles, 0: free",
+              [](W& w, double v) { w.rover.suspension_locked = v != 0.0; }),
+      derived("slope_deg", T::Number, "deg", 0.0, 89.0, ph.slope / kDegToRad,
+              "ground slope: gravity tilted as on a uniform slope",
+              [](W& w, double v) { w.physics.slope = v * kDegToRad; }),
+      derived("slope_dir_deg", T::Number, "deg", -360.0, 360.0, ph.slope_dir / kDegToRad,
+              "uphill direction of slope_deg, from world +x towards +y",
+              [](W& w, double v) { w.physics.slope_dir = v * kDegToRad; }),
+      number("telemetry.rate", "Hz", 0.1, 10000.0, "telemetry rows per simulated second",
+             of_world("telemetry", "rate", &W::telemetry_rate)),
+      degrees("outcome.tip_angle_deg", 1.0, 180.0, "tip-over angle of roll or pitch",
+              outcome("tip_angle_deg", &O::tip_angle)),
+      number("outcome.stuck_time", "s", 0.1, 1e6, "time without progress that counts as stuck",
+             outcome("stuck_time", &O::stuck_time)),
+      number(kNoKey, "m", 0.0, 100.0, "distance that counts as progress",
+             outcome("stuck_distance", &O::stuck_distance)),
+      number(kNoKey, "m/s", 0.1, 1e6, "a body faster than this has diverged",
+             outcome("max_linear_speed", &O::max_linear_speed)),
+      number(kNoKey, "rad/s", 0.1, 1e7, "a body turning faster than this has diverged",
+             outcome("max_angular_speed", &O::max_angular_speed)),
+      arm_q_row(),
+  };
+}
+
+std::vector<SchemaRow> table() {
+  std::vector<SchemaRow> rows;
+  for (auto part : {solver_rows(), rover_rows(), terrain_rows(), run_rows()})
+    for (auto& r : part) rows.push_back(std::move(r));
   return rows;
 }
 
@@ -222,6 +354,20 @@ std::vector<double> parse_value(const ParameterInfo& p, const std::string& text)
   return out;
 }
 
+// an attribute row's value into every element that has it; every element's own limit holds before any
+// changes (a rejected value changes nothing)
+void set_everywhere(const SchemaRow& row, WorldDescription& world, double v) {
+  const std::size_t n = row.count(world);
+  for (std::size_t i = 0; i < n && row.element_max; ++i) {
+    std::string what;
+    const double limit = row.element_max(world, i, &what);
+    if (v > limit)
+      throw InputError("option --set: " + row.info.key + "=" + format_number(v) + ": " + what + " takes at most " +
+                       format_number(limit));
+  }
+  for (std::size_t i = 0; i < n; ++i) row.set(world, i, v);
+}
+
 std::string default_text(const ParameterInfo& p) {
   if (!p.has_default) return "URDF";
   std::string t = format_number(p.default_value);
@@ -230,7 +376,24 @@ std::string default_text(const ParameterInfo& p) {
   return t;
 }
 
+// the infos of the rows that pass `keep`, in table order
+std::vector<ParameterInfo> infos_where(bool (*keep)(const SchemaRow&)) {
+  std::vector<ParameterInfo> out;
+  for (const auto& r : detail::schema_rows())
+    if (keep(r)) out.push_back(r.info);
+  return out;
+}
+
 }  // namespace
+
+namespace detail {
+
+const std::vector<SchemaRow>& schema_rows() {
+  static const std::vector<SchemaRow> rows = table();
+  return rows;
+}
+
+}  // namespace detail
 
 const char* to_string(ParameterType type) {
   switch (type) {
@@ -243,26 +406,31 @@ const char* to_string(ParameterType type) {
 }
 
 const std::vector<ParameterInfo>& world_parameters() {
-  static const std::vector<ParameterInfo> infos = [] {
-    std::vector<ParameterInfo> out;
-    for (const auto& r : all_rows()) out.push_back(r.info);
-    return out;
-  }();
+  static const std::vector<ParameterInfo> infos = infos_where([](const SchemaRow& r) { return !r.info.key.empty(); });
+  return infos;
+}
+
+const std::vector<ParameterInfo>& world_file_parameters() {
+  static const std::vector<ParameterInfo> infos =
+      infos_where([](const SchemaRow& r) { return !r.info.element.empty(); });
   return infos;
 }
 
 void apply_world_override(WorldDescription& world, const std::string& key, const std::string& value) {
-  for (const auto& row : all_rows()) {
-    if (key != row.info.key) continue;
+  for (const auto& row : detail::schema_rows()) {
+    if (row.info.key.empty() || key != row.info.key) continue;
     const std::vector<double> v = parse_value(row.info, value);
-    if (!row.present(world))
+    if (row.count && row.count(world) == 0)
       throw InputError("option --set: " + key + ": the world has no <" + row.info.applies_to + "> (" + world.path +
                        ")");
-    row.apply(world, v);
+    if (row.apply)
+      row.apply(world, v);
+    else
+      set_everywhere(row, world, v[0]);
     return;
   }
   std::string list;
-  for (const auto& row : all_rows()) list += (list.empty() ? "" : ", ") + row.info.key;
+  for (const auto& p : world_parameters()) list += (list.empty() ? "" : ", ") + p.key;
   throw InputError("option --set: unknown key " + quote(key) + " (known: " + list + "; see --set help)");
 }
 

@@ -256,7 +256,7 @@ const char* to_string(ParameterType type);
 /// \brief One parameter a run can override with `--set KEY=VALUE`: one row of the parameter schema
 /// (`rover_sim --set help [--json]`, docs/simulator.md).
 struct ParameterInfo {
-  std::string key;  ///< `physics.dt`, `friction`, `arm.q`, ...
+  std::string key;  ///< `physics.dt`, `friction`, `arm.q`, ...; "" for an attribute `--set` does not reach
   ParameterType type = ParameterType::Number;
   std::string unit;             ///< "s", "m", "deg", "N m", ... ("" for none)
   double min = 0.0, max = 0.0;  ///< the accepted range (a list: of each element)
@@ -265,10 +265,19 @@ struct ParameterInfo {
   int count = 1;                ///< values of a List (comma-separated)
   std::string applies_to;       ///< the world element the key changes ("stairs", "rocks", ...), "" = always there
   std::string help;             ///< one line
+  /// The world-file element and attribute of the value (`physics` and `dt`), "" when it is not one
+  /// attribute (`friction`, `arm.q`); the file writes it in `unit` and within [min, max] as `--set` does.
+  std::string element, attribute;
 };
 
 /// The parameter schema: every key apply_world_override() accepts, in a fixed order.
 const std::vector<ParameterInfo>& world_parameters();
+
+/// \brief The schema's world-file attributes: every numeric attribute of <world>, <physics>, <contact>,
+/// <rover>, <heightfield>, <rocks>, <stairs>, <ramp>, <outcome> and <telemetry> that is one number, with
+/// its `--set` key where it has one ("" otherwise). load_world() reads and range-checks them from these
+/// rows, so an attribute and its key accept the same values.
+const std::vector<ParameterInfo>& world_file_parameters();
 
 /// \brief Applies one `--set KEY=VALUE` override.
 /// \throws InputError "option --set: ..." for an unknown key, a bad or out-of-range value, or a key whose
