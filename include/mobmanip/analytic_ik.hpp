@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "mobmanip/angles.hpp"
+#include "mobmanip/detail/atan2.hpp"
 #include "mobmanip/detail/rotation_check.hpp"
 #include "mobmanip/paper_arm.hpp"
 
@@ -84,52 +85,101 @@ inline bool fit_in_limits(double& x, double lo, double hi) {
 /// component is taken for zero: the point is on the base axis, the direction vertical.
 inline constexpr double kOnAxis = 1e-12;
 
-/// \brief Solves the planar part for one q1 and adds the (up to two) solutions to `out`.
+/// \brief One shoulder's planar problem (its q1 and q5 fixed), solved up to the elbow and shoulder angles,
+/// which are left to one batched atan2 over both shoulders (solve_shoulders()).
+struct ArmPlaneCase {
+  double q1 = 0.0, q5 = 0.0, psi = 0.0;
+  bool back = false, flipped = false;
+  int n_elbow = 0;            ///< solutions to add: 0 (none within reach or limits), 1 (stretched or folded) or 2
+  double wr = 0.0, wh = 1.0;  ///< the wrist point in the plane (m)
+  double c3 = 1.0, s3 = 0.0;  ///< cos q3 and |sin q3|
+};
+
+/// \brief Sets up the planar part for one q1: the wrist point, the elbow cosine and whether q1 and q5 can
+/// be within their limits; counts the geometric solutions in `out`.
 /// \param[in] r, h Target in the arm plane (m): radial from the base axis along (cos q1, sin q1), height
 ///            above the shoulder. \param[in] psi, s_psi, c_psi The tool axis' plane angle and its sine and cosine.
 /// \param[in] roll_mod_pi When q5 cannot be within its limits, q5 + pi may be used instead (the same tool
 ///            axis, the frame turned half a turn about it); such solutions are marked roll_flipped.
-inline void solve_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double s_psi, double c_psi,
-                            double q5, bool back, bool roll_mod_pi, AnalyticIkSolutions& out) {
+inline ArmPlaneCase prepare_arm_plane(const PaperArm& arm, double q1, double r, double h, double psi, double s_psi,
+                                      double c_psi, double q5, bool back, bool roll_mod_pi, AnalyticIkSolutions& out) {
   const PaperArmParameters& p = arm.parameters();
+  ArmPlaneCase pc;
+  pc.back = back;
+  pc.psi = psi;
   // phi = q2 + q3 + q4 = psi - pi/2: sin phi = -cos psi, cos phi = sin psi
   const double sp = -c_psi, cp = s_psi;
   // wrist point: subtract the fixed l4 / l5 offsets of the last link
   const double wr = r - p.l4 * cp + p.l5 * sp;
   const double wh = h - p.l4 * sp - p.l5 * cp;
-  const double D = (wr * wr + wh * wh - p.l2 * p.l2 - p.l3 * p.l3) / (2.0 * p.l2 * p.l3);
-  if (!(std::fabs(D) <= 1.0 + 1e-12)) return;
+  // the reciprocal depends on the arm only, so its division runs while the wrist point is computed
+  const double inv_2l2l3 = 1.0 / (2.0 * p.l2 * p.l3);
+  const double D = (wr * wr + wh * wh - p.l2 * p.l2 - p.l3 * p.l3) * inv_2l2l3;
+  if (!(std::fabs(D) <= 1.0 + 1e-12)) return pc;
   const double c3 = std::max(-1.0, std::min(1.0, D));
   const int n_elbow = c3 == 1.0 || c3 == -1.0 ? 1 : 2;  // a stretched or folded arm has one elbow
   out.geometric_count += n_elbow;
-  // q1 and q5 are shared by both elbows: when either cannot be within its limits, skip the trigonometry
-  if (!fit_in_limits(q1, p.lower[0], p.upper[0])) return;
-  bool flipped = false;
+  // q1 and q5 are shared by both elbows: when either cannot be within its limits, no solution
+  if (!fit_in_limits(q1, p.lower[0], p.upper[0])) return pc;
   if (!fit_in_limits(q5, p.lower[4], p.upper[4])) {
-    if (!roll_mod_pi) return;
+    if (!roll_mod_pi) return pc;
     q5 += kPi;
-    if (!fit_in_limits(q5, p.lower[4], p.upper[4])) return;
-    flipped = true;
+    if (!fit_in_limits(q5, p.lower[4], p.upper[4])) return pc;
+    pc.flipped = true;
   }
-  const double q3_abs = std::acos(c3);
-  const double s3_abs = std::sqrt(std::max(0.0, 1.0 - c3 * c3));
-  for (int e = 0; e < n_elbow; ++e) {
+  pc.q1 = q1;
+  pc.q5 = q5;
+  pc.n_elbow = n_elbow;
+  pc.wr = wr;
+  pc.wh = wh;
+  pc.c3 = c3;
+  pc.s3 = std::sqrt(std::max(0.0, (1.0 - c3) * (1.0 + c3)));
+  return pc;
+}
+
+/// \brief The atan2 arguments of a case: q3 = atan2(s3, c3) and, for each elbow (sin q3 = +-s3),
+/// q2 = atan2(wh, wr) - atan2(l3 sin q3, l2 + l3 c3), as one atan2 of the difference angle.
+inline void arm_plane_angles_arguments(const PaperArm& arm, const ArmPlaneCase& pc, double* y, double* x) {
+  const PaperArmParameters& p = arm.parameters();
+  const double kx = p.l2 + p.l3 * pc.c3;
+  y[0] = pc.s3;
+  x[0] = pc.c3;
+  for (int e = 0; e < 2; ++e) {
+    const double ky = e == 0 ? p.l3 * pc.s3 : -p.l3 * pc.s3;
+    y[1 + e] = pc.wh * kx - pc.wr * ky;
+    x[1 + e] = pc.wr * kx + pc.wh * ky;
+  }
+}
+
+/// Adds a case's solutions within the limits to `out`, given its angles q3_abs = |q3| and q2 per elbow.
+inline void finish_arm_plane(const PaperArm& arm, const ArmPlaneCase& pc, double q3_abs, const double* q2,
+                             AnalyticIkSolutions& out) {
+  const PaperArmParameters& p = arm.parameters();
+  for (int e = 0; e < pc.n_elbow; ++e) {
     const double q3 = e == 0 ? q3_abs : -q3_abs;
-    const double s3 = e == 0 ? s3_abs : -s3_abs;
-    // q2 = atan2(wh, wr) - atan2(l3 s3, l2 + l3 c3), as one atan2 of the difference angle
-    const double kx = p.l2 + p.l3 * c3, ky = p.l3 * s3;
-    const double q2 = std::atan2(wh * kx - wr * ky, wr * kx + wh * ky);
-    PaperArm::JointVector q(q1, q2, q3, psi - 0.5 * kPi - q2 - q3, q5);
+    PaperArm::JointVector q(pc.q1, q2[e], q3, pc.psi - 0.5 * kPi - q2[e] - q3, pc.q5);
     bool in = true;
     for (int i = 1; i < 4; ++i) {
       in = fit_in_limits(q[i], p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]) && in;
     }
     if (in && out.count < 4) {
       out.q[static_cast<std::size_t>(out.count)] = q;
-      out.branch[static_cast<std::size_t>(out.count)] = AnalyticIkBranch{back, q3 < 0.0, flipped};
+      out.branch[static_cast<std::size_t>(out.count)] = AnalyticIkBranch{pc.back, q3 < 0.0, pc.flipped};
       ++out.count;
     }
   }
+}
+
+/// \brief Both shoulders' planar problems, their six angles in one batched atan2, and their solutions
+/// (front shoulder first) added to `out`.
+inline void solve_shoulders(const PaperArm& arm, const ArmPlaneCase& front, const ArmPlaneCase& back,
+                            AnalyticIkSolutions& out) {
+  double y[6], x[6], a[6];
+  arm_plane_angles_arguments(arm, front, y, x);
+  arm_plane_angles_arguments(arm, back, y + 3, x + 3);
+  atan2_n<6>(y, x, a);
+  finish_arm_plane(arm, front, a[0], a + 1, out);
+  finish_arm_plane(arm, back, a[3], a + 4, out);
 }
 
 inline void finish_status(AnalyticIkSolutions& out) {
@@ -175,9 +225,12 @@ inline AnalyticIkSolutions solve_position_pitch(const PaperArm& arm, const Eigen
   // facing the target: r = +rho, plane angle psi = pitch; back to it: r = -rho, psi = pi - pitch
   double sp, cp;
   detail::sincos(pitch, sp, cp);
-  detail::solve_arm_plane(arm, azimuth, rho, h, pitch, sp, cp, roll, false, true, out);
+  const detail::ArmPlaneCase front =
+      detail::prepare_arm_plane(arm, azimuth, rho, h, pitch, sp, cp, roll, false, true, out);
   // the back shoulder reverses x4 and y4: the same tool frame needs q5 = roll + pi there
-  detail::solve_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll + kPi, true, true, out);
+  const detail::ArmPlaneCase back =
+      detail::prepare_arm_plane(arm, azimuth + kPi, -rho, h, kPi - pitch, sp, -cp, roll + kPi, true, true, out);
+  detail::solve_shoulders(arm, front, back, out);
   detail::finish_status(out);
   return out;
 }
@@ -218,15 +271,16 @@ inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, 
   const double vx = p.x() + w * a.x(), vy = p.y() + w * a.y();
   const double v2 = vx * vx + vy * vy;
   const double free_below = size * std::min(tolerance, detail::kOnAxis);
-  double azimuth = azimuth_hint, c1, s1;
-  if (v2 > free_below * free_below) {
-    azimuth = std::atan2(vy, vx);  // independent of the square root: they overlap
-    const double inv = 1.0 / std::sqrt(v2);
-    c1 = vx * inv;
-    s1 = vy * inv;
-  } else {
-    detail::sincos(azimuth, s1, c1);
+  const bool plane_fixed = v2 > free_below * free_below;
+  // the radial direction unnormalised, (ux, uy) = |u| (c1, s1): the angles below are atan2 of ratios, so
+  // they need no normalisation, and the square roots and divisions run beside them, not before them
+  double ux = vx, uy = vy, ulen2 = v2;
+  if (!plane_fixed) {
+    detail::sincos(azimuth_hint, uy, ux);
+    ulen2 = 1.0;
   }
+  const double ulen = std::sqrt(ulen2), inv = 1.0 / ulen;
+  const double c1 = ux * inv, s1 = uy * inv;
   // front plane: radial u = (c1, s1, 0), normal n = (s1, -c1, 0); the back plane reverses both, which
   // turns psi into pi - psi, x4 and y4 into -x4 and -y4 (so q5 into q5 + pi), r into -r
   const Eigen::Vector3d u(c1, s1, 0.0), n(s1, -c1, 0.0);
@@ -234,16 +288,27 @@ inline AnalyticIkSolutions solve_pose(const PaperArm& arm, const Frame& target, 
     detail::finish_status(out);
     return out;
   }
-  const double au = a.dot(u);
-  const double psi = std::atan2(a.z(), au);
-  const double norm = std::sqrt(a.z() * a.z() + au * au);
-  const double s_psi = a.z() / norm, c_psi = au / norm;
-  // x4 = e(phi) in the plane, phi = psi - pi/2; y4 = -n
-  const Eigen::Vector3d x4(s_psi * c1, s_psi * s1, -c_psi), y4(-s1, c1, 0.0);
-  const double q5 = std::atan2(x5.dot(y4), x5.dot(x4));
+  // psi = atan2(a_z, a.u) = atan2(|u| a_z, wa), cos / sin psi, from wa = |u| (a.u) and
+  // n2 = |u|^2 (a_z^2 + (a.u)^2)
+  const double wa = a.x() * ux + a.y() * uy;
+  const double n2 = a.z() * a.z() * ulen2 + wa * wa;
+  const double root_n2 = std::sqrt(n2), rn = 1.0 / root_n2;
+  const double s_psi = a.z() * ulen * rn, c_psi = wa * rn;
+  // q5 = atan2(x5.y4, x5.x4) with x4 = e(phi) in the plane (phi = psi - pi/2) and y4 = -n, both scaled by
+  // |u| sqrt(n2) > 0
+  const double q5_y = (x5.y() * ux - x5.x() * uy) * root_n2;
+  const double q5_x = ulen * (a.z() * (x5.x() * ux + x5.y() * uy) - wa * x5.z());
+  // the azimuth, psi and q5 in one batched atan2
+  const double ys[3] = {vy, a.z() * ulen, q5_y}, xs[3] = {vx, wa, q5_x};
+  double angles[3];
+  detail::atan2_n<3>(ys, xs, angles);
+  const double azimuth = plane_fixed ? angles[0] : azimuth_hint, psi = angles[1], q5 = angles[2];
   const double r = p.dot(u), h = p.z() - prm.l1;
-  detail::solve_arm_plane(arm, azimuth, r, h, psi, s_psi, c_psi, q5, false, false, out);
-  detail::solve_arm_plane(arm, azimuth + kPi, -r, h, kPi - psi, s_psi, -c_psi, q5 + kPi, true, false, out);
+  const detail::ArmPlaneCase front =
+      detail::prepare_arm_plane(arm, azimuth, r, h, psi, s_psi, c_psi, q5, false, false, out);
+  const detail::ArmPlaneCase back =
+      detail::prepare_arm_plane(arm, azimuth + kPi, -r, h, kPi - psi, s_psi, -c_psi, q5 + kPi, true, false, out);
+  detail::solve_shoulders(arm, front, back, out);
   detail::finish_status(out);
   return out;
 }

@@ -3,13 +3,16 @@
 /// \brief Fast, accurate sine and cosine of one argument in one call (internal).
 ///
 /// Cody-Waite reduction by pi/2 with a three-part constant, then the Taylor polynomials of sin (to x^15)
-/// and cos (to x^16) on [-pi/4, pi/4]. The truncation error there is below 5e-17; the result is within
-/// 2.3e-16 of the exact value for |x| <= 1e5 (sincos_test; about 2.5 ulp at worst, 2 ulp where |value| > 0.1). Larger
-/// or non-finite arguments fall back to std::sin / std::cos (NaN stays NaN).
+/// and cos (to x^16) on [-pi/4, pi/4], evaluated by Estrin's scheme (detail/polynomial.hpp: the evaluation
+/// is latency-bound). The truncation error there is below 5e-17; the result is within 2.3e-16 of the exact
+/// value for |x| <= 1e5 (sincos_test; about 2.5 ulp at worst, 2 ulp where |value| > 0.1). Larger or
+/// non-finite arguments fall back to std::sin / std::cos (NaN stays NaN).
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#include "mobmanip/detail/polynomial.hpp"
 
 namespace mobmanip::detail {
 
@@ -34,6 +37,11 @@ inline void sincos_n(const double (&x)[M], double (&s)[M], double (&c)[M]) noexc
   constexpr double kPio2Lo = 0x1.3198a2e037073p-69;
   // adding 1.5 * 2^52 rounds to the nearest integer and leaves it in the low mantissa bits
   constexpr double kRound = 6755399441055744.0;
+  // the Taylor coefficients after the leading terms, in powers of r^2
+  constexpr double kSin[7] = {-1.0 / 6.0,        1.0 / 120.0,        -1.0 / 5040.0,         1.0 / 362880.0,
+                              -1.0 / 39916800.0, 1.0 / 6227020800.0, -1.0 / 1307674368000.0};
+  constexpr double kCos[7] = {1.0 / 24.0,        -1.0 / 720.0,         1.0 / 40320.0,         -1.0 / 3628800.0,
+                              1.0 / 479001600.0, -1.0 / 87178291200.0, 1.0 / 20922789888000.0};
   double sr[M], cr[M];
   std::uint64_t quadrant[M];
   for (int i = 0; i < M; ++i) {
@@ -43,23 +51,9 @@ inline void sincos_n(const double (&x)[M], double (&s)[M], double (&c)[M]) noexc
     const double r = ((x[i] - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
     const double r2 = r * r;
     // sin r = r (1 - r^2/3! + r^4/5! - ... - r^14/15!): truncation below 5e-17 on [-pi/4, pi/4]
-    double ps = -1.0 / 1307674368000.0;
-    ps = ps * r2 + 1.0 / 6227020800.0;
-    ps = ps * r2 - 1.0 / 39916800.0;
-    ps = ps * r2 + 1.0 / 362880.0;
-    ps = ps * r2 - 1.0 / 5040.0;
-    ps = ps * r2 + 1.0 / 120.0;
-    ps = ps * r2 - 1.0 / 6.0;
-    sr[i] = r + r * r2 * ps;
+    sr[i] = r + r * r2 * estrin(r2, kSin);
     // cos r = 1 - r^2/2! + r^4/4! - ... + r^16/16!
-    double pc = 1.0 / 20922789888000.0;
-    pc = pc * r2 - 1.0 / 87178291200.0;
-    pc = pc * r2 + 1.0 / 479001600.0;
-    pc = pc * r2 - 1.0 / 3628800.0;
-    pc = pc * r2 + 1.0 / 40320.0;
-    pc = pc * r2 - 1.0 / 720.0;
-    pc = pc * r2 + 1.0 / 24.0;
-    cr[i] = 1.0 - 0.5 * r2 + r2 * r2 * pc;
+    cr[i] = 1.0 - 0.5 * r2 + r2 * r2 * estrin(r2, kCos);
   }
   // quadrant k mod 4: swap sin/cos on odd k and flip signs, without branches (random joint angles
   // would mispredict a switch)
