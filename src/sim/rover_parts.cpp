@@ -7,6 +7,8 @@
 #include <limits>
 #include <string>
 
+#include "mobmanip/joint_type.hpp"
+
 namespace mobmanip::sim::urdf_detail {
 namespace {
 
@@ -29,16 +31,6 @@ bool dh_row_from_transform(const Frame& f, DhJoint& row) {
   row.a = p.x() * ct + p.y() * st;
   row.alpha = alpha;
   return true;
-}
-
-const char* type_name(JointType t) {
-  switch (t) {
-    case JointType::Fixed: return "fixed";
-    case JointType::Revolute: return "revolute";
-    case JointType::Continuous: return "continuous";
-    case JointType::Prismatic: return "prismatic";
-  }
-  return "?";
 }
 
 /// Finds and checks the parts; one object so that every step reaches the model, its lines and poses.
@@ -71,10 +63,10 @@ class PartsReader {
   int require_joint(const std::string& name, JointType type, const char* role) const {
     const int j = model_.joint_index(name);
     if (j < 0)
-      src_.fail(0, "missing joint " + in_quotes(name) + " (the " + role + "; it must be " + type_name(type) + ")");
+      src_.fail(0, "missing joint " + in_quotes(name) + " (the " + role + "; it must be " + to_string(type) + ")");
     if (joint(j).type != type)
       src_.fail(index_.line_of_joint(name), "joint " + in_quotes(name) + " (the " + role + ") must be " +
-                                                type_name(type) + ", is " + type_name(joint(j).type));
+                                                to_string(type) + ", is " + to_string(joint(j).type));
     return j;
   }
 
