@@ -4,6 +4,7 @@
 #include "bench_targets.hpp"
 #include "mobmanip/analytic_ik.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/seeded_ik.hpp"
 
 namespace {
 
@@ -62,9 +63,11 @@ void BM_JacobianGeneralDh(benchmark::State& state) {
 }
 BENCHMARK(BM_JacobianGeneralDh);
 
-// One solve per iteration over the whole target set; success_rate by the independent FK check, and
-// median_us the median of the per-solve times (the distribution is skewed by the solves that restart).
-void run_ik(benchmark::State& state, mobmanip::IkTask task) {
+// One solve per iteration over the whole target set; success_rate by the independent FK check, median_us and
+// p99_us the median and 99th percentile of the per-solve times (the distribution is skewed by the solves
+// that restart); the benchmark's own time is the mean.
+template <class Solve>
+void run_ik(benchmark::State& state, mobmanip::IkTask task, Solve&& solve) {
   const auto& t = targets();
   mobmanip::IkOptions o;
   o.task = task;
@@ -75,33 +78,47 @@ void run_ik(benchmark::State& state, mobmanip::IkTask task) {
   times.reserve(static_cast<std::size_t>(state.max_iterations));
   for (auto _ : state) {
     mobmanip::IkResult<5> r;
-    times.push_back(mobmanip::bench::timed(
-        [&] { r = mobmanip::solve_ik(t.arm, t.pose[i], mobmanip::PaperArm::JointVector::Zero(), o); }));
+    times.push_back(
+        mobmanip::bench::timed([&] { r = solve(t.arm, t.pose[i], mobmanip::PaperArm::JointVector::Zero(), o); }));
     benchmark::DoNotOptimize(r);
     ok += r.ok() && mobmanip::bench::reaches(t.arm, r.q, t.pose[i], task == mobmanip::IkTask::Pose);
     iterations += r.iterations;
     ++n;
     if (++i == t.q.size()) i = 0;
   }
-  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+  mobmanip::bench::report_solves(state, ok, n, std::move(times));
   state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(n);
-  state.counters["median_us"] = mobmanip::bench::median_us(std::move(times));
 }
 
+// the general solver (no closed form)
+const auto general = [](const auto&... args) { return mobmanip::solve_ik(args...); };
+// seeded from the closed form (seeded_ik.hpp)
+const auto seeded = [](const auto&... args) { return mobmanip::solve_ik_seeded(args...); };
+
 void BM_IkPosition(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::Position);
+  run_ik(state, mobmanip::IkTask::Position, general);
 }
 BENCHMARK(BM_IkPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPositionAxis(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::PositionAxis);
+  run_ik(state, mobmanip::IkTask::PositionAxis, general);
 }
 BENCHMARK(BM_IkPositionAxis)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPose(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::Pose);
+  run_ik(state, mobmanip::IkTask::Pose, general);
 }
 BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPositionSeeded(benchmark::State& state) {
+  run_ik(state, mobmanip::IkTask::Position, seeded);
+}
+BENCHMARK(BM_IkPositionSeeded)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPoseSeeded(benchmark::State& state) {
+  run_ik(state, mobmanip::IkTask::Pose, seeded);
+}
+BENCHMARK(BM_IkPoseSeeded)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkAnalytic(benchmark::State& state) {
   const auto& t = targets();

@@ -76,8 +76,7 @@ void run_kdl_ik(benchmark::State& state, Solver& solver, bool orientation) {
     ++n;
     if (++i == goals.size()) i = 0;
   }
-  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
-  state.counters["median_us"] = mobmanip::bench::median_us(std::move(times));
+  mobmanip::bench::report_solves(state, ok, n, std::move(times));
 }
 
 void BM_KDL_IkNRJL(benchmark::State& state) {

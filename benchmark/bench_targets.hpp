@@ -4,6 +4,8 @@
 // seed), their FK poses as targets, each solved from q = 0 with tolerance 1e-6. Shared by our benchmarks
 // and KDL's.
 
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,12 +61,20 @@ double timed(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The median of the per-solve times (us), reported as the `median_us` counter.
-inline double median_us(std::vector<double> seconds) {
+/// The q-quantile (0..1) of the per-solve times (us): `median_us` (0.5) and `p99_us` (0.99) counters.
+inline double quantile_us(std::vector<double> seconds, double q) {
   if (seconds.empty()) return 0.0;
-  const auto mid = seconds.begin() + static_cast<std::ptrdiff_t>(seconds.size() / 2);
-  std::nth_element(seconds.begin(), mid, seconds.end());
-  return *mid * 1e6;
+  const auto k = static_cast<std::ptrdiff_t>(q * static_cast<double>(seconds.size() - 1) + 0.5);
+  const auto at = seconds.begin() + k;
+  std::nth_element(seconds.begin(), at, seconds.end());
+  return *at * 1e6;
+}
+
+/// The counters of an IK benchmark over the target set: success_rate, median_us and p99_us.
+inline void report_solves(benchmark::State& state, long ok, long n, std::vector<double> seconds) {
+  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+  state.counters["median_us"] = quantile_us(seconds, 0.5);
+  state.counters["p99_us"] = quantile_us(std::move(seconds), 0.99);
 }
 
 }  // namespace mobmanip::bench

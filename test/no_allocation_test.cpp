@@ -82,6 +82,7 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
         o.method = method;
         sink = sink + mobmanip::solve_ik(arm, target, Q::Zero(), o).q[0];
         sink = sink + mobmanip::solve_ik(chain, target, Q::Zero(), o).q[0];
+        sink = sink + mobmanip::solve_ik_seeded(arm, target, Q::Zero(), o).q[0];
       }
     }
     // restarts (an unreachable pose: every attempt fails) and the time-budget path
@@ -90,6 +91,7 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
     mobmanip::IkOptions restarts;
     restarts.max_attempts = 5;
     sink = sink + mobmanip::solve_ik(arm, tilted, Q::Zero(), restarts).q[1];
+    sink = sink + mobmanip::solve_ik_seeded(arm, tilted, Q::Zero(), restarts).q[1];  // its fallback
     restarts.max_attempts = 1000;
     restarts.time_budget_s = 1e-4;
     sink = sink + mobmanip::solve_ik(arm, tilted, Q::Zero(), restarts).q[1];

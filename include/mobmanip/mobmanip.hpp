@@ -13,4 +13,5 @@
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/rotation.hpp"
+#include "mobmanip/seeded_ik.hpp"
 #include "mobmanip/stability.hpp"
