@@ -23,7 +23,7 @@ void ArmLineTask::start(TaskContext& ctx) {
   auto in_frame = [&](const Eigen::Vector3d& p) { return world ? p : in_arm(ctx, p); };
   const Eigen::Vector3d from = has_from_ ? in_frame(from_) : (world ? s.tool : to_arm(ctx.model, s, s.tool));
   line_.begin(from, in_frame(to_), world, speed_);
-  started_ = true;
+  begun_ = true;
   phase_ = Phase::Move;
   phase_time_ = 0.0;
   if (!has_from_) {
@@ -98,7 +98,7 @@ TaskResult ArmLineTask::step(TaskContext& ctx) {
 }
 
 void ArmLineTask::overlays(const RoverModel& model, const RoverState& state, Polylines& lines) const {
-  if (started_) lines.push_back({line_.point_world(model, state, 0.0), line_.point_world(model, state, 1.0)});
+  if (begun_) lines.push_back({line_.point_world(model, state, 0.0), line_.point_world(model, state, 1.0)});
 }
 
 }  // namespace mobmanip::sim::tasks

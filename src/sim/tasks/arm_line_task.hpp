@@ -46,8 +46,8 @@ class ArmLineTask : public Task {
   double speed_, tolerance_;
 
   Phase phase_ = Phase::Move;
-  double phase_time_ = 0.0;  // s
-  bool started_ = false, no_start_solution_ = false;
+  double phase_time_ = 0.0;                         // s
+  bool begun_ = false, no_start_solution_ = false;  // the line is set up; its start had no IK solution
   JointMove to_start_;
   ToolLine line_;
   CartesianLine<5> plan_;
