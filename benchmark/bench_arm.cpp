@@ -66,9 +66,8 @@ BENCHMARK(BM_JacobianGeneralDh);
 // One solve per iteration over the whole target set; success_rate by the independent FK check, median_us and
 // p99_us the median and 99th percentile of the per-solve times (the distribution is skewed by the solves
 // that restart); the benchmark's own time is the mean.
-template <class Solve>
-void run_ik(benchmark::State& state, mobmanip::IkTask task, Solve&& solve) {
-  const auto& t = targets();
+template <class Model, class Solve>
+void run_ik(benchmark::State& state, const mobmanip::bench::TargetSet<Model>& t, mobmanip::IkTask task, Solve&& solve) {
   mobmanip::IkOptions o;
   o.task = task;
   o.tolerance = mobmanip::bench::kTolerance;
@@ -77,9 +76,8 @@ void run_ik(benchmark::State& state, mobmanip::IkTask task, Solve&& solve) {
   std::vector<double> times;
   times.reserve(static_cast<std::size_t>(state.max_iterations));
   for (auto _ : state) {
-    mobmanip::IkResult<5> r;
-    times.push_back(
-        mobmanip::bench::timed([&] { r = solve(t.arm, t.pose[i], mobmanip::PaperArm::JointVector::Zero(), o); }));
+    mobmanip::IkResult<Model::kDof> r;
+    times.push_back(mobmanip::bench::timed([&] { r = solve(t.arm, t.pose[i], Model::JointVector::Zero(), o); }));
     benchmark::DoNotOptimize(r);
     ok += r.ok() && mobmanip::bench::reaches(t.arm, r.q, t.pose[i], task == mobmanip::IkTask::Pose);
     iterations += r.iterations;
@@ -96,29 +94,40 @@ const auto general = [](const auto&... args) { return mobmanip::solve_ik(args...
 const auto seeded = [](const auto&... args) { return mobmanip::solve_ik_seeded(args...); };
 
 void BM_IkPosition(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::Position, general);
+  run_ik(state, targets(), mobmanip::IkTask::Position, general);
 }
 BENCHMARK(BM_IkPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPositionAxis(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::PositionAxis, general);
+  run_ik(state, targets(), mobmanip::IkTask::PositionAxis, general);
 }
 BENCHMARK(BM_IkPositionAxis)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPose(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::Pose, general);
+  run_ik(state, targets(), mobmanip::IkTask::Pose, general);
 }
 BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPositionSeeded(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::Position, seeded);
+  run_ik(state, targets(), mobmanip::IkTask::Position, seeded);
 }
 BENCHMARK(BM_IkPositionSeeded)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPoseSeeded(benchmark::State& state) {
-  run_ik(state, mobmanip::IkTask::Pose, seeded);
+  run_ik(state, targets(), mobmanip::IkTask::Pose, seeded);
 }
 BENCHMARK(BM_IkPoseSeeded)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+// the general solver on other arms (bench_targets.hpp): a UR5-like 6-DOF arm and a 7-DOF arm
+void BM_IkPoseUr5(benchmark::State& state) {
+  run_ik(state, mobmanip::bench::ur5_targets(), mobmanip::IkTask::Pose, general);
+}
+BENCHMARK(BM_IkPoseUr5)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPose7Dof(benchmark::State& state) {
+  run_ik(state, mobmanip::bench::arm7_targets(), mobmanip::IkTask::Pose, general);
+}
+BENCHMARK(BM_IkPose7Dof)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkAnalytic(benchmark::State& state) {
   const auto& t = targets();

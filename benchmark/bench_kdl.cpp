@@ -15,13 +15,18 @@ namespace {
 using mobmanip::bench::kTargetCount;
 using mobmanip::bench::targets;
 
-KDL::Chain kdl_chain() {
+// KDL segment: joint rotation about z, then the DH frame: Rz(q) Tz(d) Tx(a) Rx(alpha)
+template <int N>
+KDL::Chain kdl_chain(const mobmanip::DhChain<N>& dh) {
   KDL::Chain chain;
-  for (const auto& j : targets().arm.chain().joints()) {
-    // KDL segment: joint rotation about z, then the DH frame: Rz(q) Tz(d) Tx(a) Rx(alpha)
+  for (const auto& j : dh.joints()) {
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(j.a, j.alpha, j.d, j.theta)));
   }
   return chain;
+}
+
+KDL::Chain kdl_chain() {
+  return kdl_chain(targets().arm.chain());
 }
 
 KDL::Frame to_kdl(const mobmanip::Frame& f) {
@@ -30,15 +35,17 @@ KDL::Frame to_kdl(const mobmanip::Frame& f) {
                     KDL::Vector(f.translation.x(), f.translation.y(), f.translation.z()));
 }
 
-mobmanip::PaperArm::JointVector from_kdl(const KDL::JntArray& q) {
-  mobmanip::PaperArm::JointVector v;
-  for (int i = 0; i < 5; ++i) v[i] = q(static_cast<unsigned>(i));
+template <int N>
+Eigen::Matrix<double, N, 1> from_kdl(const KDL::JntArray& q) {
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = q(static_cast<unsigned>(i));
   return v;
 }
 
-KDL::JntArray to_kdl(const mobmanip::PaperArm::JointVector& q) {
-  KDL::JntArray a(5);
-  for (int i = 0; i < 5; ++i) a(static_cast<unsigned>(i)) = q[i];
+template <int N>
+KDL::JntArray to_kdl(const Eigen::Matrix<double, N, 1>& q) {
+  KDL::JntArray a(N);
+  for (int i = 0; i < N; ++i) a(static_cast<unsigned>(i)) = q[i];
   return a;
 }
 
@@ -58,12 +65,11 @@ void BM_KDL_ForwardKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_KDL_ForwardKinematics);
 
-template <class Solver>
-void run_kdl_ik(benchmark::State& state, Solver& solver, bool orientation) {
-  const auto& t = targets();
+template <class Model, class Solver>
+void run_kdl_ik(benchmark::State& state, const mobmanip::bench::TargetSet<Model>& t, Solver& solver, bool orientation) {
   std::vector<KDL::Frame> goals;
   for (const auto& p : t.pose) goals.push_back(to_kdl(p));
-  KDL::JntArray q0(5), q(5);
+  KDL::JntArray q0(Model::kDof), q(Model::kDof);
   std::size_t i = 0;
   long ok = 0, n = 0;
   std::vector<double> times;
@@ -72,7 +78,7 @@ void run_kdl_ik(benchmark::State& state, Solver& solver, bool orientation) {
     int rc = 0;
     times.push_back(mobmanip::bench::timed([&] { rc = solver.CartToJnt(q0, goals[i], q); }));
     benchmark::DoNotOptimize(q);
-    ok += rc >= 0 && mobmanip::bench::reaches(t.arm, from_kdl(q), t.pose[i], orientation);
+    ok += rc >= 0 && mobmanip::bench::reaches(t.arm, from_kdl<Model::kDof>(q), t.pose[i], orientation);
     ++n;
     if (++i == goals.size()) i = 0;
   }
@@ -86,15 +92,20 @@ void BM_KDL_IkNRJL(benchmark::State& state) {
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainIkSolverVel_pinv vel(chain);
   KDL::ChainIkSolverPos_NR_JL solver(chain, lo, hi, fk, vel, 100, mobmanip::bench::kTolerance);
-  run_kdl_ik(state, solver, true);
+  run_kdl_ik(state, targets(), solver, true);
 }
 BENCHMARK(BM_KDL_IkNRJL)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 // KDL's Levenberg-Marquardt with task weights L (rows x y z rx ry rz).
-void run_kdl_lma(benchmark::State& state, const Eigen::Matrix<double, 6, 1>& L, bool orientation) {
-  const KDL::Chain chain = kdl_chain();
+template <class Model>
+void run_kdl_lma(benchmark::State& state, const mobmanip::bench::TargetSet<Model>& t, const KDL::Chain& chain,
+                 const Eigen::Matrix<double, 6, 1>& L, bool orientation) {
   KDL::ChainIkSolverPos_LMA solver(chain, L, mobmanip::bench::kTolerance);
-  run_kdl_ik(state, solver, orientation);
+  run_kdl_ik(state, t, solver, orientation);
+}
+
+void run_kdl_lma(benchmark::State& state, const Eigen::Matrix<double, 6, 1>& L, bool orientation) {
+  run_kdl_lma(state, targets(), kdl_chain(), L, orientation);
 }
 
 void BM_KDL_IkLMA(benchmark::State& state) {
@@ -106,5 +117,18 @@ void BM_KDL_IkLMAPosition(benchmark::State& state) {
   run_kdl_lma(state, (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, 0, 0, 0).finished(), false);
 }
 BENCHMARK(BM_KDL_IkLMAPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+// the other arms of bench_targets.hpp, 6D, as BM_IkPoseUr5 / BM_IkPose7Dof
+void BM_KDL_IkLMAUr5(benchmark::State& state) {
+  const auto& t = mobmanip::bench::ur5_targets();
+  run_kdl_lma(state, t, kdl_chain(t.arm), Eigen::Matrix<double, 6, 1>::Ones(), true);
+}
+BENCHMARK(BM_KDL_IkLMAUr5)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_KDL_IkLMA7Dof(benchmark::State& state) {
+  const auto& t = mobmanip::bench::arm7_targets();
+  run_kdl_lma(state, t, kdl_chain(t.arm), Eigen::Matrix<double, 6, 1>::Ones(), true);
+}
+BENCHMARK(BM_KDL_IkLMA7Dof)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

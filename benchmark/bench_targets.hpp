@@ -7,8 +7,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "mobmanip/detail/random.hpp"
@@ -19,31 +21,82 @@ namespace mobmanip::bench {
 inline constexpr int kTargetCount = 10000;
 inline constexpr double kTolerance = 1e-6;
 
+/// A model, random configurations within its limits and their FK poses (reachable 6D targets).
+template <class Model>
 struct TargetSet {
-  PaperArm arm;
-  std::vector<PaperArm::JointVector> q;  // the configurations
-  std::vector<Frame> pose;               // FK of each: reachable 6D targets
+  Model arm;
+  std::vector<typename Model::JointVector> q;  // the configurations
+  std::vector<Frame> pose;                     // FK of each
 };
 
-inline const TargetSet& targets() {
-  static const TargetSet set = [] {
-    TargetSet s;
-    detail::SplitMix64 rng(20261213);
-    const auto lo = s.arm.lower_limits(), hi = s.arm.upper_limits();
-    for (int k = 0; k < kTargetCount; ++k) {
-      PaperArm::JointVector q;
-      for (int i = 0; i < 5; ++i) q[i] = rng.uniform(lo[i], hi[i]);
-      s.q.push_back(q);
-      s.pose.push_back(s.arm.tool_pose(q));
-    }
-    return s;
-  }();
+/// kTargetCount configurations drawn uniformly within the limits of `model` (SplitMix64 with `seed`).
+template <class Model>
+TargetSet<Model> make_targets(const Model& model, std::uint64_t seed) {
+  TargetSet<Model> s{model, {}, {}};
+  detail::SplitMix64 rng(seed);
+  const auto lo = model.lower_limits(), hi = model.upper_limits();
+  for (int k = 0; k < kTargetCount; ++k) {
+    typename Model::JointVector q;
+    for (int i = 0; i < Model::kDof; ++i) q[i] = rng.uniform(lo[i], hi[i]);
+    s.q.push_back(q);
+    s.pose.push_back(model.tool_pose(q));
+  }
+  return s;
+}
+
+/// The reference chain's targets (the protocol's seed).
+inline const TargetSet<PaperArm>& targets() {
+  static const TargetSet<PaperArm> set = make_targets(PaperArm{}, 20261213);
+  return set;
+}
+
+/// \brief A UR5-like 6-DOF arm (its published standard DH table), every joint limited to +-pi.
+inline DhChain<6> ur5_chain() {
+  constexpr double kHalfPi = 1.57079632679489661923;
+  const double d[6] = {0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823};
+  const double a[6] = {0.0, -0.425, -0.39225, 0.0, 0.0, 0.0};
+  const double alpha[6] = {kHalfPi, 0.0, 0.0, kHalfPi, -kHalfPi, 0.0};
+  std::array<DhJoint, 6> j{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    j[i].d = d[i];
+    j[i].a = a[i];
+    j[i].alpha = alpha[i];
+    j[i].lower = -kPi;
+    j[i].upper = kPi;
+  }
+  return DhChain<6>(j);
+}
+
+/// \brief A 7-DOF arm (spherical shoulder and wrist, the layout of the KUKA LBR iiwa 7: d = 0.34, 0.4,
+/// 0.4, 0.126 m, twists -+90 deg), limits +-170 / +-120 deg alternating (+-175 deg for the last joint).
+inline DhChain<7> arm7_chain() {
+  constexpr double kHalfPi = 1.57079632679489661923;
+  const double d[7] = {0.34, 0.0, 0.4, 0.0, 0.4, 0.0, 0.126};
+  const double alpha[7] = {-kHalfPi, kHalfPi, kHalfPi, -kHalfPi, -kHalfPi, kHalfPi, 0.0};
+  const double limit_deg[7] = {170, 120, 170, 120, 170, 120, 175};
+  std::array<DhJoint, 7> j{};
+  for (std::size_t i = 0; i < 7; ++i) {
+    j[i].d = d[i];
+    j[i].alpha = alpha[i];
+    j[i].lower = -limit_deg[i] * kPi / 180.0;
+    j[i].upper = limit_deg[i] * kPi / 180.0;
+  }
+  return DhChain<7>(j);
+}
+
+inline const TargetSet<DhChain<6>>& ur5_targets() {
+  static const TargetSet<DhChain<6>> set = make_targets(ur5_chain(), 20261215);
+  return set;
+}
+inline const TargetSet<DhChain<7>>& arm7_targets() {
+  static const TargetSet<DhChain<7>> set = make_targets(arm7_chain(), 20261216);
   return set;
 }
 
 /// Independent success check used for every solver (ours and KDL's): FK of the answer within the protocol
 /// tolerance (1e-6 m, and 1e-6 rad when `orientation`; plus 1e-9 relative for FK's own rounding).
-inline bool reaches(const PaperArm& arm, const PaperArm::JointVector& q, const Frame& target, bool orientation) {
+template <class Model>
+bool reaches(const Model& arm, const typename Model::JointVector& q, const Frame& target, bool orientation) {
   constexpr double kCheck = kTolerance * (1.0 + 1e-9);
   const Frame f = arm.tool_pose(q);
   if ((f.translation - target.translation).norm() > kCheck) return false;
