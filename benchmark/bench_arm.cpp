@@ -4,6 +4,7 @@
 #include "bench_targets.hpp"
 #include "mobmanip/analytic_ik.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/paper_arm_batch.hpp"
 #include "mobmanip/seeded_ik.hpp"
 
 namespace {
@@ -34,6 +35,38 @@ void BM_ForwardKinematicsGeneralDh(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForwardKinematicsGeneralDh);
+
+// Throughput over the whole target set: the single FK in a loop, and the batched FK (paper_arm_batch.hpp);
+// the ns_per_pose counters compare.
+void BM_ForwardKinematicsLoop(benchmark::State& state) {
+  const auto& t = targets();
+  for (auto _ : state) {
+    for (const auto& q : t.q) {
+      mobmanip::Frame f = t.arm.tool_pose(q);
+      benchmark::DoNotOptimize(f);
+    }
+  }
+  state.counters["ns_per_pose"] = benchmark::Counter(static_cast<double>(state.iterations() * t.q.size()) * 1e-9,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ForwardKinematicsLoop)->Unit(benchmark::kMicrosecond);
+
+void BM_ForwardKinematicsBatch(benchmark::State& state) {
+  const auto& t = targets();
+  mobmanip::PaperArmBatch batch;
+  batch.resize(t.q.size());
+  for (std::size_t k = 0; k < t.q.size(); ++k) {
+    for (int i = 0; i < 5; ++i) batch.q[i][k] = t.q[k][i];
+  }
+  for (auto _ : state) {
+    mobmanip::tool_poses(t.arm, batch);
+    benchmark::DoNotOptimize(batch.p[0].data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["ns_per_pose"] = benchmark::Counter(static_cast<double>(state.iterations() * t.q.size()) * 1e-9,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ForwardKinematicsBatch)->Unit(benchmark::kMicrosecond);
 
 void BM_Jacobian(benchmark::State& state) {
   const auto& t = targets();

@@ -66,8 +66,12 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
   Q q;
   q << 0.3, -0.4, 1.1, 0.2, -0.7;
   const mobmanip::Frame target = arm.tool_pose(q);
+  mobmanip::PaperArmBatch batch;
+  batch.resize(19);  // allocates here, not in tool_poses
   volatile double sink = 0;
   const long n = allocations_of([&] {
+    mobmanip::tool_poses(arm, batch);
+    sink = sink + batch.p[0][18];
     mobmanip::DhData<5> data;
     PaperArm::Jacobian J;
     mobmanip::Frame f;

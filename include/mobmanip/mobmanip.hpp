@@ -10,6 +10,7 @@
 #include "mobmanip/ik.hpp"
 #include "mobmanip/joint_type.hpp"
 #include "mobmanip/paper_arm.hpp"
+#include "mobmanip/paper_arm_batch.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/rotation.hpp"
