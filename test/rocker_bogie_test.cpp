@@ -307,7 +307,9 @@ TEST(RockerBogieModel, InvalidGeometryIsReportedNotComputed) {
     EXPECT_FALSE(model.valid()) << k;
     EXPECT_EQ(mobmanip::wheel_commands_from_twist(model, twist).status, mobmanip::WheelStatus::InvalidInput) << k;
     std::array<double, mobmanip::kWheelCount> zero{};
-    EXPECT_TRUE(std::isnan(mobmanip::twist_from_wheels(model, zero, zero).twist.x())) << k;
+    const mobmanip::WheelOdometry odo = mobmanip::twist_from_wheels(model, zero, zero);
+    EXPECT_TRUE(std::isnan(odo.twist.x())) << k;
+    for (const auto& s : odo.slip) EXPECT_TRUE(s.array().isNaN().all()) << k;  // set, not left uninitialised
   }
   EXPECT_TRUE(mobmanip::RockerBogieModel(mobmanip::RockerBogieGeometry{}).valid());
 }

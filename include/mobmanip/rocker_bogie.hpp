@@ -256,6 +256,7 @@ inline WheelOdometry twist_from_wheels(const RockerBogieModel& model, const std:
   if (!model.valid()) {
     WheelOdometry bad;
     bad.twist.setConstant(std::numeric_limits<double>::quiet_NaN());
+    for (auto& s : bad.slip) s.setConstant(std::numeric_limits<double>::quiet_NaN());  // Eigen leaves them unset
     bad.slip_rms = std::numeric_limits<double>::quiet_NaN();
     return bad;
   }
