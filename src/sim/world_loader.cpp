@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
@@ -474,11 +475,16 @@ std::string find_world_file(const std::string& name, const std::string& installe
   std::error_code ec;
   if (fs::is_regular_file(name, ec)) return name;
   const fs::path p(name);
-  if (p.is_relative()) {
-    const fs::path local = fs::path("worlds") / p;
+  if (!p.is_relative()) return {};
+  // a name without an extension is also tried as NAME.world (--world stairs)
+  std::vector<fs::path> names{p};
+  if (!p.has_extension()) names.push_back(fs::path(name + ".world"));
+  for (const fs::path& n : names) {
+    if (n != p && fs::is_regular_file(n, ec)) return n.string();
+    const fs::path local = fs::path("worlds") / n;
     if (fs::is_regular_file(local, ec)) return local.string();
     if (!installed_dir.empty()) {
-      const fs::path inst = fs::path(installed_dir) / p;
+      const fs::path inst = fs::path(installed_dir) / n;
       if (fs::is_regular_file(inst, ec)) return inst.string();
     }
   }

@@ -427,8 +427,12 @@ TEST(WorldLoader, FindsWorldsByName) {
   EXPECT_EQ(find_world_file(source_path("worlds/flat.world"), ""), source_path("worlds/flat.world"));
   EXPECT_EQ(find_world_file("flat.world", source_path("worlds")), source_path("worlds") + "/flat.world");
   EXPECT_EQ(find_world_file("no_such.world", source_path("worlds")), "");
-  std::filesystem::current_path(source_path(""));  // ./worlds/ comes before the folder passed
+  EXPECT_EQ(find_world_file("flat", source_path("worlds")), source_path("worlds") + "/flat.world");  // NAME.world
+  EXPECT_EQ(find_world_file("no_such", source_path("worlds")), "");
+  EXPECT_EQ(find_world_file("flat.txt", source_path("worlds")), "");  // an extension is kept as given
+  std::filesystem::current_path(source_path(""));                     // ./worlds/ comes before the folder passed
   EXPECT_EQ(find_world_file("flat.world", "/elsewhere"), "worlds/flat.world");
+  EXPECT_EQ(find_world_file("flat", "/elsewhere"), "worlds/flat.world");
   std::filesystem::current_path(start);
 }
 

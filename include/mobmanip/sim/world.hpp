@@ -290,7 +290,8 @@ std::string world_parameters_text();
 /// "count" (lists), "applies_to", "help"}, ...]}; "default" is null where the URDF or the world decides it.
 std::string world_parameters_json();
 
-/// \brief Finds a world file: `name` as given, then in ./worlds/, then in `installed_dir`.
+/// \brief Finds a world file: `name` as given, then in ./worlds/, then in `installed_dir`; a relative
+/// name without an extension is then tried the same way as NAME.world.
 /// \return The path found, or an empty string.
 std::string find_world_file(const std::string& name, const std::string& installed_dir);
 
