@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, the Debian packages mobmanip needs that are not installed yet.
-# Usage: scripts/install_deps.sh [--with-video] [--with-kdl] [--with-plots]
+# Usage: scripts/install_deps.sh [--with-video] [--with-kdl] [--with-plots] [--with-python]
 #   --with-video  ffmpeg (rover_sim --video)
 #   --with-kdl    Orocos KDL (the benchmark baselines)
 #   --with-plots  matplotlib, numpy and Pillow for Python 3 (scripts/experiments/, scripts/render_arm_line.py;
 #                 pip users: pip install -r scripts/requirements.txt)
+#   --with-python the Python headers and venv (building the Python package: scripts/python_env.sh)
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config python3
@@ -16,6 +17,7 @@ for arg in "$@"; do
     --with-video) packages+=(ffmpeg) ;;
     --with-kdl) packages+=(liborocos-kdl-dev) ;;
     --with-plots) packages+=(python3-matplotlib python3-numpy python3-pil) ;;
+    --with-python) packages+=(python3-dev python3-venv) ;;
     *) echo "install_deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done

@@ -55,6 +55,21 @@ endif()
 add_test(NAME generate_rover COMMAND python3 ${PROJECT_SOURCE_DIR}/test/generate_rover_test.py)
 set_tests_properties(generate_rover PROPERTIES LABELS unit TIMEOUT 300)
 
+# the Python package (docs/python.md): each test/python/test_*.py under pytest, in the interpreter that
+# scripts/python_env.sh set up with the package built from this tree (scripts/test.sh passes it)
+set(MOBMANIP_PYTHON_TEST_INTERPRETER "" CACHE FILEPATH "A Python with the mobmanip package installed: runs test/python")
+if(MOBMANIP_PYTHON_TEST_INTERPRETER)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS python_tests)
+    get_filename_component(unit ${file} NAME_WE)
+    add_test(NAME python_${unit} COMMAND ${MOBMANIP_PYTHON_TEST_INTERPRETER} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(python_${unit} PROPERTIES LABELS python TIMEOUT 900)
+    if(TARGET rover_sim)  # the tests compare the package's runs with rover_sim's
+      set_tests_properties(python_${unit} PROPERTIES ENVIRONMENT "MOBMANIP_ROVER_SIM=$<TARGET_FILE:rover_sim>")
+    endif()
+  endforeach()
+endif()
+
 if(MOBMANIP_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(render)

@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -20,12 +19,11 @@
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/number_text.hpp"
 #include "mobmanip/sim/output_file.hpp"
-#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/run.hpp"
 #include "mobmanip/sim/world.hpp"
 
 #if MOBMANIP_HAVE_RENDER
-#include "mobmanip/render/frame_writer.hpp"
+#include "mobmanip/render/run_frame_sink.hpp"
 #endif
 
 #ifndef MOBMANIP_VERSION
@@ -203,20 +201,6 @@ bool parse_args(int argc, char** argv, Args& a) {
   return true;
 }
 
-// --world NAME: as given, in ./worlds/, then in the worlds/ of every data folder (package_path.hpp)
-std::string find_world(const std::string& name) {
-  std::string found = mobmanip::sim::find_world_file(name, "");
-  std::string searched = "as given, in ./worlds/";
-  for (const auto& dir : mobmanip::sim::data_directories()) {
-    if (!found.empty()) break;
-    const std::string worlds = (std::filesystem::path(dir) / "worlds").string();
-    found = mobmanip::sim::find_world_file(name, worlds);
-    searched += ", in " + worlds;
-  }
-  if (found.empty()) throw InputError("option --world: no world file '" + name + "' (looked " + searched + ")");
-  return found;
-}
-
 // the outputs' folders exist and take files before the run starts: a bad path is bad input (exit 2)
 void prepare_outputs(const Args& a) {
   mobmanip::sim::prepare_output_folder(a.render.frames_dir, "--frames");
@@ -230,78 +214,22 @@ void print_summary(const std::string& text) {
     throw OutputError(std::string("stdout: cannot write the summary: ") + std::strerror(errno ? errno : EIO));
 }
 
-// --camera: a built-in mode, else a <camera> of the world file (its eye, target and field of view)
-void select_camera(const std::string& world_path, mobmanip::sim::FrameOutputOptions& r) {
-  if (r.camera == "chase" || r.camera == "side" || r.camera == "top") return;
-  const mobmanip::sim::WorldDescription w = mobmanip::sim::load_world(world_path);
-  std::string names = "chase, side, top";
-  for (const auto& c : w.cameras) {
-    if (c.name == r.camera) {
-      r.fixed = true;
-      r.fixed_eye = c.eye;
-      r.fixed_target = c.target;
-      r.fov_deg = c.fov_deg;
-      return;
-    }
-    names += ", " + c.name;
-  }
-  throw InputError("option --camera: '" + r.camera + "' is not one of " + names + " (the built-in cameras and the " +
-                   "<camera> elements of " + world_path + ")");
-}
-
-#if MOBMANIP_HAVE_RENDER
-// the renderer's FrameWriter behind the simulator's FrameSink hook
-class RenderSink : public mobmanip::sim::FrameSink {
- public:
-  explicit RenderSink(const mobmanip::sim::FrameOutputOptions& o) : writer_(options(o)) {}
-  void begin(const mobmanip::sim::SceneDescription& scene) override {
-    const auto s = writer_.begin(scene);
-    if (s != mobmanip::render::RenderStatus::kOk) {
-      const std::string& why = writer_.message();
-      std::fprintf(stderr, "rover_sim: renderer: %s\n", why.empty() ? mobmanip::render::to_string(s) : why.c_str());
-    }
-  }
-  void frame(const mobmanip::sim::ScenePoses& poses) override { writer_.frame(poses); }
-  int end() override { return writer_.finish(); }
-
- private:
-  static mobmanip::render::FrameWriterOptions options(const mobmanip::sim::FrameOutputOptions& o) {
-    mobmanip::render::FrameWriterOptions w;
-    w.frames_dir = o.frames_dir;
-    w.video_path = o.video_path;
-    w.fps = o.fps;
-    w.render.width = o.width;
-    w.render.height = o.height;
-    if (o.fixed) {
-      w.camera.mode = mobmanip::render::CameraMode::kFixed;
-      w.camera.fixed_eye = o.fixed_eye;
-      w.camera.fixed_target = o.fixed_target;
-      w.camera.fov_y_deg = o.fov_deg;
-    } else {
-      mobmanip::render::parse_camera_mode(o.camera, &w.camera.mode);
-    }
-    return w;
-  }
-  mobmanip::render::FrameWriter writer_;
-};
-#endif
-
 }  // namespace
 
 int main(int argc, char** argv) {
   Args a;
   try {
     if (!parse_args(argc, argv, a)) return 0;
-    const std::string found = find_world(a.world);
+    const std::string found = mobmanip::sim::find_world(a.world, "option --world");
     a.run.world_path = found;
-    select_camera(found, a.render);
+    mobmanip::sim::select_world_camera(found, a.render);
     a.run.progress = !a.quiet;
     a.run.interrupt = &g_interrupt;
     a.run.fps = a.render.fps;
     std::unique_ptr<mobmanip::sim::FrameSink> sink;
     if (a.render.enabled()) {
 #if MOBMANIP_HAVE_RENDER
-      sink = std::make_unique<RenderSink>(a.render);
+      sink = std::make_unique<mobmanip::render::RunFrameSink>(a.render, "rover_sim");
       a.run.frame_sink = sink.get();
 #else
       throw InputError(std::string("option ") + (a.render.frames_dir.empty() ? "--video" : "--frames") +

@@ -22,6 +22,7 @@ add_library(mobmanip_render STATIC
   png_io.cpp
   primitives.cpp
   renderer.cpp
+  run_frame_sink.cpp
   scene_upload.cpp
   video_writer.cpp)
 add_library(mobmanip::render ALIAS mobmanip_render)

@@ -22,11 +22,21 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kPackagePrefix = "package://mobmanip/";
 
+std::vector<std::string>& added_directories() {
+  static std::vector<std::string> folders;
+  return folders;
+}
+
 }  // namespace
+
+void add_data_directory(const std::string& folder) {
+  added_directories().push_back(folder);
+}
 
 std::vector<std::string> data_directories() {
   std::vector<std::string> candidates;
   if (const char* env = std::getenv("MOBMANIP_DATA_DIR"); env && *env) candidates.emplace_back(env);
+  for (const auto& folder : added_directories()) candidates.push_back(folder);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) candidates.push_back((exe.parent_path().parent_path() / "share" / "mobmanip").string());

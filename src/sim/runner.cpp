@@ -39,16 +39,6 @@ double thread_cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-WorldDescription world_of(const RunOptions& opt) {
-  WorldDescription world = load_world(opt.world_path);
-  if (!opt.rover.empty()) world.rover.urdf = find_rover_urdf(opt.rover, "option --rover");
-  for (const auto& kv : opt.overrides) apply_world_override(world, kv.first, kv.second);
-  if (opt.duration >= 0.0) world.duration = opt.duration;
-  if (opt.seed >= 0) world.seed = static_cast<std::uint64_t>(opt.seed);
-  if (opt.dt > 0.0) world.physics.dt = opt.dt;
-  return world;
-}
-
 // the timing, final pose and goals of a finished run
 void fill_end(const Simulation& sim, const ControlLoop& loop, const Controller& controller, double wall_s, double cpu_s,
               RunSummary& sum) {
@@ -115,9 +105,37 @@ std::string summary_json(const RunSummary& s) {
   return o.str();
 }
 
+WorldDescription load_run_world(const RunOptions& opt) {
+  WorldDescription world = load_world(opt.world_path);
+  if (!opt.rover.empty()) world.rover.urdf = find_rover_urdf(opt.rover, "option --rover");
+  for (const auto& kv : opt.overrides) apply_world_override(world, kv.first, kv.second);
+  if (opt.duration >= 0.0) world.duration = opt.duration;
+  if (opt.seed >= 0) world.seed = static_cast<std::uint64_t>(opt.seed);
+  if (opt.dt > 0.0) world.physics.dt = opt.dt;
+  return world;
+}
+
+void select_world_camera(const std::string& world_path, FrameOutputOptions& r) {
+  if (r.camera == "chase" || r.camera == "side" || r.camera == "top") return;
+  const WorldDescription w = load_world(world_path);
+  std::string names = "chase, side, top";
+  for (const auto& c : w.cameras) {
+    if (c.name == r.camera) {
+      r.fixed = true;
+      r.fixed_eye = c.eye;
+      r.fixed_target = c.target;
+      r.fov_deg = c.fov_deg;
+      return;
+    }
+    names += ", " + c.name;
+  }
+  throw InputError("option --camera: '" + r.camera + "' is not one of " + names + " (the built-in cameras and the " +
+                   "<camera> elements of " + world_path + ")");
+}
+
 RunSummary run_simulation(const RunOptions& opt) {
   using Clock = std::chrono::steady_clock;
-  const WorldDescription world = world_of(opt);
+  const WorldDescription world = load_run_world(opt);
   RoverModel model = load_rover_model(world.rover.urdf);
   Simulation sim(world, model);
   MissionController mission;

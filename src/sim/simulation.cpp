@@ -35,9 +35,9 @@ void ode_init_once() {
 // the ODE world with the world file's gravity (tilted on a slope) and solver settings
 physics::WorldHandle make_world(const WorldDescription& world) {
   ode_init_once();
-  // quickstep reorders its constraint rows with ODE's process-wide random generator: reseed it so that a
-  // run does not depend on what ran before it in the same process (two Simulations stepped in turn in
-  // one process still share it)
+  // quickstep reorders its constraint rows with ODE's process-wide random generator: seeded here, and
+  // each Simulation keeps its own generator state across its steps (Impl::step), so that a run depends
+  // neither on what ran before it nor on other Simulations stepped in turn in the same process
   dRandSetSeed(static_cast<unsigned long>(world.seed));
   physics::WorldHandle w(dWorldCreate());
   const auto& ph = world.physics;
@@ -86,6 +86,7 @@ struct Simulation::Impl {
   RoverState state;
   StepTiming timing;
   long step_count = 0;
+  unsigned long rand_seed = 0;  // ODE's random generator state between this simulation's steps
 
   Impl(const WorldDescription& w, const RoverModel& m)
       : world(w),
@@ -102,6 +103,7 @@ struct Simulation::Impl {
     command.steer.fill(0.0);
     command.arm_q = state.arm_q;
     command.arm_qd = ArmVector::Zero(state.arm_q.size());
+    rand_seed = dRandGetSeed();
   }
 
   void step() {
@@ -110,7 +112,9 @@ struct Simulation::Impl {
     actuators.apply(command, readout.joints().positions(), world.physics.dt);
     contacts.collide(rover, terrain);
     const auto t1 = Clock::now();
+    dRandSetSeed(rand_seed);
     dWorldQuickStep(ode_world.get(), world.physics.dt);
+    rand_seed = dRandGetSeed();
     contacts.clear();
     const auto t2 = Clock::now();
     ++step_count;

@@ -18,6 +18,7 @@
 
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "text.hpp"
 #include "world_element.hpp"
@@ -497,6 +498,19 @@ std::string find_world_file(const std::string& name, const std::string& installe
     }
   }
   return {};
+}
+
+std::string find_world(const std::string& name, const std::string& what) {
+  std::string found = find_world_file(name, "");
+  std::string searched = "as given, in ./worlds/";
+  for (const auto& dir : data_directories()) {
+    if (!found.empty()) break;
+    const std::string worlds = (fs::path(dir) / "worlds").string();
+    found = find_world_file(name, worlds);
+    searched += ", in " + worlds;
+  }
+  if (found.empty()) throw InputError(what + ": no world file '" + name + "' (looked " + searched + ")");
+  return found;
 }
 
 }  // namespace mobmanip::sim

@@ -211,6 +211,35 @@ TEST(Determinism, SameWorldTwiceInOneProcessGivesTheSameState) {
   EXPECT_EQ(a.arm_q, b.arm_q);
 }
 
+// Two Simulations stepped in turn (as vectorised environments do) each follow their solo run exactly,
+// although quickstep draws from ODE's one process-wide random generator.
+TEST(Determinism, SimulationsSteppedInTurnEachFollowTheirSoloRun) {
+  const WorldDescription first = load_world(source_path("worlds/rocks.world"));
+  WorldDescription second = first;
+  second.seed = first.seed + 1;
+  const RoverModel model = load_rover_model(first.rover.urdf);
+  auto solo = [&](const WorldDescription& world) {
+    Simulation sim(world, model);
+    MissionController ctl;
+    ctl.start(sim.model(), sim.world());
+    run_steps(sim, ctl, 3.0, [](const RoverState&) {});
+    return sim.state();
+  };
+  const RoverState a = solo(first), b = solo(second);
+  Simulation sa(first, model), sb(second, model);
+  MissionController ca, cb;
+  ca.start(sa.model(), sa.world());
+  cb.start(sb.model(), sb.world());
+  ControlLoop la(sa, ca), lb(sb, cb);
+  while (sa.state().time < a.time - 1e-9) {
+    la.step();
+    lb.step();
+  }
+  EXPECT_EQ(sa.state().body.translation, a.body.translation);
+  EXPECT_EQ(sb.state().body.translation, b.body.translation);
+  EXPECT_NE(a.body.translation, b.body.translation);
+}
+
 }  // namespace
 }  // namespace mobmanip::sim::test
 

@@ -10,11 +10,17 @@ namespace mobmanip::sim {
 
 /// \brief The folders that may hold the project's data, in the order they are searched:
 /// 1. `$MOBMANIP_DATA_DIR`, when set;
-/// 2. `<prefix>/share/mobmanip` beside the running executable (`<prefix>/bin/...`: a relocated install);
-/// 3. the source tree this library was built from (when it still exists);
-/// 4. the configured install prefix's `share/mobmanip`.
+/// 2. the folders added with add_data_directory(), in the order they were added;
+/// 3. `<prefix>/share/mobmanip` beside the running executable (`<prefix>/bin/...`: a relocated install);
+/// 4. the source tree this library was built from (when it still exists);
+/// 5. the configured install prefix's `share/mobmanip`.
 /// Only folders that exist are listed.
 std::vector<std::string> data_directories();
+
+/// \brief Adds a data folder for this process, searched after `$MOBMANIP_DATA_DIR` (e.g. the Python
+/// package's own copy of the data, which is not beside the interpreter). Not thread-safe against a
+/// concurrent data_directories(); call it once at start-up.
+void add_data_directory(const std::string& folder);
 
 /// True when `text` starts with `package://mobmanip/`.
 bool is_package_uri(const std::string& text);

@@ -51,6 +51,11 @@ struct FrameOutputOptions {
   bool enabled() const { return !frames_dir.empty() || !video_path.empty(); }
 };
 
+/// \brief Sets `output`'s camera from its name: chase, side and top stay as they are; another name must be a
+/// `<camera name>` of the world file, whose eye, target and field of view are copied (`fixed` set).
+/// \throws InputError "option --camera: 'NAME' is not one of ..." listing the cameras there are.
+void select_world_camera(const std::string& world_path, FrameOutputOptions& output);
+
 /// Everything a run takes. Negative numbers mean "as the world file says".
 struct RunOptions {
   std::string world_path;  ///< the world file (already looked up)
@@ -101,6 +106,11 @@ struct RunSummary {
   double mean_contacts = 0.0;               ///< contact points per step
   double max_differential_error_deg = 0.0;  ///< max |pitch - mean rocker world pitch| (deg), a physics check
 };
+
+/// \brief The world a run simulates: the world file, then `rover`, the overrides in order, duration, seed
+/// and dt from `options` (the rest of `options` is not read).
+/// \throws InputError for a bad world file, rover or override.
+WorldDescription load_run_world(const RunOptions& options);
 
 /// \brief Runs one simulation. \throws InputError for bad input (world file, URDF, --set values, an output
 /// path that cannot be created, a teleop task without an input device); OutputError when an output cannot

@@ -24,12 +24,12 @@ struct SceneMesh {
 
 /// One drawn object: a mesh placed in a body's frame.
 struct SceneObject {
-  int mesh = -1;                 ///< index into SceneDescription::meshes
-  int body = -1;                 ///< index into ScenePoses::bodies; -1 = static, placed by `local` in the world
-  Frame local;                   ///< the mesh frame in the body frame (or in the world when static)
+  int mesh = -1;  ///< index into SceneDescription::meshes
+  int body = -1;  ///< index into ScenePoses::bodies; -1 = static, placed by `local` in the world
+  Frame local;    ///< the mesh frame in the body frame (or in the world when static)
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
   bool cast_shadow = true;
-  bool grid_lines = false;       ///< draw the ground's 1 m grid on it too (stairs, ramps: steps read better)
+  bool grid_lines = false;  ///< draw the ground's 1 m grid on it too (stairs, ramps: steps read better)
 };
 
 /// Which diagonal cuts each grid cell (ix..ix+1, iy..iy+1) of a SceneHeightfield into two triangles.
@@ -48,10 +48,10 @@ enum class HeightfieldDiagonal {
 
 /// A heightfield on a regular grid, triangulated exactly as ODE's dGeomHeightfield splits each cell.
 struct SceneHeightfield {
-  int samples_x = 0, samples_y = 0;   ///< grid samples along world x and y
-  double size_x = 0.0, size_y = 0.0;  ///< m, extents
+  int samples_x = 0, samples_y = 0;                  ///< grid samples along world x and y
+  double size_x = 0.0, size_y = 0.0;                 ///< m, extents
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m, world position of the grid centre (z offset)
-  std::vector<float> heights;         ///< m, row-major: heights[iy * samples_x + ix]
+  std::vector<float> heights;                        ///< m, row-major: heights[iy * samples_x + ix]
   Eigen::Vector4f rgba{0.55f, 0.45f, 0.35f, 1.0f};
   HeightfieldDiagonal diagonal = HeightfieldDiagonal::kOde;  ///< how cells are cut (see the enum)
 };
@@ -61,19 +61,19 @@ struct SceneDescription {
   std::vector<SceneMesh> meshes;
   std::vector<SceneObject> objects;
   std::vector<SceneHeightfield> heightfields;
-  bool ground_plane = true;                            ///< an infinite plane z = 0 with a grid
-  Eigen::Vector3d sun_direction{-0.4, -0.3, -1.0};     ///< direction the light travels (world)
-  std::vector<std::string> body_names;                 ///< for ScenePoses::bodies
+  bool ground_plane = true;                         ///< an infinite plane z = 0 with a grid
+  Eigen::Vector3d sun_direction{-0.4, -0.3, -1.0};  ///< direction the light travels (world)
+  std::vector<std::string> body_names;              ///< for ScenePoses::bodies
 };
 
 /// The moving part of one frame: world pose of every body, plus optional overlay polylines.
 struct ScenePoses {
-  double time = 0.0;                                   ///< s
-  std::vector<Frame> bodies;                           ///< same order as SceneDescription::body_names
+  double time = 0.0;                                        ///< s
+  std::vector<Frame> bodies;                                ///< same order as SceneDescription::body_names
   std::vector<std::vector<Eigen::Vector3d>> overlay_lines;  ///< e.g. the planned ICR arc, the arm's target line
   std::vector<Eigen::Vector3f> overlay_rgb;  ///< colour of each overlay line (0..1); missing: the renderer's default
-  Eigen::Vector3d focus = Eigen::Vector3d::Zero();     ///< what chase / side / top cameras look at (rover body)
-  double focus_yaw = 0.0;                              ///< rad, heading of the focus (for the chase camera)
+  Eigen::Vector3d focus = Eigen::Vector3d::Zero();  ///< what chase / side / top cameras look at (rover body)
+  double focus_yaw = 0.0;                           ///< rad, heading of the focus (for the chase camera)
 };
 
 }  // namespace mobmanip::sim

@@ -299,4 +299,9 @@ std::string world_parameters_json();
 /// \return The path found, or an empty string.
 std::string find_world_file(const std::string& name, const std::string& installed_dir);
 
+/// \brief Finds a world file as `--world` does: find_world_file() with the `worlds/` folder of each data
+/// folder (package_path.hpp) in turn.
+/// \throws InputError "WHAT: no world file 'NAME' (looked as given, in ./worlds/, in ...)".
+std::string find_world(const std::string& name, const std::string& what);
+
 }  // namespace mobmanip::sim

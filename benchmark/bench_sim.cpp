@@ -1,0 +1,84 @@
+// The simulator's step time (docs/performance-sim.md): a physics step of each shipped world under its
+// mission, the step loop as a Python or C++ caller drives it (step + reading the state), and the cost of a
+// 1000-rock field against a 10-rock one in the same area. Real-time factor = 1 ms / (time per step).
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "mobmanip/sim/control_loop.hpp"
+#include "mobmanip/sim/controller.hpp"
+#include "mobmanip/sim/model_loader.hpp"
+#include "mobmanip/sim/package_path.hpp"
+#include "mobmanip/sim/run.hpp"
+#include "mobmanip/sim/simulation.hpp"
+#include "mobmanip/sim/world.hpp"
+
+namespace {
+
+using namespace mobmanip::sim;
+
+WorldDescription bench_world(const std::string& name, const std::string& rocks = "") {
+  RunOptions o;
+  o.world_path = find_world(name, "benchmark");
+  if (!rocks.empty()) o.overrides = {{"rocks.count", rocks}};
+  return load_run_world(o);
+}
+
+// the steps of a world under its mission, from t = 0 (the world is rebuilt when a run ends)
+void step_world(benchmark::State& state, const WorldDescription& world) {
+  const RoverModel model = load_rover_model(world.rover.urdf);
+  auto sim = std::make_unique<Simulation>(world, model);
+  auto mission = std::make_unique<MissionController>();
+  mission->start(sim->model(), sim->world());
+  auto loop = std::make_unique<ControlLoop>(*sim, *mission);
+  const long run_steps = static_cast<long>(world.duration / world.physics.dt);
+  for (auto _ : state) {
+    if (loop->steps() >= run_steps || mission->finished()) {
+      state.PauseTiming();
+      loop.reset();
+      sim = std::make_unique<Simulation>(world, model);
+      mission = std::make_unique<MissionController>();
+      mission->start(sim->model(), sim->world());
+      loop = std::make_unique<ControlLoop>(*sim, *mission);
+      state.ResumeTiming();
+    }
+    loop->step();
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(world.physics.dt * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_SimStep(benchmark::State& state, const char* world) {
+  step_world(state, bench_world(world));
+}
+BENCHMARK_CAPTURE(BM_SimStep, flat, "flat.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_SimStep, rocks, "rocks.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_SimStep, terrain, "terrain.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// 10 and 1000 rocks in the same field: with the grid broad phase the step should cost at most 2x
+void BM_SimStepRocks(benchmark::State& state) {
+  step_world(state, bench_world("rocks.world", std::to_string(state.range(0))));
+}
+BENCHMARK(BM_SimStepRocks)->Arg(10)->Arg(1000)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// what the Python package's step loop is compared with: one step with wheels commanded and the state read
+// (copied, as the binding does) on flat ground, no controller
+void BM_SimStepLoopFlat(benchmark::State& state) {
+  const WorldDescription world = bench_world("flat.world");
+  Simulation sim(world, load_rover_model(world.rover.urdf));
+  RoverCommand command;
+  command.wheel_rate.fill(2.0);
+  sim.set_command(command);
+  double x = 0.0;
+  for (auto _ : state) {
+    sim.step();
+    const RoverState copy = sim.state();
+    x += copy.body.translation.x();
+  }
+  benchmark::DoNotOptimize(x);
+}
+BENCHMARK(BM_SimStepLoopFlat)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+}  // namespace
