@@ -616,6 +616,9 @@ class FindRoverSimTest(unittest.TestCase):
         os.makedirs(os.path.join(self.tmp, "scripts"))
         self.sweep = os.path.join(self.tmp, "scripts", "sweep.py")
         shutil.copy(SWEEP, self.sweep)
+        # and the grid code it shares with the Python package
+        os.makedirs(os.path.join(self.tmp, "python", "mobmanip"))
+        shutil.copy(os.path.join(REPO, "python", "mobmanip", "sweep_grid.py"), os.path.join(self.tmp, "python", "mobmanip"))
         os.makedirs(os.path.join(self.tmp, "empty_path"))
         # no rover_sim on PATH either
         self.env = {k: v for k, v in os.environ.items() if k != "ROVER_SIM"}
