@@ -17,7 +17,7 @@ export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 jobs="$(nproc 2>/dev/null || echo 2)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1800 -E 'packaging|Performance|benchmark' -LE render
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1800 -E 'packaging|benchmark' -LE render
 # the renderer's tests run inside Mesa, whose software rasteriser (llvmpipe) frees some of LLVM's
 # allocations with the wrong call and leaks from drivers it unloads (no symbols left to suppress them by):
 # memory errors and undefined behaviour are still checked there, leaks and those mismatches are not
