@@ -4,6 +4,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 
 #include <cstdint>
@@ -21,6 +22,7 @@ namespace mobmanip::python {
 namespace {
 
 using Image = nb::ndarray<nb::numpy, std::uint8_t, nb::shape<-1, -1, 3>>;
+using Depth = nb::ndarray<nb::numpy, float, nb::shape<-1, -1>>;
 
 class Renderer {
  public:
@@ -47,6 +49,29 @@ class Renderer {
 
   Image render(Simulator& sim, const std::optional<std::string>& camera, nb::handle eye, nb::handle target,
                double fov_deg) {
+    draw(sim, camera, eye, target, fov_deg);
+    return read_rgb();
+  }
+
+  std::pair<Image, Depth> render_rgbd(Simulator& sim, const std::optional<std::string>& camera, nb::handle eye,
+                                      nb::handle target, double fov_deg) {
+    draw(sim, camera, eye, target, fov_deg);
+    Image rgb = read_rgb();
+    const std::size_t w = static_cast<std::size_t>(options_.width), h = static_cast<std::size_t>(options_.height);
+    auto* depth = new float[w * h];
+    nb::capsule owner(depth, [](void* p) noexcept { delete[] static_cast<float*>(p); });
+    if (renderer_->read_depth(depth) != render::RenderStatus::kOk)
+      throw nb::value_error(("render_rgbd: " + renderer_->message()).c_str());
+    return {rgb, Depth(depth, {h, w}, owner)};
+  }
+
+  int width() const { return options_.width; }
+  int height() const { return options_.height; }
+  std::string description() const { return context_->description(); }
+
+ private:
+  void draw(Simulator& sim, const std::optional<std::string>& camera, nb::handle eye, nb::handle target,
+            double fov_deg) {
     require_finite(fov_deg, "fov_deg");
     if (fov_deg <= 1.0 || fov_deg >= 179.0) throw nb::value_error("fov_deg: must be within (1, 179)");
     if (&sim != uploaded_ || sim.generation() != generation_) {  // a new world, or the same one reset
@@ -69,6 +94,9 @@ class Renderer {
       view = rig(mode).update(poses_);
     }
     renderer_->render(poses_, view);
+  }
+
+  Image read_rgb() {
     const std::size_t w = static_cast<std::size_t>(options_.width), h = static_cast<std::size_t>(options_.height);
     auto* rgb = new std::uint8_t[w * h * 3];
     nb::capsule owner(rgb, [](void* p) noexcept { delete[] static_cast<std::uint8_t*>(p); });
@@ -76,11 +104,6 @@ class Renderer {
     return Image(rgb, {h, w, 3}, owner);
   }
 
-  int width() const { return options_.width; }
-  int height() const { return options_.height; }
-  std::string description() const { return context_->description(); }
-
- private:
   static render::CameraMode parse_mode(const std::string& name) {
     render::CameraMode mode = render::CameraMode::kChase;
     if (!render::parse_camera_mode(name, &mode) || mode == render::CameraMode::kFixed)
@@ -127,6 +150,10 @@ void bind_render(nb::module_& m) {
            nb::arg("eye").none() = nb::none(), nb::arg("target").none() = nb::none(), nb::arg("fov_deg") = 50.0,
            "The frame of `sim` now: from `camera` (chase, side, top; default the Renderer's), or from a fixed "
            "`eye` looking at `target` (m, world) with a vertical field of view of fov_deg.")
+      .def("render_rgbd", &Renderer::render_rgbd, nb::arg("sim"), nb::arg("camera").none() = nb::none(),
+           nb::arg("eye").none() = nb::none(), nb::arg("target").none() = nb::none(), nb::arg("fov_deg") = 50.0,
+           "As render(), and the depth: (rgb, depth) with depth (height, width) float32, each pixel's distance "
+           "from the eye along the viewing direction (m), inf where nothing was drawn (the sky). Needs msaa=1.")
       .def_prop_ro("width", &Renderer::width)
       .def_prop_ro("height", &Renderer::height)
       .def_prop_ro("description", &Renderer::description, "The GL backend, version and renderer.");

@@ -2,6 +2,7 @@
 // pass (objects and terrain front to back, the ground plane, overlays, the sky), anti-aliasing, read-back.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "renderer_impl.hpp"
 
@@ -18,6 +19,7 @@ using detail::to_matrix;
 
 void Renderer::Impl::render(const sim::ScenePoses& poses, const CameraView& view) {
   stats = RenderStats{};
+  last_view = view;
   if (!context.make_current()) return;
   place_objects(poses);
   choose_terrain_levels(view, poses.focus);
@@ -232,7 +234,8 @@ void Renderer::Impl::draw_objects_and_terrain(const Frustum& f) {
 }
 
 void Renderer::Impl::draw_ground_plane(const CameraView& view) {
-  // a large quad under the camera target, pushed back so coincident terrain wins the depth test
+  // a large quad under the camera target; with heightfields it is pushed back so that coincident terrain
+  // wins the depth test (its depth, read_depth, is then biased), else its depth is exact
   const float extent = static_cast<float>(std::max(200.0, 0.8 * view.far_clip));
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
   model(0, 0) = model(1, 1) = extent;
@@ -240,11 +243,14 @@ void Renderer::Impl::draw_ground_plane(const CameraView& view) {
   model(1, 3) = std::round(static_cast<float>(view.target.y()));
   gl.UniformMatrix4fv(su.model, 1, GL_FALSE, model.data());
   set_albedo(Eigen::Vector4f(options.ground_rgb.x(), options.ground_rgb.y(), options.ground_rgb.z(), 1.0f));
-  gl.Enable(GL_POLYGON_OFFSET_FILL);
-  gl.PolygonOffset(1.0f, 4.0f);
+  const bool offset = !terrains.empty();
+  if (offset) {
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(1.0f, 4.0f);
+  }
   gl.BindVertexArray(ground_vao);
   gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  gl.Disable(GL_POLYGON_OFFSET_FILL);
+  if (offset) gl.Disable(GL_POLYGON_OFFSET_FILL);
   stats.triangles += 2;
 }
 
@@ -292,6 +298,35 @@ void Renderer::Impl::read_rgb(std::uint8_t* rgb) {
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   context.read_framebuffer(options.width, options.height, rgb);
+}
+
+RenderStatus Renderer::Impl::read_depth(float* metres) {
+  if (options.msaa_samples > 1) {
+    message = "read_depth: the depth buffer is multisampled (read it with msaa_samples = 1)";
+    return RenderStatus::kBadInput;
+  }
+  if (!context.make_current()) {
+    message = "read_depth: the GL context cannot be made current";
+    return RenderStatus::kContextFailed;
+  }
+  const int w = options.width, h = options.height;
+  depth_scratch.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_scratch.data());
+  // window depth d -> NDC z = 2 d - 1 -> distance along the view axis, inverting the perspective of
+  // projection_matrix(): z_eye = 2 n f / ((f + n) - z_ndc (f - n)); d = 1 is nothing drawn (the sky)
+  const double n = last_view.near_clip, f = last_view.far_clip;
+  for (int y = 0; y < h; ++y) {
+    const float* row = depth_scratch.data() + static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w);
+    float* out = metres + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (int x = 0; x < w; ++x) {
+      const double d = row[x];
+      out[x] = d >= 1.0 ? std::numeric_limits<float>::infinity()
+                        : static_cast<float>(2.0 * n * f / ((f + n) - (2.0 * d - 1.0) * (f - n)));
+    }
+  }
+  return RenderStatus::kOk;
 }
 
 }  // namespace mobmanip::render

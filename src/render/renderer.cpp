@@ -196,6 +196,9 @@ void Renderer::render(const sim::ScenePoses& poses, const CameraView& view) {
 void Renderer::read_rgb(std::uint8_t* rgb) {
   impl_->read_rgb(rgb);
 }
+RenderStatus Renderer::read_depth(float* metres) {
+  return impl_->read_depth(metres);
+}
 const RenderOptions& Renderer::options() const {
   return impl_->options;
 }

@@ -158,6 +158,9 @@ struct Renderer::Impl {
   // into the read-back buffer: resolve the samples, or edge-filter, or copy
   void resolve_frame();
   void read_rgb(std::uint8_t* rgb);
+  RenderStatus read_depth(float* metres);
+  CameraView last_view;              // the view of the last frame (its clip planes turn depth into metres)
+  std::vector<float> depth_scratch;  // window depth 0..1, bottom row first
 
   // ---- overlays (overlays.cpp) ----
   // Camera-facing ribbons, width in pixels, one quad per segment (a little longer to close the joints).

@@ -49,3 +49,18 @@ def test_bad_arguments(renderer):
         renderer.render(sim, eye=[1, 1, 1])
     with pytest.raises(ValueError, match="eye: not finite"):
         renderer.render(sim, eye=[np.nan, 0, 1], target=[0, 0, 0])
+
+
+def test_depth_is_the_distance_along_the_view_axis(renderer):
+    # a camera 3 m above flat ground, looking straight down 5 m beside the rover: the ground plane faces the
+    # eye, so its distance along the view axis is 3 m at every pixel (the ray lengths grow off-centre)
+    sim = mobmanip.Simulator("flat", controller=None)
+    spot = sim.state.position * [1, 1, 0] + [0, 5.0, 0]
+    rgb, depth = renderer.render_rgbd(sim, eye=spot + [0.001, 0, 3.0], target=spot, fov_deg=40)
+    assert depth.shape == (120, 160) and depth.dtype == np.float32 and rgb.shape == (120, 160, 3)
+    np.testing.assert_allclose(depth[10:110, 10:150], 3.0, rtol=2e-3)
+    # looking at the horizon: the sky is infinitely far, the ground below finite
+    _, horizon = renderer.render_rgbd(sim, eye=[0, -5, 0.5], target=[10, -5, 0.5], fov_deg=40)
+    assert np.isinf(horizon[0]).all() and np.isfinite(horizon[-1]).all()
+    with pytest.raises(ValueError, match="multisampled"):
+        mobmanip.Renderer(64, 64, msaa=4).render_rgbd(sim)

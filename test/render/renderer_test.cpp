@@ -88,15 +88,20 @@ class RendererTest : public ::testing::Test {
     return {s.r / 9, s.g / 9, s.b / 9};
   }
 
-  // Does the ray through pixel (px, py) hit the box? Built from the camera basis, independent of the GL path.
-  bool ray_hits_box(double px, double py) const {
+  // The unit ray through pixel (px, py), from the camera basis (independent of the GL path).
+  Eigen::Vector3d pixel_ray(double px, double py) const {
     const Eigen::Vector3d forward = (view_.target - view_.eye).normalized();
     const Eigen::Vector3d right = forward.cross(view_.up).normalized();
     const Eigen::Vector3d up = right.cross(forward);
     const double t = std::tan(0.5 * view_.fov_y);
     const double sx = (2.0 * px / kWidth - 1.0) * t * kWidth / kHeight;
     const double sy = (1.0 - 2.0 * py / kHeight) * t;
-    const Eigen::Vector3d d = (forward + sx * right + sy * up).normalized();
+    return (forward + sx * right + sy * up).normalized();
+  }
+
+  // Does the ray through pixel (px, py) hit the box? Built from the camera basis, independent of the GL path.
+  bool ray_hits_box(double px, double py) const {
+    const Eigen::Vector3d d = pixel_ray(px, py);
     double t0 = 0.0, t1 = 1e9;
     for (int a = 0; a < 3; ++a) {
       const double lo = kBoxCentre[a] - kBoxHalf[a], hi = kBoxCentre[a] + kBoxHalf[a];
@@ -141,6 +146,48 @@ TEST_F(RendererTest, SilhouetteIsWhereTheProjectionPutsIt) {
   EXPECT_GT(inside, 100);
   EXPECT_GT(outside, 10000);
   EXPECT_EQ(stats_.objects_drawn, 1);
+}
+
+// Depth: where a pixel's ray meets the ground plane z = 0, the distance along the view axis is the ray's
+// length to the plane times its cosine to the axis; the sky (rays above the horizon) is infinitely far.
+TEST_F(RendererTest, DepthIsTheGroundsDistanceAlongTheViewAxis) {
+  std::string error;
+  auto renderer = mr::Renderer::create(*context_, small_options(), &error);
+  ASSERT_TRUE(renderer) << error;
+  ASSERT_EQ(renderer->upload(scene_), mr::RenderStatus::kOk);
+  renderer->render(poses_, view_);
+  std::vector<float> depth(static_cast<std::size_t>(kWidth * kHeight));
+  ASSERT_EQ(renderer->read_depth(depth.data()), mr::RenderStatus::kOk) << renderer->message();
+  const Eigen::Vector3d forward = (view_.target - view_.eye).normalized();
+  int ground = 0, sky = 0;
+  for (int y = 0; y < kHeight; y += 7) {
+    for (int x = 0; x < kWidth; x += 7) {
+      const double cx = x + 0.5, cy = y + 0.5;
+      bool near_box = false;
+      for (double o : {-2.0, 0.0, 2.0}) near_box = near_box || ray_hits_box(cx + o, cy) || ray_hits_box(cx, cy + o);
+      if (near_box) continue;  // the box and its silhouette: the ground test is about the plane
+      const Eigen::Vector3d d = pixel_ray(cx, cy);
+      const float got = depth[static_cast<std::size_t>(y * kWidth + x)];
+      if (d.z() >= -1e-3) {
+        if (d.z() > 0.02) {
+          EXPECT_TRUE(std::isinf(got)) << x << ", " << y;
+          ++sky;
+        }
+        continue;
+      }
+      const double along_axis = (-view_.eye.z() / d.z()) * d.dot(forward);
+      if (along_axis > 0.5 * view_.far_clip) continue;
+      EXPECT_NEAR(got, along_axis, 2e-3 * along_axis) << x << ", " << y;
+      ++ground;
+    }
+  }
+  EXPECT_GT(ground, 100);
+  EXPECT_GT(sky, 10);
+  mr::RenderOptions msaa = small_options();
+  msaa.msaa_samples = 4;
+  auto multisampled = mr::Renderer::create(*context_, msaa, &error);
+  ASSERT_TRUE(multisampled) << error;
+  EXPECT_EQ(multisampled->read_depth(depth.data()), mr::RenderStatus::kBadInput);
 }
 
 TEST_F(RendererTest, SkyAboveGroundBelow) {

@@ -85,6 +85,13 @@ class Renderer {
   /// \brief Reads the last frame back.
   /// \param[out] rgb width * height * 3 bytes, top row first.
   void read_rgb(std::uint8_t* rgb);
+  /// \brief Reads the last frame's depth: each pixel's distance from the eye along the viewing direction
+  /// (m; the camera's z, not the ray length), +inf where nothing was drawn. Needs msaa_samples = 1. In a
+  /// scene with heightfields the ground plane is drawn pushed back (polygon offset) so that terrain level
+  /// with it wins: there the visible ground plane reads farther than it is; every other surface is exact.
+  /// \param[out] metres width * height floats, top row first (as read_rgb).
+  /// \return kOk; kBadInput (with message()) for a multisampled renderer.
+  RenderStatus read_depth(float* metres);
 
   const RenderOptions& options() const;
   const RenderStats& stats() const;
