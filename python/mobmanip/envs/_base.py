@@ -71,6 +71,7 @@ class RoverEnv(gym.Env):
         self._renderer = None
         self._rendered_sim = None
         self.elapsed = 0
+        self.position, self.rotation = np.zeros(3), np.eye(3)  # the body pose of the last observation
         self.distance = 0.0
         self.outcome = "running"
 
@@ -103,7 +104,7 @@ class RoverEnv(gym.Env):
     def step(self, action):
         a = self._action
         a[:] = action
-        np.clip(a, -1.0, 1.0, out=a)
+        np.minimum(np.maximum(a, -1.0, out=a), 1.0, out=a)  # the ufuncs: a third of np.clip's cost
         self._command(a)
         self.sim.step(self.frame_skip)
         self.elapsed += 1
@@ -119,8 +120,10 @@ class RoverEnv(gym.Env):
         return obs, float(reward), terminated, truncated, self._info()
 
     def _observation(self, state) -> np.ndarray:
+        # the body pose, read once per step (each read of a state array makes a new numpy array)
+        self.position, self.rotation = state.position, state.rotation
         self._observe(state, self._obs)
-        np.clip(self._obs, self._low, self._high, out=self._obs)
+        np.minimum(np.maximum(self._obs, self._low, out=self._obs), self._high, out=self._obs)
         return self._obs.copy()  # the caller may keep it: the buffer is reused next step
 
     def _info(self) -> Dict[str, Any]:
@@ -134,9 +137,9 @@ class RoverEnv(gym.Env):
             return reward + SUCCESS_BONUS, True, "success"
         return reward, False, "running"
 
-    @staticmethod
-    def tipped(state) -> bool:
-        return abs(state.roll) > TIP_ANGLE or abs(state.pitch) > TIP_ANGLE or state.rotation[2, 2] < 0.0
+    def tipped(self, state) -> bool:
+        """|roll| or |pitch| beyond TIP_ANGLE, or upside down."""
+        return abs(state.roll) > TIP_ANGLE or abs(state.pitch) > TIP_ANGLE or self.rotation[2, 2] < 0.0
 
     # --- rendering -----------------------------------------------------------------------------------
     def render(self):
@@ -203,10 +206,11 @@ class DrivingEnv(RoverEnv):
         return math.hypot(self.goal[0] - position[0], self.goal[1] - position[1])
 
     def _observe_drive(self, state, out: np.ndarray) -> None:
-        p, r = state.position, state.rotation
-        out[0:3] = (self.goal - p) @ r
-        out[3] = self.goal_distance(p)
-        out[4] = wrap_angle(math.atan2(self.goal[1] - p[1], self.goal[0] - p[0]) - state.yaw)
+        p, r, g = self.position, self.rotation, self.goal
+        out[0:3] = (g - p) @ r
+        dx, dy = g[0] - p[0], g[1] - p[1]
+        out[3] = math.hypot(dx, dy)
+        out[4] = wrap_angle(math.atan2(dy, dx) - state.yaw)
         out[5] = state.roll
         out[6] = state.pitch
         out[7:10] = state.linear_velocity @ r

@@ -30,7 +30,7 @@ class DriveRoughEnv(DrivingEnv):
 
     def _evaluate(self, state) -> Tuple[float, bool, str]:
         previous = self.distance
-        self.distance = self.goal_distance(state.position)
+        self.distance = self.goal_distance(self.position)
         return self._conclude(state, PROGRESS_GAIN * (previous - self.distance), self.distance < GOAL_TOLERANCE)
 
 

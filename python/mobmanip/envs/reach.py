@@ -37,7 +37,7 @@ class ArmTask:
         self.target = np.array(target, dtype=float)  # world
         self.q_target = np.array(state.arm_q)
         self._lower, self._upper = self.arm.lower, self.arm.upper
-        self.distance = float(np.linalg.norm(state.tool - self.target))
+        self.distance = math.dist(state.tool, self.target)
 
     def _move_arm(self, increments: np.ndarray):
         q = self.q_target
@@ -47,14 +47,14 @@ class ArmTask:
 
     def _observe_tool(self, state, out: np.ndarray, i: int) -> None:
         """Rows i..i+2: the tool point in the body frame; i+3..i+5: target minus tool, body frame."""
-        p, r = state.position, state.rotation
-        tool = state.tool
+        p, r = self.position, self.rotation
+        tool = self.tool = state.tool
         out[i:i + 3] = (tool - p) @ r
         out[i + 3:i + 6] = (self.target - tool) @ r
 
     def _evaluate_reach(self, state, reward_of_distance) -> Tuple[float, bool, str]:
         previous = self.distance
-        self.distance = float(np.linalg.norm(state.tool - self.target))
+        self.distance = math.dist(self.tool, self.target)
         return self._conclude(state, reward_of_distance(previous, self.distance), self.distance < self.reach_tolerance)
 
 
