@@ -3,7 +3,10 @@
 controller per environment, each run for N seeded episodes; prints one line per environment with its
 success rate and mean episode length.
 
-    python examples/python/baselines.py [--episodes N] [--env ID ...]
+    python examples/python/baselines.py [--episodes N] [--env ID ...] [--speed]
+
+``--speed`` also measures DriveRough's env steps per second (2000 steps of a constant action, 10 physics
+steps each) against the same commands stepped without the environment.
 
 - ReachTarget: the arm IK of the target through the measured body pose (mobmanip.arm_ik_world), then the
   joint targets servoed to it at the largest increment.
@@ -26,7 +29,7 @@ import numpy as np
 
 import mobmanip
 from mobmanip.envs import ENV_IDS
-from mobmanip.envs._base import ARM_STEP, MAX_CURVATURE
+from mobmanip.envs._base import ARM_STEP, MAX_CURVATURE, MAX_SPEED
 
 
 def pursuit(heading_error: float, distance: float) -> np.ndarray:
@@ -106,11 +109,37 @@ def run_episode(env, policy, seed: int):
             return bool(info["is_success"]), steps, info
 
 
+def measure_speed(steps: int = 2000) -> None:
+    env = gym.make("mobmanip/DriveRough-v0")
+    sim_env = env.unwrapped
+    action = np.array([0.6, 0.1], np.float32)
+    env.reset(seed=0)
+    wall, cpu = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        _, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            env.reset()
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    sim_env.reset(seed=0)
+    sim = sim_env.sim
+    command = mobmanip.drive_command(sim_env.model, 0.6 * MAX_SPEED, 0.1 * MAX_CURVATURE)
+    bare_wall, bare_cpu = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        sim.set_command(command)
+        sim.step(sim_env.frame_skip)
+    bare_wall, bare_cpu = time.perf_counter() - bare_wall, time.process_time() - bare_cpu
+    print(f"mobmanip/DriveRough-v0 speed: {steps / wall:.0f} env steps/s wall, {steps / cpu:.0f} by CPU time; "
+          f"the physics alone {steps / bare_wall:.0f} wall, {steps / bare_cpu:.0f} by CPU time", flush=True)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--episodes", type=int, default=10, help="seeded episodes per environment (seeds 0..N-1)")
     parser.add_argument("--env", nargs="*", default=list(ENV_IDS), choices=list(ENV_IDS))
+    parser.add_argument("--speed", action="store_true", help="also measure DriveRough's env steps per second")
     args = parser.parse_args(argv)
+    if args.speed:
+        measure_speed()
     for env_id in args.env:
         env = gym.make(env_id)
         start = time.perf_counter()
