@@ -73,7 +73,7 @@ class ReachTargetEnv(ArmTask, RoverEnv):
         p, r = state.position, state.rotation
         rng = self.np_random
         low, high = np.maximum(SAMPLE_LOW, self.arm.lower), np.minimum(SAMPLE_HIGH, self.arm.upper)
-        while True:
+        for _ in range(10000):  # nearly every draw is kept on flat ground
             q = rng.uniform(low, high)
             body = self.arm.points(q)
             world = p + body @ r.T
@@ -83,6 +83,7 @@ class ReachTargetEnv(ArmTask, RoverEnv):
             if np.all(world[1:, 2] - ground[1:] > MIN_CLEARANCE) and not inside:
                 self.target_q = q
                 return world[-1]
+        raise RuntimeError("no arm configuration clear of the ground and the body: is the rover upright?")
 
     def _begin(self, state) -> None:
         self._begin_arm(state, self.sample_target(state))
