@@ -142,6 +142,14 @@ def test_drive_baseline_reaches_the_goal():
     assert math.hypot(p[0] - env.goal[0], p[1] - env.goal[1]) < 0.25
 
 
+def test_drive_reach_baseline_puts_the_tool_on_the_target():
+    env, success, steps, info = baseline_episode("mobmanip/DriveReach-v0", 1)
+    assert success and steps < env.max_episode_steps
+    assert np.linalg.norm(env.sim.state.tool - env.target) < 0.03
+    # the base had to move: the target started 2.5 m or more away, beyond the arm's reach of about 1 m
+    assert math.hypot(*(env.sim.state.position[:2] - env.target[:2])) < 1.2
+
+
 def test_climb_baseline_ends_on_top_of_the_step():
     env, success, _, info = baseline_episode("mobmanip/ClimbStep-v0", 3)
     assert success
