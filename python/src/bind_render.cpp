@@ -74,10 +74,9 @@ class Renderer {
             double fov_deg) {
     require_finite(fov_deg, "fov_deg");
     if (fov_deg <= 1.0 || fov_deg >= 179.0) throw nb::value_error("fov_deg: must be within (1, 179)");
-    if (&sim != uploaded_ || sim.generation() != generation_) {  // a new world, or the same one reset
+    if (sim.generation() != generation_) {  // another simulator, or the same one reset
       if (renderer_->upload(sim.simulation().scene()) != render::RenderStatus::kOk)
         throw std::runtime_error("renderer: " + renderer_->message());
-      uploaded_ = &sim;
       generation_ = sim.generation();
       rigs_reset();
     }
@@ -130,7 +129,6 @@ class Renderer {
   render::RenderOptions options_;
   render::CameraMode mode_ = render::CameraMode::kChase;
   std::unique_ptr<render::CameraRig> rigs_[3];  // chase, side, top: each smoothed in simulated time
-  const Simulator* uploaded_ = nullptr;
   long generation_ = -1;
   sim::ScenePoses poses_;
 };

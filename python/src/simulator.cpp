@@ -89,7 +89,8 @@ void Simulator::build() {
   loop_.reset();
   sim_.reset();
   sim_ = std::make_unique<sim::Simulation>(world_, model_);
-  ++generation_;
+  static long built = 0;  // under the GIL: unique over every Simulator of the process
+  generation_ = ++built;
   command_ = sim::RoverCommand{};
   command_.arm_q = sim_->state().arm_q;
   command_.arm_qd = sim::ArmVector::Zero(command_.arm_q.size());

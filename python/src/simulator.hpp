@@ -67,7 +67,8 @@ class Simulator {
   const sim::WorldDescription& world() const { return world_; }
   const std::string& world_path() const { return world_path_; }
   long long seed() const { return static_cast<long long>(world_.seed); }
-  /// Counts the Simulations built (reset() adds one): a renderer re-uploads the scene when it changes.
+  /// A number no other Simulation of the process has had (reset() makes a new one): a renderer re-uploads
+  /// the scene when it changes.
   long generation() const { return generation_; }
   /// The controller's goals so far (empty without a controller).
   std::vector<sim::GoalReport> goals() const {

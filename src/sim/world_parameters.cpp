@@ -118,8 +118,8 @@ SchemaRow degrees(const char* key, double lo, double hi, const std::string& help
   return row(key, T::Number, "deg", lo, hi, help, std::move(p), kDegToRad);
 }
 // a seed: an integer in [0, 2^31 - 1]
-SchemaRow seed(const std::string& help, Place p) {
-  return integer(kNoKey, 0, 2147483647, help, std::move(p));
+SchemaRow seed(const char* key, const std::string& help, Place p) {
+  return integer(key, 0, 2147483647, help, std::move(p));
 }
 
 // a --set key that is not one attribute: `set` gets the checked value
@@ -197,7 +197,7 @@ std::vector<SchemaRow> solver_rows() {
   const ContactSettings ct;
   return {
       number(kNoKey, "s", 0.0, 1e6, "run length", of_world("world", "duration", &W::duration)),
-      seed("base seed, mixed into every random element", of_world("world", "seed", &W::seed)),
+      seed(kNoKey, "base seed, mixed into the rock placement", of_world("world", "seed", &W::seed)),
       number("physics.dt", "s", kMinDt, kMaxDt, "physics step", physics("dt", &P::dt)),
       integer("physics.iterations", 1, 500, "quickstep solver iterations", physics("iterations", &P::iterations)),
       number("physics.sor", "", 0.1, 2.0, "quickstep over-relaxation", physics("sor", &P::sor)),
@@ -263,7 +263,7 @@ std::vector<SchemaRow> terrain_rows() {
           integer("rocks.count", 0, kMaxStaticRocks,
                   "rocks of every rock field (a dynamic field takes at most " + std::to_string(kMaxDynamicRocks) + ")",
                   rocks("count", &RockField::count))),
-      seed("rock placement seed", rocks("seed", &RockField::seed)),
+      seed(kNoKey, "rock placement seed", rocks("seed", &RockField::seed)),
       number(kNoKey, "kg/m^3", 1.0, 1e5, "rock density", rocks("density", &RockField::density)),
       number(kNoKey, "", 0.0, 0.9, "fraction of a static rock's height below the terrain",
              rocks("embed", &RockField::embed)),
@@ -280,7 +280,8 @@ std::vector<SchemaRow> terrain_rows() {
       number(kNoKey, "m", 1e-3, 1e4, "wavelength of the coarsest noise octave",
              heightfield("feature", &HeightfieldSpec::feature)),
       integer(kNoKey, 1, 8, "noise octaves", heightfield("octaves", &HeightfieldSpec::octaves)),
-      seed("noise seed", heightfield("seed", &HeightfieldSpec::seed)),
+      seed("terrain.seed", "noise seed of every heightfield (the world seed does not change the terrain)",
+           heightfield("seed", &HeightfieldSpec::seed)),
       number(kNoKey, "m", 0.0, 1e4, "radius around the spawn where the noise fades to 0",
              heightfield("flat_radius", &HeightfieldSpec::flat_radius)),
   };

@@ -64,3 +64,11 @@ def test_depth_is_the_distance_along_the_view_axis(renderer):
     assert np.isinf(horizon[0]).all() and np.isfinite(horizon[-1]).all()
     with pytest.raises(ValueError, match="multisampled"):
         mobmanip.Renderer(64, 64, msaa=4).render_rgbd(sim)
+
+
+def test_a_new_simulator_is_uploaded_even_where_an_old_one_was(renderer):
+    # the renderer knows simulators by a number none other has had, not by their address
+    a = renderer.render(mobmanip.Simulator("flat", controller=None), camera="top")
+    for _ in range(3):  # freed and rebuilt: the same address is likely, the scene must still be new
+        b = renderer.render(mobmanip.Simulator("rocks", seed=5), camera="top")
+    assert not np.array_equal(a, b)

@@ -155,3 +155,12 @@ def test_bad_input_raises_with_the_value_named(tmp_path):
         mobmanip.Simulator("flat", controller=42)
     with pytest.raises(ValueError, match="seed: must be >= 0"):
         mobmanip.Simulator("flat", seed=-3)
+
+
+def test_the_terrain_follows_its_own_seed_and_not_the_worlds():
+    base = mobmanip.Simulator("terrain", controller=None)
+    points = [(5.0, 1.5), (9.0, -1.0), (-4.0, 6.0)]
+    heights = [base.terrain_height(x, y) for x, y in points]
+    assert heights == [mobmanip.Simulator("terrain", seed=99).terrain_height(x, y) for x, y in points]
+    other = mobmanip.Simulator("terrain", terrain__seed=8)
+    assert all(abs(h - other.terrain_height(x, y)) > 1e-6 for h, (x, y) in zip(heights, points))

@@ -69,7 +69,6 @@ class RoverEnv(gym.Env):
         self.arm: Optional[ArmChain] = None
         self._overrides: Optional[Dict[str, Any]] = None
         self._renderer = None
-        self._rendered_sim = None
         self.elapsed = 0
         self.position, self.rotation = np.zeros(3), np.eye(3)  # the body pose of the last observation
         self.distance = 0.0
@@ -147,14 +146,10 @@ class RoverEnv(gym.Env):
             return None
         if self._renderer is None:
             self._renderer = _mobmanip.Renderer(self.width, self.height)
-        # keeps the simulator last drawn alive, so that a new one (a new world) never takes its address,
-        # by which the renderer knows that it must upload the scene again
-        self._rendered_sim = self.sim
         return self._renderer.render(self.sim, camera="chase")
 
     def close(self) -> None:
         self._renderer = None
-        self._rendered_sim = None
         super().close()
 
     # --- hooks ---------------------------------------------------------------------------------------
