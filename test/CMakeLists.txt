@@ -68,6 +68,10 @@ if(MOBMANIP_PYTHON_TEST_INTERPRETER)
       set_tests_properties(python_${unit} PROPERTIES ENVIRONMENT "MOBMANIP_ROVER_SIM=$<TARGET_FILE:rover_sim>")
     endif()
   endforeach()
+  # the example that runs a scripted baseline through every environment
+  add_test(NAME python_example_baselines
+           COMMAND ${MOBMANIP_PYTHON_TEST_INTERPRETER} ${PROJECT_SOURCE_DIR}/examples/python/baselines.py --episodes 2)
+  set_tests_properties(python_example_baselines PROPERTIES LABELS python TIMEOUT 900)
 endif()
 
 if(MOBMANIP_BUILD_SIM)
