@@ -15,6 +15,8 @@ nanobind_add_module(_mobmanip NB_STATIC
   src/errors.cpp
   src/bind_frame.cpp
   src/bind_kinematics.cpp
+  src/bind_kinematics_ik.cpp
+  src/bind_kinematics_batch.cpp
   src/bind_mobile.cpp
   src/bind_sim.cpp
   src/simulator.cpp
