@@ -1,8 +1,10 @@
 // Batched FK, Jacobians and IK: numpy arrays in and out, loops in C++ without the GIL. The paper's arm's FK
 // goes through the SIMD kernel of paper_arm_batch.hpp, chunk by chunk (the transposes stay in cache).
 
-// nanobind_add_module compiles the extension with -Os (after -O3); the batched loops and the SIMD kernel are compiled
-// with -O3 as in the C++ library (with -Os the FK kernel does not vectorise and runs about three times slower).
+// nanobind_add_module compiles the extension with -Os (after -O3); this file is compiled with -O3 so that the
+// SIMD kernel of the batched FK (always inlined into paper_arm_batch.hpp's tool_poses_*, which only this file
+// uses) vectorises as in the C++ library: with -Os it runs about three times slower. Inline functions shared
+// with the other binding files (DhChain::apply_joint, the IK solver) may still come from their -Os copies.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("O3")
 #endif

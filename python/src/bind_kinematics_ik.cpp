@@ -2,8 +2,8 @@
 // the closed-form-seeded solver, the closed form (solve_pose, solve_position_pitch) and the Cartesian
 // straight-line planners (continuation and search, Fig. 12).
 
-// nanobind_add_module compiles the extension with -Os (after -O3); the IK solvers and line planners are compiled with
-// -O3 as in the C++ library (with -Os the FK kernel does not vectorise and runs several times slower).
+// nanobind_add_module compiles the extension with -Os (after -O3); the IK solvers and line planners, whose
+// templates are instantiated here, are compiled with -O3 (bind_kinematics_batch.cpp says why and what remains).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("O3")
 #endif
