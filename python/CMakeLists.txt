@@ -10,7 +10,8 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_mobmanip NB_STATIC
+# NOMINSIZE: nanobind builds for size (-Os) otherwise, which makes the kinematics kernels 3-7x slower
+nanobind_add_module(_mobmanip NB_STATIC NOMINSIZE
   src/module.cpp
   src/errors.cpp
   src/bind_frame.cpp

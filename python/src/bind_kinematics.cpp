@@ -2,6 +2,8 @@
 // ChainJoint / JointChain (URDF form, 1..7 joints), PaperArmParameters / PaperArm (closed forms), each with
 // FK and Jacobians. IK and straight lines: bind_kinematics_ik.cpp; batched forms: bind_kinematics_batch.cpp.
 
+#include "bind_kinematics.hpp"
+
 #include <nanobind/eigen/dense.h>
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/array.h>

@@ -1,14 +1,6 @@
 // Batched FK, Jacobians and IK: numpy arrays in and out, loops in C++ without the GIL. The paper's arm's FK
 // goes through the SIMD kernel of paper_arm_batch.hpp, chunk by chunk (the transposes stay in cache).
 
-// nanobind_add_module compiles the extension with -Os (after -O3); this file is compiled with -O3 so that the
-// SIMD kernel of the batched FK (always inlined into paper_arm_batch.hpp's tool_poses_*, which only this file
-// uses) vectorises as in the C++ library: with -Os it runs about three times slower. Inline functions shared
-// with the other binding files (DhChain::apply_joint, the IK solver) may still come from their -Os copies.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3")
-#endif
-
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
@@ -22,15 +14,13 @@
 #include <type_traits>
 #include <vector>
 
+#include "bind_kinematics.hpp"
 #include "bindings.hpp"
 #include "mobmanip/ik.hpp"
 #include "mobmanip/joint_chain.hpp"
 #include "mobmanip/paper_arm_batch.hpp"
 
 namespace mobmanip::python {
-
-// bind_kinematics_ik.cpp
-IkOptions ik_options(const IkOptions* options, const std::optional<IkTask>& task);
 
 namespace {
 

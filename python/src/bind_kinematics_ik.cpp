@@ -2,12 +2,6 @@
 // the closed-form-seeded solver, the closed form (solve_pose, solve_position_pitch) and the Cartesian
 // straight-line planners (continuation and search, Fig. 12).
 
-// nanobind_add_module compiles the extension with -Os (after -O3); the IK solvers and line planners, whose
-// templates are instantiated here, are compiled with -O3 (bind_kinematics_batch.cpp says why and what remains).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3")
-#endif
-
 #include <nanobind/eigen/dense.h>
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/optional.h>
@@ -18,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bind_kinematics.hpp"
 #include "bindings.hpp"
 #include "mobmanip/analytic_ik.hpp"
 #include "mobmanip/cartesian_line.hpp"
@@ -28,13 +23,6 @@
 
 namespace mobmanip::python {
 
-// bind_kinematics.cpp
-nb::object float_array(nb::handle value, const char* name);
-Eigen::Matrix<double, 5, 1> joint_arg(const PaperArm&, nb::handle q, const char* name);
-Eigen::Matrix<double, 5, 1> joint_arg(const DhChain<5>&, nb::handle q, const char* name);
-JointChain::JointVector joint_arg(const JointChain& chain, nb::handle q, const char* name);
-
-/// The options of a call: `options` (or the defaults) with the task set (None: options.task).
 IkOptions ik_options(const IkOptions* options, const std::optional<IkTask>& task) {
   IkOptions o = options ? *options : IkOptions{};
   if (task) o.task = *task;

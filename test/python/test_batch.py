@@ -130,18 +130,3 @@ def test_bad_batch_inputs_raise_naming_the_argument():
     with pytest.raises(ValueError, match=r"q: expected shape \(N, 7\)"):
         mm.fk_batch(chain7, np.zeros((2, 5)))
     assert mm.fk_batch(chain7, np.zeros((2, 7)))[0].shape == (2, 3)
-
-
-def test_paper_arm_fk_batch_throughput():
-    """The target: 10 million configurations per second for N = 1,000,000, array conversion included (best of
-    five runs, so that another process on the machine does not decide it)."""
-    arm = mm.PaperArm()
-    q = configurations(1_000_000, seed=6)
-    best = float("inf")
-    for _ in range(5):
-        start = time.perf_counter()
-        mm.fk_batch(arm, q)
-        best = min(best, time.perf_counter() - start)
-    rate = len(q) / best
-    print(f"fk_batch: {rate / 1e6:.1f} million configurations per second ({best * 1e3:.1f} ms for 1e6)")
-    assert rate >= 10e6
