@@ -17,11 +17,13 @@ add_library(mobmanip_render STATIC
   frame_writer.cpp
   gl_api.cpp
   gl_context.cpp
+  gltf_document.cpp
   heightfield_mesh.cpp
   overlays.cpp
   png_io.cpp
   primitives.cpp
   renderer.cpp
+  replay_writer.cpp
   run_frame_sink.cpp
   scene_upload.cpp
   video_writer.cpp)
