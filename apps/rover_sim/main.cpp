@@ -23,6 +23,7 @@
 #include "mobmanip/sim/world.hpp"
 
 #if MOBMANIP_HAVE_RENDER
+#include "mobmanip/render/replay_writer.hpp"
 #include "mobmanip/render/run_frame_sink.hpp"
 #endif
 
@@ -60,7 +61,8 @@ const char* kUsage =
     "  --telemetry FILE.csv  write telemetry rows at the world's telemetry rate\n"
     "  --frames DIR          write PNG frames            (needs the renderer)\n"
     "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
-    "  --fps N               frames per simulated second (default 30)\n"
+    "  --replay FILE.glb     write the run as one glTF 2.0 binary any glTF viewer plays (needs the renderer)\n"
+    "  --fps N               frames (and replay keys) per simulated second (default 30)\n"
     "  --width W --height H  frame size in pixels (default 640x480, which renders in real time on one core)\n"
     "  --camera NAME         chase (default), side, top, or a <camera name> of the world file\n"
     "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
@@ -82,6 +84,7 @@ const char* kUsage =
 struct Args {
   mobmanip::sim::RunOptions run;
   mobmanip::sim::FrameOutputOptions render;
+  std::string replay_path;  // --replay FILE.glb
   std::string world;
   bool quiet = false;
 };
@@ -136,6 +139,11 @@ const ValueOption kValueOptions[] = {
     {"--telemetry", [](Args& a, const std::string&, const std::string& v) { a.run.telemetry_path = v; }},
     {"--frames", [](Args& a, const std::string&, const std::string& v) { a.render.frames_dir = v; }},
     {"--video", [](Args& a, const std::string&, const std::string& v) { a.render.video_path = v; }},
+    {"--replay",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v.empty()) throw InputError("option " + o + ": needs a file name");
+       a.replay_path = v;
+     }},
     {"--fps",
      [](Args& a, const std::string& o, const std::string& v) { a.render.fps = to_int(parse_integer(o, v, 1, 1000)); }},
     {"--width", [](Args& a, const std::string& o,
@@ -208,6 +216,46 @@ void prepare_outputs(const Args& a) {
   if (!a.render.video_path.empty()) mobmanip::sim::prepare_output_parent(a.render.video_path, "--video");
 }
 
+// What receives the run's frames: the renderer's writer (--frames, --video) and the replay (--replay), through
+// one fan-out; the summary's frames_written counts the rendered frames only.
+struct FrameSinks {
+#if MOBMANIP_HAVE_RENDER
+  std::unique_ptr<mobmanip::sim::OutputFile> replay_file;  // opened now: a bad path is exit 2 before the run
+  std::unique_ptr<mobmanip::render::ReplayWriter> replay;
+  std::unique_ptr<mobmanip::render::RunFrameSink> frames;
+  mobmanip::render::FanOutFrameSink fan;
+#endif
+};
+
+void make_frame_sinks(Args& a, FrameSinks& s) {
+#if MOBMANIP_HAVE_RENDER
+  if (a.render.enabled()) {
+    s.frames = std::make_unique<mobmanip::render::RunFrameSink>(a.render, "rover_sim");
+    s.fan.add(s.frames.get(), true);
+  }
+  if (!a.replay_path.empty()) {
+    s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
+    mobmanip::sim::OutputFile& file = *s.replay_file;
+    // written at the end of the run, also one that failed midway (complete or absent)
+    s.replay = std::make_unique<mobmanip::render::ReplayWriter>([&file](const std::string& glb) {
+      file.write(glb);
+      file.commit();
+    });
+    s.fan.add(s.replay.get(), false);
+  }
+  if (!s.fan.empty()) a.run.frame_sink = &s.fan;
+#else
+  (void)s;
+  const char* option = !a.render.frames_dir.empty()   ? "--frames"
+                       : !a.render.video_path.empty() ? "--video"
+                       : !a.replay_path.empty()       ? "--replay"
+                                                      : nullptr;
+  if (option)
+    throw InputError(std::string("option ") + option +
+                     ": this rover_sim was built without the renderer (mobmanip_render)");
+#endif
+}
+
 // the summary on stdout, checked: a full disk or a closed pipe is an error, not a silent exit 0
 void print_summary(const std::string& text) {
   errno = 0;
@@ -227,16 +275,8 @@ int main(int argc, char** argv) {
     a.run.progress = !a.quiet;
     a.run.interrupt = &g_interrupt;
     a.run.fps = a.render.fps;
-    std::unique_ptr<mobmanip::sim::FrameSink> sink;
-    if (a.render.enabled()) {
-#if MOBMANIP_HAVE_RENDER
-      sink = std::make_unique<mobmanip::render::RunFrameSink>(a.render, "rover_sim");
-      a.run.frame_sink = sink.get();
-#else
-      throw InputError(std::string("option ") + (a.render.frames_dir.empty() ? "--video" : "--frames") +
-                       ": this rover_sim was built without the renderer (mobmanip_render)");
-#endif
-    }
+    FrameSinks sinks;
+    make_frame_sinks(a, sinks);
     prepare_outputs(a);
     for (int sig : kStopSignals) std::signal(sig, on_stop_signal);
     const mobmanip::sim::RunSummary s = mobmanip::sim::run_simulation(a.run);

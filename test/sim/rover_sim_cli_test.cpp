@@ -5,9 +5,17 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <Eigen/Core>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <variant>
 
 #include "sim_test_util.hpp"
 
@@ -132,6 +140,160 @@ TEST(RoverSimCli, SameWorldSeedAndOptionsGiveByteIdenticalTelemetry) {
   EXPECT_GT(ta.size(), 10000u);
   EXPECT_TRUE(ta == tb) << "the same seed gave different telemetry";
   EXPECT_FALSE(ta == tc) << "another seed placed the same rocks";
+}
+
+// ---- --replay: the .glb's JSON read with a few cursor lookups (glTF 2.0, "GLB File Format") ----
+
+std::size_t skip_space(const std::string& j, std::size_t i) {
+  while (i < j.size() && std::isspace(static_cast<unsigned char>(j[i]))) ++i;
+  return i;
+}
+
+// the position just past the JSON value that starts at i
+std::size_t skip_value(const std::string& j, std::size_t i) {
+  int depth = 0;
+  for (; i < j.size(); ++i) {
+    const char c = j[i];
+    if (c == '"') {
+      for (++i; j[i] != '"'; ++i) i += j[i] == '\\';
+      if (depth == 0) return i + 1;
+    } else if (c == '{' || c == '[') {
+      ++depth;
+    } else if (c == '}' || c == ']') {
+      if (--depth <= 0) return depth < 0 ? i : i + 1;
+    } else if (depth == 0 && c == ',') {
+      return i;
+    }
+  }
+  return i;
+}
+
+// the value of member `key` of the object at i, or npos
+std::size_t member(const std::string& j, std::size_t i, const std::string& key) {
+  for (i = skip_space(j, i) + 1; (i = skip_space(j, i)) < j.size() && j[i] != '}';) {
+    const std::size_t key_end = skip_value(j, i);
+    const std::size_t value = skip_space(j, skip_space(j, key_end) + 1);
+    if (j.compare(i, key_end - i, "\"" + key + "\"") == 0) return value;
+    i = skip_space(j, skip_value(j, value));
+    if (j[i] == ',') ++i;
+  }
+  return std::string::npos;
+}
+
+// element k of the array at i, or npos past its end
+std::size_t element(const std::string& j, std::size_t i, std::size_t k) {
+  i = skip_space(j, skip_space(j, i) + 1);
+  for (; k > 0 && j[i] != ']'; --k) {
+    i = skip_space(j, skip_value(j, i));
+    if (j[i] == ',') i = skip_space(j, i + 1);
+  }
+  return j[i] == ']' ? std::string::npos : i;
+}
+
+// the value at a path of member names and array indices from the document's top
+std::size_t at(const std::string& j, std::initializer_list<std::variant<const char*, std::size_t>> path) {
+  std::size_t i = 0;
+  for (const auto& step : path) {
+    if (i == std::string::npos) return i;
+    i = std::holds_alternative<std::size_t>(step) ? element(j, i, std::get<std::size_t>(step))
+                                                  : member(j, i, std::get<const char*>(step));
+  }
+  return i;
+}
+
+double number_at(const std::string& j, std::size_t i) {
+  return i == std::string::npos ? std::nan("") : std::strtod(j.c_str() + i, nullptr);
+}
+
+std::uint32_t le32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t k = 4; k-- > 0;) v = (v << 8) | static_cast<unsigned char>(b.at(at + k));
+  return v;
+}
+
+// the final x y z in a summary JSON ("final_pose": {"x": ..., "y": ..., "z": ...})
+Eigen::Vector3d final_position(const std::string& summary) {
+  const std::size_t pose = member(summary, 0, "final_pose");
+  return Eigen::Vector3d(number_at(summary, member(summary, pose, "x")), number_at(summary, member(summary, pose, "y")),
+                         number_at(summary, member(summary, pose, "z")));
+}
+
+// The replay of 1 s of flat.world: a valid container whose animation lasts 1 s and whose base_link ends
+// where the summary says the rover ended. 25 fps: every 40th of the 1000 steps, so the last key is at 1 s.
+TEST(RoverSimCli, ReplayHoldsTheRunsLastPose) {
+  const std::string dir = temp_file("replay_probe", "");
+  std::filesystem::remove(dir);
+  const std::string glb_path = dir + "/new/folder/run.glb", summary = temp_file("replay.json", "");
+  const Result r = run_cli("--quiet --world flat --duration 1 --fps 25 --summary " + summary + " --replay " + glb_path);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string b = read_file(glb_path);
+  ASSERT_GT(b.size(), 28u);
+  EXPECT_EQ(b.substr(0, 4), "glTF");
+  EXPECT_EQ(le32(b, 8), b.size());
+  const std::string j = b.substr(20, le32(b, 12)), bin = b.substr(28 + j.size());
+  EXPECT_EQ(b.substr(24 + j.size(), 4), std::string("BIN\0", 4));
+  std::size_t base = 0;
+  while (at(j, {"nodes", base}) != std::string::npos &&
+         j.compare(at(j, {"nodes", base, "name"}), 11, "\"base_link\"") != 0)
+    ++base;
+  ASSERT_NE(at(j, {"nodes", base}), std::string::npos) << "no base_link node";
+  std::size_t sampler = std::string::npos;
+  for (std::size_t c = 0; at(j, {"animations", 0ul, "channels", c}) != std::string::npos; ++c)
+    if (number_at(j, at(j, {"animations", 0ul, "channels", c, "target", "node"})) == static_cast<double>(base) &&
+        j.compare(at(j, {"animations", 0ul, "channels", c, "target", "path"}), 13, "\"translation\"") == 0)
+      sampler = static_cast<std::size_t>(number_at(j, at(j, {"animations", 0ul, "channels", c, "sampler"})));
+  ASSERT_NE(sampler, std::string::npos) << "no translation channel on base_link";
+  const auto input = static_cast<std::size_t>(number_at(j, at(j, {"animations", 0ul, "samplers", sampler, "input"})));
+  const auto output = static_cast<std::size_t>(number_at(j, at(j, {"animations", 0ul, "samplers", sampler, "output"})));
+  EXPECT_FLOAT_EQ(static_cast<float>(number_at(j, at(j, {"accessors", input, "max", 0ul}))), 1.0f);
+  EXPECT_EQ(number_at(j, at(j, {"accessors", input, "count"})), 26.0);  // t = 0, 0.04, ..., 1
+  const auto count = static_cast<std::size_t>(number_at(j, at(j, {"accessors", output, "count"})));
+  const auto view = static_cast<std::size_t>(number_at(j, at(j, {"accessors", output, "bufferView"})));
+  const std::size_t accessor_offset = at(j, {"accessors", output, "byteOffset"});
+  const std::size_t offset =
+      static_cast<std::size_t>(number_at(j, at(j, {"bufferViews", view, "byteOffset"}))) +
+      (accessor_offset == std::string::npos ? 0 : static_cast<std::size_t>(number_at(j, accessor_offset)));
+  const Eigen::Vector3d expected = final_position(read_file(summary));
+  for (int c = 0; c < 3; ++c) {
+    const std::uint32_t bits = le32(bin, offset + 12 * (count - 1) + 4 * static_cast<std::size_t>(c));
+    float v;
+    std::memcpy(&v, &bits, 4);
+    EXPECT_NEAR(v, expected[c], 1e-3) << "axis " << c;
+  }
+  EXPECT_GT(expected.x(), 0.05);  // the rover drove: the last key is not the first
+}
+
+TEST(RoverSimCli, ReplayWithFramesAndReplayErrors) {
+  const std::string frames = temp_file("replay_frames", ""), summary = temp_file("replay_frames.json", "");
+  std::filesystem::remove(frames);
+  const std::string glb = temp_file("replay_frames.glb", "");
+  std::filesystem::remove(glb);
+  const Result r = run_cli("--quiet --world flat --duration 0.5 --fps 10 --width 32 --height 32 --frames " + frames +
+                           " --replay " + glb + " --summary " + summary);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = read_file(summary);
+  const double written = number_at(json, member(json, 0, "frames_written"));
+  long pngs = 0;
+  for (const auto& e : std::filesystem::directory_iterator(frames)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(written, static_cast<double>(pngs));  // the rendered frames only
+  const std::string b = read_file(glb);
+  ASSERT_GT(b.size(), 20u);
+  EXPECT_EQ(b.substr(0, 4), "glTF");
+  const std::string j = b.substr(20, le32(b, 12));  // the JSON chunk
+  const auto input = static_cast<std::size_t>(number_at(j, at(j, {"animations", 0ul, "samplers", 0ul, "input"})));
+  EXPECT_EQ(number_at(j, at(j, {"accessors", input, "count"})), 6.0);  // t = 0, 0.1, ..., 0.5
+  if (written > 0) {
+    EXPECT_EQ(written, 6.0);
+  }
+
+  const std::string flat = "--quiet --world flat --duration 0.1 --summary /dev/null --replay ";
+  const std::string plain = temp_file("replay_plain.txt", "a file, not a folder");
+  expect_bad_input(run_cli(flat + plain + "/run.glb"), "option --replay");
+  expect_bad_input(run_cli(flat + std::filesystem::temp_directory_path().string()), "option --replay");
+  const Result full = run_cli(flat + "/dev/full");  // every write fails: exit 1 naming the option
+  EXPECT_EQ(full.status, 1) << full.err;
+  EXPECT_NE(full.err.find("cannot write an output"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find("--replay"), std::string::npos) << full.err;
 }
 
 }  // namespace
