@@ -13,3 +13,20 @@ mobmanip_add_render_test(renderer_test)
 mobmanip_add_render_test(frame_writer_test)
 mobmanip_add_render_test(replay_writer_test)
 mobmanip_add_render_test(render_no_allocation_test)
+
+# Optional: -DMOBMANIP_GLTF_VALIDATOR=SCRIPT, a node script over the Khronos glTF validator that exits 0 when the
+# .glb it is given has no error (docs/viewer.md), checks replays rover_sim writes of terrain.world (a heightfield)
+# and rocks.world (static rocks). Not set by default: the suite never needs node or npm.
+if(MOBMANIP_GLTF_VALIDATOR AND TARGET rover_sim)
+  find_program(MOBMANIP_NODE node)
+  if(NOT MOBMANIP_NODE)
+    message(FATAL_ERROR "MOBMANIP_GLTF_VALIDATOR is set but node is not found")
+  endif()
+  foreach(world terrain rocks)
+    set(glb ${CMAKE_CURRENT_BINARY_DIR}/replay_${world}.glb)
+    add_test(NAME replay_gltf_validator_${world}
+             COMMAND sh -c "\"$1\" --quiet --world $2 --duration 3 --summary /dev/null --replay \"$3\" && \"$4\" \"$5\" \"$3\""
+                     sh $<TARGET_FILE:rover_sim> ${world} ${glb} ${MOBMANIP_NODE} ${MOBMANIP_GLTF_VALIDATOR})
+    set_tests_properties(replay_gltf_validator_${world} PROPERTIES LABELS render TIMEOUT 300)
+  endforeach()
+endif()
