@@ -230,7 +230,19 @@ void bind_dh(nb::module_& m) {
           .def_prop_ro(
               "base", [](const DhChain<5>& c) { return c.base(); }, "Frame 0 in the reference frame.")
           .def_prop_ro(
-              "tool", [](const DhChain<5>& c) { return c.tool(); }, "The tool frame in frame 5.");
+              "tool", [](const DhChain<5>& c) { return c.tool(); }, "The tool frame in frame 5.")
+          .def(
+              "frames",
+              [](const DhChain<5>& c, nb::handle q) {
+                DhData<5> data;
+                c.forward_kinematics(joint_arg(c, q, "q"), data);
+                std::vector<Frame> out(data.frames.begin(), data.frames.end());
+                out.push_back(data.tool);
+                return out;
+              },
+              nb::arg("q"),
+              "Every frame of the chain at q, in the reference frame: frames 0..5 (eqs. 1-5 composed) and the "
+              "tool frame, 7 Frames.");
   def_model_interface<DhChain<5>>(chain);
 }
 

@@ -82,7 +82,7 @@ def test_rock_layout_follows_the_seed():
 
 def test_reach_target_is_the_tool_point_of_an_in_limit_configuration():
     # independent check of the sampled target: the simulator's own tool point with the arm at the sampled
-    # configuration (arm.q puts it there at spawn) equals the URDF forward kinematics
+    # configuration (arm.q puts it there at spawn) equals the model's DH chain placed by arm_base
     env = gym.make("mobmanip/ReachTarget-v0").unwrapped
     for seed in range(3):
         env.reset(seed=seed)

@@ -66,6 +66,19 @@ def test_fk_equals_the_table1_dh_product(name):
         np.testing.assert_allclose(model.tool_position(q), table1_fk(q)[:3, 3], atol=1e-14)
 
 
+def test_dh_chain_frames_are_the_partial_table1_products():
+    chain = mm.PaperArm().chain()
+    for q in random_configurations(5, seed=9):
+        frames = chain.frames(q)
+        assert len(frames) == 7
+        T = np.eye(4)
+        np.testing.assert_allclose(frames[0].matrix(), T, atol=1e-15)
+        for i, ((theta, d, a, alpha), qi) in enumerate(zip(TABLE1, q)):
+            T = T @ dh_matrix(theta + qi, d, a, alpha)
+            np.testing.assert_allclose(frames[i + 1].matrix(), T, atol=1e-12)
+        np.testing.assert_allclose(frames[6].matrix(), chain.tool_pose(q).matrix(), atol=1e-15)
+
+
 def test_the_reference_arm_parameters_and_chain():
     p = mm.PaperArm().parameters
     assert (p.l1, p.l2, p.l3, p.l4, p.l5) == L

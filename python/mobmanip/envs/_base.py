@@ -86,7 +86,7 @@ class RoverEnv(gym.Env):
             self._overrides = overrides
             self.model = self.sim.model  # a copy: read once per simulator, not per step
             if self.arm is None and self.model.arm_dof > 0:
-                self.arm = ArmChain(self.model.urdf_path)
+                self.arm = ArmChain(self.model)
         else:
             self.sim.reset(seed=world_seed)
 
