@@ -8,7 +8,10 @@
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
+#include <csignal>
 
 #include "bindings.hpp"
 #include "mobmanip/icr.hpp"
@@ -235,11 +238,28 @@ void bind_simulator(nb::module_& m) {
       .def(
           "step",
           [](Simulator& s, long n) {
-            if (!s.releases_gil()) return s.step(n);
-            nb::gil_scoped_release release;
-            return s.step(n);
+            if (n < 0) throw nb::value_error(("n: must be >= 0, not " + std::to_string(n)).c_str());
+            // in chunks, so that Ctrl-C (KeyboardInterrupt) ends a long call within a chunk's work
+            constexpr long kChunk = 2000;
+            long taken = 0;
+            while (taken < n) {
+              const long want = std::min(kChunk, n - taken);
+              long got = 0;
+              if (s.releases_gil()) {
+                nb::gil_scoped_release release;
+                got = s.step(want);
+              } else {
+                got = s.step(want);
+              }
+              taken += got;
+              if (got < want) break;
+              if (PyErr_CheckSignals() != 0) throw nb::python_error();
+            }
+            return taken;
           },
-          nb::arg("n") = 1, "Advances n physics steps (the controller at its rate); returns the steps taken.")
+          nb::arg("n") = 1,
+          "Advances n physics steps (the controller at its rate); returns the steps taken (fewer when the "
+          "controller finishes). Ctrl-C raises KeyboardInterrupt between chunks of 2000 steps.")
       .def_prop_ro("state", &Simulator::state, nb::rv_policy::copy, "The RoverState now (a copy).")
       .def_prop_ro("command", &Simulator::command, nb::rv_policy::copy, "The command held now (a copy).")
       .def(
@@ -306,6 +326,32 @@ struct RunArgs {
   bool progress = false;
 };
 
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_interrupt(int) {
+  g_interrupt.store(true);
+}
+
+// SIGINT sets the run's interrupt flag while the run holds no GIL (Python's own handler could not run):
+// installed for the run on the main thread, Python's handler restored after it
+class InterruptScope {
+ public:
+  InterruptScope() {
+    nb::object threading = nb::module_::import_("threading");
+    main_ = threading.attr("current_thread")().is(threading.attr("main_thread")());
+    g_interrupt.store(false);
+    if (main_) previous_ = std::signal(SIGINT, on_interrupt);
+  }
+  ~InterruptScope() {
+    if (main_) std::signal(SIGINT, previous_);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  bool main_ = false;
+  void (*previous_)(int) = SIG_DFL;
+};
+
 std::string run(const RunArgs& a, const nb::dict& overrides, nb::object controller) {
   sim::RunOptions opt;
   opt.world_path = find_world_or_raise(a.world);
@@ -334,13 +380,23 @@ std::string run(const RunArgs& a, const nb::dict& overrides, nb::object controll
     opt.frame_sink = sink.get();
   }
   std::unique_ptr<PythonController> python;
-  if (!controller.is_none()) {
+  if (!controller.is_none()) {  // Python code runs in the loop: its own signal handling applies
     python = std::make_unique<PythonController>(controller);
     opt.controller = python.get();
     return sim::summary_json(sim::run_simulation(opt));
   }
-  nb::gil_scoped_release release;
-  return sim::summary_json(sim::run_simulation(opt));
+  opt.interrupt = &g_interrupt;
+  std::string summary;
+  {
+    InterruptScope scope;
+    nb::gil_scoped_release release;
+    summary = sim::summary_json(sim::run_simulation(opt));
+  }
+  if (g_interrupt.load()) {  // the outputs are written (interrupted: true); then the interrupt
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw nb::python_error();
+  }
+  return summary;
 }
 
 // what the controllers of the Python package need from the library, on the simulator's own types

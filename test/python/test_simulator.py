@@ -164,3 +164,21 @@ def test_the_terrain_follows_its_own_seed_and_not_the_worlds():
     assert heights == [mobmanip.Simulator("terrain", seed=99).terrain_height(x, y) for x, y in points]
     other = mobmanip.Simulator("terrain", terrain__seed=8)
     assert all(abs(h - other.terrain_height(x, y)) > 1e-6 for h, (x, y) in zip(heights, points))
+
+
+def test_ctrl_c_ends_a_long_run_with_its_outputs_written(tmp_path):
+    # a child process runs a long mission and gets SIGINT: KeyboardInterrupt, and the summary says interrupted
+    import signal
+    import sys
+    import time
+    code = ("import mobmanip, sys\n"
+            "try:\n"
+            "    mobmanip.run('terrain', duration=600, summary=sys.argv[1])\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted')\n")
+    child = subprocess.Popen([sys.executable, "-c", code, str(tmp_path / "s.json")], stdout=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=60)
+    assert out.strip() == "interrupted"
+    assert json.loads((tmp_path / "s.json").read_text())["interrupted"] is True
