@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 
+#include "line_test_util.hpp"
 #include "mobmanip/analytic_ik.hpp"
 #include "mobmanip/paper_arm.hpp"
 #include "test_util.hpp"
@@ -21,12 +22,7 @@ using mobmanip::CartesianLineOptions;
 using mobmanip::CartesianLineStatus;
 using mobmanip::PaperArm;
 using Q = PaperArm::JointVector;
-
-Q start_configuration() {
-  Q q;
-  q << -0.5, 0.6, -1.2, 0.3, 0.0;  // tool in front of the arm, elbow bent (Fig. 12's start)
-  return q;
-}
+using mobmanip::test::line_start_configuration;
 
 // The exhaustive reference: at every sample, every closed-form solution on a fine grid of approach pitches
 // (kFinePitches over the circle, from 0), q5 at the start's; a sample's configuration is reachable when
@@ -172,7 +168,7 @@ TEST(CartesianLineSearch, PlansEveryRandomSegmentThatHasAPath) {
 
 TEST(CartesianLineSearch, Fig12LineAlongY) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d p0 = arm.tool_position(q0), goal = p0 + Vector3d(0, 0.4, 0);
   const auto line = mobmanip::plan_cartesian_line_search(arm, q0, goal, Q::Constant(1.0));
   ASSERT_TRUE(line.ok()) << to_string(line.status);
@@ -241,7 +237,7 @@ TEST(CartesianLineSearch, ReportsTheSampleAndTheJointOfATooLargeStep) {
 
 TEST(CartesianLineSearch, UnreachableGoalStopsWhereTheWorkspaceEnds) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d p0 = arm.tool_position(q0), goal = p0 + Vector3d(0, 3.0, 0);
   const CartesianLineOptions o;
   const auto line = mobmanip::plan_cartesian_line_search(arm, q0, goal, Q::Constant(1.0), o);
@@ -258,7 +254,7 @@ TEST(CartesianLineSearch, UnreachableGoalStopsWhereTheWorkspaceEnds) {
 
 TEST(CartesianLineSearch, KeepsTheToolAxisWithPositionAxisTask) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const mobmanip::Frame f0 = arm.tool_pose(q0);
   CartesianLineOptions o;
   o.task = mobmanip::IkTask::PositionAxis;
@@ -280,7 +276,7 @@ TEST(CartesianLineSearch, KeepsTheToolAxisWithPositionAxisTask) {
 
 TEST(CartesianLineSearch, InvalidInputs) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d goal = arm.tool_position(q0) + Vector3d(0, 0.1, 0);
   mobmanip::LineSearchOptions s;
   s.pitch_grid = 2;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "line_test_util.hpp"
 #include "mobmanip/paper_arm.hpp"
 #include "test_util.hpp"
 
@@ -13,12 +14,7 @@ using mobmanip::CartesianLineOptions;
 using mobmanip::CartesianLineStatus;
 using mobmanip::PaperArm;
 using Q = PaperArm::JointVector;
-
-Q start_configuration() {
-  Q q;
-  q << -0.5, 0.6, -1.2, 0.3, 0.0;  // tool in front of the arm, elbow bent
-  return q;
-}
+using mobmanip::test::line_start_configuration;
 
 Q max_velocity() {
   return Q::Constant(1.0);
@@ -26,7 +22,7 @@ Q max_velocity() {
 
 TEST(CartesianLine, Fig12MoveAlongYStaysOnTheLine) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d p0 = arm.tool_position(q0);
   const Vector3d goal = p0 + Vector3d(0, 0.4, 0);
   const auto line = mobmanip::plan_cartesian_line(arm, q0, goal, max_velocity());
@@ -45,7 +41,7 @@ TEST(CartesianLine, Fig12MoveAlongYStaysOnTheLine) {
 
 TEST(CartesianLine, CommandedPointMatchesTheJointsAtEverySample) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const auto line = mobmanip::plan_cartesian_line(arm, q0, arm.tool_position(q0) + Vector3d(0, 0.4, 0), max_velocity());
   ASSERT_TRUE(line.ok());
   for (const auto& s : line.samples) EXPECT_LT((s.commanded - s.actual).norm(), 1e-5) << s.time;
@@ -54,7 +50,7 @@ TEST(CartesianLine, CommandedPointMatchesTheJointsAtEverySample) {
 TEST(CartesianLine, ShortLineStillStartsAndStopsAtRest) {
   // 1.5 mm, shorter than the 2 mm spacing: rest to rest under a takes at least 2 sqrt(L / a)
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const double L = 0.0015;
   CartesianLineOptions o;
   const auto line =
@@ -67,7 +63,7 @@ TEST(CartesianLine, ShortLineStillStartsAndStopsAtRest) {
 
 TEST(CartesianLine, RespectsJointVelocityAndToolSpeedLimits) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d goal = arm.tool_position(q0) + Vector3d(0.1, 0.3, -0.1);
   CartesianLineOptions o;
   o.max_tool_speed = 0.2;
@@ -135,7 +131,7 @@ void expect_tool_acceleration_within_limit(const mobmanip::CartesianLine<5>& lin
 
 TEST(CartesianLine, ToolAccelerationWithinTheLimitOnEveryInterval) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d p0 = arm.tool_position(q0);
   {  // Fig. 12: 0.4 m along Y, the tool speed cap binds (accelerate, cruise, brake)
     const Vector3d goal = p0 + Vector3d(0, 0.4, 0);
@@ -159,7 +155,7 @@ TEST(CartesianLine, ToolAccelerationWithinTheLimitOnEveryInterval) {
 // (the arm stops there), and within the joint speed limits.
 TEST(CartesianLine, JointRatesAreTheFiniteDifferencesOfTheJoints) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Q vmax(0.5, 0.4, 0.6, 0.8, 1.0);
   CartesianLineOptions o;
   o.dt = 0.013;  // not a divisor of the duration: the last interval is shorter
@@ -219,7 +215,7 @@ TEST(CartesianLine, BranchJumpNearTheBaseAxisIsReported) {
 
 TEST(CartesianLine, KeepsTheToolAxisWithPositionAxisTask) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const mobmanip::Frame f0 = arm.tool_pose(q0);
   CartesianLineOptions o;
   o.task = mobmanip::IkTask::PositionAxis;
@@ -234,7 +230,7 @@ TEST(CartesianLine, KeepsTheToolAxisWithPositionAxisTask) {
 
 TEST(CartesianLine, UnreachableGoalStopsWhereTheWorkspaceEnds) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d p0 = arm.tool_position(q0);
   const Vector3d goal = p0 + Vector3d(0, 3.0, 0);  // far outside the 1 m reach
   const auto line = mobmanip::plan_cartesian_line(arm, q0, goal, max_velocity());
@@ -248,7 +244,7 @@ TEST(CartesianLine, UnreachableGoalStopsWhereTheWorkspaceEnds) {
 
 TEST(CartesianLine, InvalidInputs) {
   const PaperArm arm;
-  const Q q0 = start_configuration();
+  const Q q0 = line_start_configuration();
   const Vector3d goal = arm.tool_position(q0) + Vector3d(0, 0.1, 0);
   EXPECT_EQ(mobmanip::plan_cartesian_line(arm, q0, Vector3d(NAN, 0, 0), max_velocity()).status,
             CartesianLineStatus::InvalidInput);
