@@ -25,6 +25,8 @@ target_sources(mobmanip_sim PRIVATE
   rover_parts.cpp
   run_monitor.cpp
   runner.cpp
+  sensors.cpp
+  sensor_suite.cpp
   simulation.cpp
   telemetry.cpp
   teleop.cpp

@@ -20,6 +20,7 @@
 #include "physics/readout.hpp"
 #include "physics/rover_builder.hpp"
 #include "physics/terrain_builder.hpp"
+#include "sensor_suite.hpp"
 
 namespace mobmanip::sim {
 namespace {
@@ -82,6 +83,7 @@ struct Simulation::Impl {
   physics::ContactStage contacts;
   physics::Actuators actuators;
   physics::StateReadout readout;
+  SensorSuite sensors;
   RoverCommand command;
   RoverState state;
   StepTiming timing;
@@ -96,14 +98,28 @@ struct Simulation::Impl {
         rover(physics::build_rover(model, world.rover, terrain, ode_world.get(), world.path)),
         contacts(world, rover, ode_world.get()),
         actuators(model, world.rover, rover),
-        readout(model, rover, world.physics) {
+        readout(model, rover, world.physics),
+        sensors(world, model) {
     physics::add_rover_to_scene(model, scene);
     for (const auto& d : terrain.dynamic_obstacles()) scene.body_names.push_back(d.name);
-    readout.read(contacts.wheels(), step_count, state);
+    read_state();
     command.steer.fill(0.0);
     command.arm_q = state.arm_q;
     command.arm_qd = ArmVector::Zero(state.arm_q.size());
     rand_seed = dRandGetSeed();
+  }
+
+  // the state after step_count steps, then the sensors that are due
+  void read_state() {
+    readout.read(contacts.wheels(), step_count, state);
+    if (sensors.imu_due(step_count)) {
+      Eigen::Matrix3d r;
+      Eigen::Vector3d v, w;
+      physics::link_motion(rover, sensors.imu_link(), r, v, w);
+      sensors.sample_imu(state.time, r, v, w);
+    }
+    sensors.update(step_count, state);
+    state.sensors = &sensors.readings();
   }
 
   void step() {
@@ -118,7 +134,7 @@ struct Simulation::Impl {
     contacts.clear();
     const auto t2 = Clock::now();
     ++step_count;
-    readout.read(contacts.wheels(), step_count, state);
+    read_state();
     timing.collide_s += std::chrono::duration<double>(t1 - t0).count();
     timing.solve_s += std::chrono::duration<double>(t2 - t1).count();
     timing.state_s += std::chrono::duration<double>(Clock::now() - t2).count();
@@ -153,6 +169,9 @@ void Simulation::step() {
 }
 const RoverState& Simulation::state() const {
   return impl_->state;
+}
+const SensorReadings& Simulation::sensors() const {
+  return impl_->sensors.readings();
 }
 const RoverModel& Simulation::model() const {
   return impl_->model;

@@ -363,26 +363,65 @@ void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
   read_schema_attributes(Element(c, wr.path, attributes("telemetry", {})), "telemetry", wr.w);
 }
 
+// <sensors>: each sensor at most once, none with children
+void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  Element(c, wr.path, {});
+  SensorsSpec& s = wr.w.sensors;
+  struct Kind {
+    const char* name;
+    bool& enabled;
+    int& line;
+  };
+  const Kind kinds[] = {{"imu", s.imu.enabled, s.imu.line},
+                        {"encoders", s.encoders.enabled, s.encoders.line},
+                        {"steering", s.steering.enabled, s.steering.line},
+                        {"suspension", s.suspension.enabled, s.suspension.line},
+                        {"arm_encoders", s.arm_encoders.enabled, s.arm_encoders.line}};
+  for (const tinyxml2::XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement()) {
+    check_no_children(t, wr.path);
+    const std::string kind = t->Name();
+    const Kind* k = nullptr;
+    for (const Kind& candidate : kinds)
+      if (kind == candidate.name) k = &candidate;
+    const std::string where = wr.path + ":" + std::to_string(t->GetLineNum()) + ": ";
+    if (!k)
+      throw InputError(where + "unknown element <" + kind +
+                       "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders)");
+    if (k->enabled)
+      throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(k->line) + ")");
+    Element e(t, wr.path, kind == "imu" ? attributes(kind, {"link"}) : attributes(kind, {}));
+    k->enabled = true;
+    k->line = e.line();
+    if (kind == "imu") {
+      s.imu.link = e.text("link", s.imu.link);
+      if (e.has("link") && s.imu.link.empty()) e.fail("attribute 'link' of <imu> is empty");
+    }
+    read_schema_attributes(e, kind, wr.w);
+  }
+}
+
 // The elements of <world> (but <mission>): each read by its own function; `once` elements may appear once.
 struct ElementKind {
   const char* name;
   bool once;
+  bool nested;  // it has child elements of its own
   void (*read)(const tinyxml2::XMLElement*, WorldReader&);
 };
 const ElementKind kWorldElements[] = {
-    {"physics", true, read_physics},
-    {"contact", true, read_contact},
-    {"rover", true, read_rover},
-    {"ground", true, read_ground},
-    {"heightfield", false, read_heightfield},
-    {"rocks", false, read_rocks},
-    {"stairs", false, read_stairs},
-    {"ramp", false, read_ramp},
-    {"box", false, read_box},
-    {"marker", false, read_marker},
-    {"camera", false, read_camera},
-    {"outcome", true, read_outcome},
-    {"telemetry", true, read_telemetry},
+    {"physics", true, false, read_physics},
+    {"contact", true, false, read_contact},
+    {"rover", true, false, read_rover},
+    {"ground", true, false, read_ground},
+    {"heightfield", false, false, read_heightfield},
+    {"rocks", false, false, read_rocks},
+    {"stairs", false, false, read_stairs},
+    {"ramp", false, false, read_ramp},
+    {"box", false, false, read_box},
+    {"marker", false, false, read_marker},
+    {"camera", false, false, read_camera},
+    {"outcome", true, false, read_outcome},
+    {"telemetry", true, false, read_telemetry},
+    {"sensors", true, true, read_sensors},
 };
 
 }  // namespace
@@ -428,13 +467,14 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
       throw InputError(where + "unknown element <" + kind + "> in <world> (allowed: " + list + "mission)");
     }
     if (k->once && repeated) throw InputError(where + "<" + kind + "> may appear only once");
-    check_no_children(c, path);
+    if (!k->nested) check_no_children(c, path);
     k->read(c, reader);
   }
   if (!seen.count("rover"))
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
   if (!w.ground.enabled && w.heightfields.empty())
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
+  check_sensor_rates(w.sensors, w.physics.dt, path);
   return w;
 }
 

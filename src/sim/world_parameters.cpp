@@ -42,28 +42,48 @@ double as_double(Field v) {
   return static_cast<double>(v);
 }
 
+// a default world, built once (a temporary one per row trips GCC's maybe-uninitialized on its strings)
+const W& default_world() {
+  static const W w;
+  return w;
+}
+
 // an attribute of <world> or <telemetry>, a field of WorldDescription itself
 template <class Field>
 Place of_world(const char* element, const char* attribute, Field W::*field) {
   return {element,
           attribute,
           "",
-          as_double(W{}.*field),
+          as_double(default_world().*field),
           [](const W&) -> std::size_t { return 1; },
           [field](const W& w, std::size_t) { return as_double(w.*field); },
           [field](W& w, std::size_t, double v) { w.*field = static_cast<Field>(v); }};
 }
 
-// an attribute of a one-off element (<physics>, <contact>, <rover>, <outcome>): a field of its settings
-template <class Part, class Field>
-Place of_part(const char* element, const char* attribute, Part W::*part, Field Part::*field) {
+// an attribute of a one-off element: a field of the part `part_of(w)` (a `const W&` or a `W&`) picks
+template <class Part, class Field, class PartOf>
+Place of_one(const char* element, const char* attribute, PartOf part_of, Field Part::*field) {
   return {element,
           attribute,
           "",
           as_double(Part{}.*field),
           [](const W&) -> std::size_t { return 1; },
-          [part, field](const W& w, std::size_t) { return as_double(w.*part.*field); },
-          [part, field](W& w, std::size_t, double v) { w.*part.*field = static_cast<Field>(v); }};
+          [part_of, field](const W& w, std::size_t) { return as_double(part_of(w).*field); },
+          [part_of, field](W& w, std::size_t, double v) { part_of(w).*field = static_cast<Field>(v); }};
+}
+
+// an attribute of <physics>, <contact>, <rover>, <outcome>: a field of its settings
+template <class Part, class Field>
+Place of_part(const char* element, const char* attribute, Part W::*part, Field Part::*field) {
+  return of_one<Part>(
+      element, attribute, [part](auto& w) -> auto& { return w.*part; }, field);
+}
+
+// an attribute of a sensor inside <sensors> (<imu>, <encoders>, ...): a field of its spec
+template <class Spec, class Field>
+Place of_sensor(const char* element, const char* attribute, Spec SensorsSpec::*spec, Field Spec::*field) {
+  return of_one<Spec>(
+      element, attribute, [spec](auto& w) -> auto& { return w.sensors.*spec; }, field);
 }
 
 // an attribute of a repeated element (<stairs>, <rocks>, ...): a field of each; --set changes every one
@@ -317,9 +337,49 @@ std::vector<SchemaRow> run_rows() {
   };
 }
 
+// the rate, resolution and noise of an angle sensor group
+void add_angle_sensor_rows(std::vector<SchemaRow>& rows, const char* element, AngleSensorSpec SensorsSpec::*spec) {
+  using A = AngleSensorSpec;
+  const auto at = [&](const char* attribute, double A::*field) { return of_sensor(element, attribute, spec, field); };
+  rows.push_back(number(kNoKey, "Hz", 0.1, 1.0 / kMinDt, "samples per second", at("rate_hz", &A::rate_hz)));
+  rows.push_back(degrees(kNoKey, 0.0, 90.0, "one count (0: not quantised)", at("resolution_deg", &A::resolution)));
+  rows.push_back(degrees(kNoKey, 0.0, 90.0, "white noise, standard deviation", at("noise_deg", &A::noise)));
+}
+
+// <sensors>: <imu>, <encoders>, <steering>, <suspension>, <arm_encoders>
+std::vector<SchemaRow> sensor_rows() {
+  using I = ImuSpec;
+  using E = EncoderSpec;
+  const auto imu = [](const char* attribute, double I::*field) {
+    return of_sensor("imu", attribute, &SensorsSpec::imu, field);
+  };
+  const auto enc = [](const char* attribute, double E::*field) {
+    return of_sensor("encoders", attribute, &SensorsSpec::encoders, field);
+  };
+  std::vector<SchemaRow> rows = {
+      number(kNoKey, "Hz", 0.1, 1.0 / kMinDt, "samples per second", imu("rate_hz", &I::rate_hz)),
+      number(kNoKey, "m/s^2/sqrt(Hz)", 0.0, 10.0, "accelerometer white noise density",
+             imu("accel_noise_density", &I::accel_noise_density)),
+      number(kNoKey, "m/s^3/sqrt(Hz)", 0.0, 10.0, "accelerometer bias random walk",
+             imu("accel_bias_random_walk", &I::accel_bias_random_walk)),
+      number(kNoKey, "rad/s/sqrt(Hz)", 0.0, 1.0, "gyro white noise density",
+             imu("gyro_noise_density", &I::gyro_noise_density)),
+      number(kNoKey, "rad/s^2/sqrt(Hz)", 0.0, 1.0, "gyro bias random walk",
+             imu("gyro_bias_random_walk", &I::gyro_bias_random_walk)),
+      number(kNoKey, "m/s^2", 0.1, 1e4, "accelerometer saturation per axis", imu("accel_range", &I::accel_range)),
+      number(kNoKey, "rad/s", 0.1, 1e3, "gyro saturation per axis", imu("gyro_range", &I::gyro_range)),
+      number(kNoKey, "Hz", 0.1, 1.0 / kMinDt, "samples per second", enc("rate_hz", &E::rate_hz)),
+      integer(kNoKey, 1, 1e9, "ticks per wheel revolution", enc("ticks_per_rev", &E::ticks_per_rev)),
+  };
+  add_angle_sensor_rows(rows, "steering", &SensorsSpec::steering);
+  add_angle_sensor_rows(rows, "suspension", &SensorsSpec::suspension);
+  add_angle_sensor_rows(rows, "arm_encoders", &SensorsSpec::arm_encoders);
+  return rows;
+}
+
 std::vector<SchemaRow> table() {
   std::vector<SchemaRow> rows;
-  for (auto part : {solver_rows(), rover_rows(), terrain_rows(), run_rows()})
+  for (auto part : {solver_rows(), rover_rows(), terrain_rows(), run_rows(), sensor_rows()})
     for (auto& r : part) rows.push_back(std::move(r));
   return rows;
 }

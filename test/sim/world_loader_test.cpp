@@ -487,6 +487,11 @@ std::string world_with(const ParameterInfo& p, const std::string& value) {
   const std::string a = " " + p.attribute + "=\"" + value + "\"";
   if (p.element == "world") return "<world" + a + ">\n" + kRover + "<ground/>\n</world>\n";
   if (p.element == "rover") return "<world>\n  <rover urdf=\"../urdf/rover.urdf\"" + a + "/>\n<ground/>\n</world>\n";
+  // a sensor sits in <sensors>; the physics step of 1e-5 s lets every rate of the rows' range through
+  for (const char* sensor : {"imu", "encoders", "steering", "suspension", "arm_encoders"})
+    if (p.element == sensor)
+      return "<world>\n" + kRover + "<ground/><physics dt=\"0.00001\"/>\n<sensors><" + p.element + a +
+             "/></sensors>\n</world>\n";
   return "<world>\n" + kRover + "<ground/>\n<" + p.element + a + "/>\n</world>\n";
 }
 int world_line(const ParameterInfo& p) {
@@ -558,6 +563,12 @@ std::vector<double> numbers_of(const WorldDescription& w) {
   for (const auto& s : w.stairs)
     v.insert(v.end(), {s.yaw, static_cast<double>(s.steps), s.rise, s.run, s.width, s.landing});
   for (const auto& m : w.ramps) v.insert(v.end(), {m.yaw, m.length, m.width, m.height});
+  const ImuSpec& i = w.sensors.imu;
+  v.insert(v.end(),
+           {i.rate_hz, i.accel_noise_density, i.accel_bias_random_walk, i.gyro_noise_density, i.gyro_bias_random_walk,
+            i.accel_range, i.gyro_range, w.sensors.encoders.rate_hz, w.sensors.encoders.ticks_per_rev});
+  for (const AngleSensorSpec* a : {&w.sensors.steering, &w.sensors.suspension, &w.sensors.arm_encoders})
+    v.insert(v.end(), {a->rate_hz, a->resolution, a->noise});
   return v;
 }
 
@@ -639,6 +650,85 @@ TEST(WorldSchema, ADynamicRockFieldTakesAtMostItsLimit) {
                                          source_path("worlds/r.world"));
   EXPECT_EQ(set_error(w, "rocks.count", "1001"),
             "option --set: rocks.count=1001: the dynamic rock field of line 4 takes at most 1000");
+}
+
+}  // namespace
+}  // namespace mobmanip::sim::test
+
+// ---- <sensors> -------------------------------------------------------------------------------------------
+
+namespace mobmanip::sim::test {
+namespace {
+
+std::string sensors_world(const std::string& inner) {
+  return "<world>\n" + kRover + "<ground/>\n<sensors>\n" + inner + "</sensors>\n</world>\n";
+}
+
+// Every sensor attribute, each not its default, read into its field; a world without <sensors> has none.
+TEST(WorldLoader, ParsesEverySensor) {
+  const double deg = 3.14159265358979323846 / 180.0;
+  const WorldDescription none = parse_world(sensors_world(""), source_path("worlds/s.world"));
+  EXPECT_FALSE(none.sensors.any());
+  const WorldDescription w = parse_world(
+      sensors_world("<imu link=\"arm_link_1\" rate_hz=\"250\" accel_noise_density=\"0.002\" "
+                    "accel_bias_random_walk=\"0.0004\" gyro_noise_density=\"0.0003\" gyro_bias_random_walk=\"2e-5\" "
+                    "accel_range=\"80\" gyro_range=\"8.5\"/>\n"
+                    "<encoders rate_hz=\"50\" ticks_per_rev=\"1024\"/>\n"
+                    "<steering rate_hz=\"20\" resolution_deg=\"0.1\" noise_deg=\"0.05\"/>\n"
+                    "<suspension rate_hz=\"25\" resolution_deg=\"0.2\" noise_deg=\"0.02\"/>\n"
+                    "<arm_encoders rate_hz=\"125\" resolution_deg=\"0.01\" noise_deg=\"0.005\"/>\n"),
+      source_path("worlds/s.world"));
+  const SensorsSpec& s = w.sensors;
+  ASSERT_TRUE(s.imu.enabled && s.encoders.enabled && s.steering.enabled && s.suspension.enabled &&
+              s.arm_encoders.enabled);
+  EXPECT_EQ(s.imu.line, 5);
+  EXPECT_EQ(s.arm_encoders.line, 9);
+  EXPECT_EQ(s.imu.link, "arm_link_1");
+  EXPECT_EQ(s.imu.rate_hz, 250.0);
+  EXPECT_EQ(s.imu.accel_noise_density, 0.002);
+  EXPECT_EQ(s.imu.accel_bias_random_walk, 0.0004);
+  EXPECT_EQ(s.imu.gyro_noise_density, 0.0003);
+  EXPECT_EQ(s.imu.gyro_bias_random_walk, 2e-5);
+  EXPECT_EQ(s.imu.accel_range, 80.0);
+  EXPECT_EQ(s.imu.gyro_range, 8.5);
+  EXPECT_EQ(s.encoders.rate_hz, 50.0);
+  EXPECT_EQ(s.encoders.ticks_per_rev, 1024.0);
+  EXPECT_EQ(s.steering.rate_hz, 20.0);
+  EXPECT_NEAR(s.steering.resolution, 0.1 * deg, 1e-15);
+  EXPECT_NEAR(s.steering.noise, 0.05 * deg, 1e-15);
+  EXPECT_EQ(s.suspension.rate_hz, 25.0);
+  EXPECT_NEAR(s.suspension.resolution, 0.2 * deg, 1e-15);
+  EXPECT_NEAR(s.suspension.noise, 0.02 * deg, 1e-15);
+  EXPECT_EQ(s.arm_encoders.rate_hz, 125.0);
+  EXPECT_NEAR(s.arm_encoders.resolution, 0.01 * deg, 1e-15);
+  EXPECT_NEAR(s.arm_encoders.noise, 0.005 * deg, 1e-15);
+}
+
+TEST(WorldLoader, BadSensorsNameTheirLine) {
+  // a rate above the physics rate (1 / dt = 1000 Hz by default, 500 Hz here), wherever <physics> is
+  expect_error_at(sensors_world("<imu rate_hz=\"1001\"/>\n"), 5,
+                  "attribute 'rate_hz' of <imu>: 1001 Hz is above the physics rate of 1000 Hz");
+  expect_error_at("<world>\n" + kRover + "<ground/>\n<sensors>\n<encoders rate_hz=\"600\"/>\n</sensors>\n" +
+                      "<physics dt=\"0.002\"/>\n</world>\n",
+                  5, "attribute 'rate_hz' of <encoders>: 600 Hz is above the physics rate of 500 Hz");
+  expect_error_at(sensors_world("<imu/>\n<steering rate_hz=\"1000.5\"/>\n"), 6, "<steering>: 1000.5 Hz is above");
+  // negative noise
+  expect_error_at(sensors_world("<imu gyro_noise_density=\"-0.001\"/>\n"), 5,
+                  "attribute 'gyro_noise_density' of <imu>: -0.001 is out of range [0, 1]");
+  expect_error_at(sensors_world("\n<arm_encoders noise_deg=\"-1\"/>\n"), 6,
+                  "attribute 'noise_deg' of <arm_encoders>: -1 is out of range [0, 90]");
+  // unknown attributes and elements, repeats, children
+  expect_error_at(sensors_world("<imu bias_instability=\"1\"/>\n"), 5, "unknown attribute 'bias_instability' of <imu>");
+  expect_error_at(sensors_world("<encoders link=\"base_link\"/>\n"), 5, "unknown attribute 'link' of <encoders>");
+  expect_error_at("<world>\n" + kRover + "<ground/>\n<sensors rate_hz=\"5\"/>\n</world>\n", 4,
+                  "unknown attribute 'rate_hz' of <sensors>");
+  expect_error_at(sensors_world("<gps/>\n"), 5, "unknown element <gps> in <sensors>");
+  expect_error_at(sensors_world("<imu/>\n<imu/>\n"), 6, "<imu> may appear only once (first on line 5)");
+  expect_error_at(sensors_world("<imu><x/></imu>\n"), 5, "unknown element <x> inside <imu>");
+  expect_error_at(sensors_world("<imu link=\"\"/>\n"), 5, "attribute 'link' of <imu> is empty");
+  expect_error_at(sensors_world("<encoders ticks_per_rev=\"100.5\"/>\n"), 5, "is not an integer");
+  expect_error_at("<world>\n" + kRover + "<ground/>\n<sensors/>\n<sensors/>\n</world>\n", 5,
+                  "<sensors> may appear only once");
 }
 
 }  // namespace

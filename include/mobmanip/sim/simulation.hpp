@@ -21,6 +21,7 @@
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/sim/rover_model.hpp"
 #include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/sensors.hpp"
 #include "mobmanip/sim/world.hpp"
 
 namespace mobmanip::sim {
@@ -36,7 +37,8 @@ struct RoverCommand {
   ArmVector arm_qd;
 };
 
-/// What the rover's sensors report (all exact: the simulator's own state).
+/// \brief The simulator's own state of the rover (exact: ground truth). What a real rover could measure
+/// of it is in `sensors` (the world's <sensors>, noisy and sampled at their rates).
 struct RoverState {
   double time = 0.0;                                           ///< s since the start
   Frame body;                                                  ///< base_link in the world
@@ -55,13 +57,17 @@ struct RoverState {
   std::array<Eigen::Vector3d, kWheelCount> wheel_ground{};     ///< m, world: last contact point (or below the centre)
   Eigen::Vector3d com = Eigen::Vector3d::Zero();               ///< m, whole-rover centre of mass, world
   int contacts = 0;                                            ///< contact points this step
+  /// The sensor readings after this step (Simulation::sensors(); never null once a Simulation filled the
+  /// state): each group with the time of its last sample, `present` false for a sensor the world lacks.
+  /// It points into the Simulation, so a copy of the state sees later readings.
+  const SensorReadings* sensors = nullptr;
 };
 
 /// Where the step time goes (wall clock, accumulated over all steps so far).
 struct StepTiming {
   double collide_s = 0.0;  ///< s, actuators and collision detection (contact joints created)
   double solve_s = 0.0;    ///< s, dWorldQuickStep
-  double state_s = 0.0;    ///< s, reading the state back
+  double state_s = 0.0;    ///< s, reading the state back and sampling the sensors
   long contacts = 0;       ///< contact points, summed over the steps
 };
 
@@ -83,6 +89,8 @@ class Simulation {
   void step();
 
   const RoverState& state() const;
+  /// The sensors' last readings (also state().sensors).
+  const SensorReadings& sensors() const;
   const RoverModel& model() const;
   const WorldDescription& world() const;
   double dt() const;

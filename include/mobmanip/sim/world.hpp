@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mobmanip/sim/arm_vector.hpp"
+#include "mobmanip/sim/sensors.hpp"
 
 namespace mobmanip::sim {
 
@@ -240,6 +241,7 @@ struct WorldDescription {
   std::vector<CameraSpec> cameras;
   std::vector<MissionTask> mission;
   OutcomeSettings outcome;
+  SensorsSpec sensors;  ///< <sensors>: none unless declared
 };
 
 /// \brief Reads and validates a world file.

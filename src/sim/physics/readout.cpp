@@ -114,6 +114,17 @@ void StateReadout::read_wheels(const WheelContacts& contacts, long step_count, R
   }
 }
 
+void link_motion(const Rover& rover, int link, Eigen::Matrix3d& rotation, Eigen::Vector3d& velocity,
+                 Eigen::Vector3d& omega) {
+  const Frame pose = rover.link_pose(link);
+  const dBodyID b = rover.bodies[idx(rover.link_body[idx(link)])].id;
+  dVector3 v;
+  dBodyGetPointVel(b, pose.translation.x(), pose.translation.y(), pose.translation.z(), v);
+  rotation = pose.rotation;
+  velocity = to_eigen(v);
+  omega = to_eigen(dBodyGetAngularVel(b));
+}
+
 bool bodies_finite(const Rover& rover) {
   for (const auto& b : rover.bodies) {
     const dReal* p = dBodyGetPosition(b.id);

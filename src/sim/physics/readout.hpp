@@ -57,6 +57,10 @@ class StateReadout {
   std::array<double, kWheelCount> wheel_last_touch_{};  // s, sim time of each wheel's last contact
 };
 
+/// \brief The motion of model link `link`: its world rotation, the world velocity of its origin (m/s) and
+/// its body's world angular velocity (rad/s).
+void link_motion(const Rover& rover, int link, Eigen::Matrix3d& rotation, Eigen::Vector3d& velocity,
+                 Eigen::Vector3d& omega);
 /// True while every body's pose and velocity is finite.
 bool bodies_finite(const Rover& rover);
 /// Largest |linear velocity| (m/s) over the rover's bodies, and |angular velocity| (rad/s) over those

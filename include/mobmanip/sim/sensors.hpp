@@ -1,0 +1,180 @@
+#pragma once
+/// \file
+/// \brief The rover's sensors (world file `<sensors>`, docs/world-format.md): an IMU, wheel encoders, and
+/// angle sensors on the steering, the rocker and bogie hinges and the arm joints. What they are
+/// (SensorsSpec, read from the world file), what they report (SensorReadings) and the noise models that
+/// turn the simulator's exact state into those reports (one class per sensor kind).
+///
+/// A sensor is sampled at its own rate in sim time: on the steps where floor(t rate) grows, t = steps dt,
+/// so a rate that divides the physics rate samples exactly every 1 / (rate dt) steps (the first sample is
+/// at t = 0). Between samples the readings hold. Noise comes from SplitMix64 streams seeded from the world
+/// seed (each sensor kind its own stream): the same seed gives bit-identical readings, and a sensor whose
+/// noise parameters are 0 reports the exact (quantised) value.
+/// Units: m, s, rad (the world file writes angles in degrees, in attributes ending in `_deg`).
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "mobmanip/detail/random.hpp"
+#include "mobmanip/rocker_bogie_geometry.hpp"
+#include "mobmanip/sim/arm_vector.hpp"
+
+namespace mobmanip::sim {
+
+/// \brief An inertial measurement unit (`<imu>`) on one link: 3-axis accelerometer and gyro in that
+/// link's frame. Noise parameters are the Allan-variance ones of a datasheet.
+struct ImuSpec {
+  bool enabled = false;                 ///< the world declares an <imu>
+  int line = 0;                         ///< line in the world file, for messages
+  std::string link;  ///< the link it is fixed to (its frame is the IMU frame); empty: base_link
+  double rate_hz = 100.0;               ///< Hz, samples per simulated second (at most the physics rate)
+  double accel_noise_density = 0.0;     ///< m/s^2/sqrt(Hz), white noise: sigma = density sqrt(rate)
+  double accel_bias_random_walk = 0.0;  ///< m/s^3/sqrt(Hz), bias drift: sigma of a step = value sqrt(dt)
+  double gyro_noise_density = 0.0;      ///< rad/s/sqrt(Hz)
+  double gyro_bias_random_walk = 0.0;   ///< rad/s^2/sqrt(Hz)
+  double accel_range = 160.0;           ///< m/s^2, each axis saturates at +-range (16 g)
+  double gyro_range = 34.9;             ///< rad/s, each axis saturates at +-range (2000 deg/s)
+};
+
+/// \brief Incremental wheel encoders on all six wheels (`<encoders>`): the accumulated angle as whole
+/// ticks (floor), the rate from the tick difference between samples.
+struct EncoderSpec {
+  bool enabled = false;
+  int line = 0;
+  double rate_hz = 100.0;         ///< Hz
+  double ticks_per_rev = 4096.0;  ///< ticks per wheel revolution (an integer)
+};
+
+/// \brief Absolute angle sensors on a group of joints (`<steering>`, `<suspension>`, `<arm_encoders>`):
+/// the true angle plus white noise, rounded to the resolution.
+struct AngleSensorSpec {
+  bool enabled = false;
+  int line = 0;
+  double rate_hz = 100.0;   ///< Hz
+  double resolution = 0.0;  ///< rad, one count (0: not quantised)
+  double noise = 0.0;       ///< rad, standard deviation of the white noise of one sample
+};
+
+/// The sensors of a world (<sensors>); none is enabled unless the world declares it.
+struct SensorsSpec {
+  ImuSpec imu;
+  EncoderSpec encoders;
+  AngleSensorSpec steering;      ///< one per wheel (0 for the fixed wheels)
+  AngleSensorSpec suspension;    ///< rocker and bogie hinges (left, right)
+  AngleSensorSpec arm_encoders;  ///< one per arm joint
+  bool any() const {
+    return imu.enabled || encoders.enabled || steering.enabled || suspension.enabled || arm_encoders.enabled;
+  }
+};
+
+/// When a group of readings was last sampled.
+struct SampleTime {
+  bool present = false;                                    ///< the world declares this sensor
+  double time = std::numeric_limits<double>::quiet_NaN();  ///< s, sim time of the last sample (NaN: none yet)
+  long samples = 0;                                        ///< samples so far
+};
+
+/// \brief What the sensors report: the last sample of each, held until the next.
+struct SensorReadings {
+  SampleTime imu_sample;
+  /// m/s^2, IMU frame: specific force, the mean acceleration of the IMU point over the last sample
+  /// interval minus gravity, (0, 0, +g) at rest on level ground
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  /// rad/s, IMU frame: the mean angular rate over the last sample interval (rotation vector of the
+  /// interval's relative rotation / its length)
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+
+  SampleTime encoder_sample;
+  std::array<std::int64_t, kWheelCount> wheel_ticks{};  ///< accumulated ticks since the start
+  std::array<double, kWheelCount> wheel_angle{};        ///< rad, wheel_ticks 2 pi / ticks_per_rev
+  std::array<double, kWheelCount> wheel_rate{};         ///< rad/s, tick difference over the sample interval
+
+  SampleTime steer_sample;
+  std::array<double, kWheelCount> steer{};  ///< rad, steering angles (0 for fixed wheels)
+
+  SampleTime suspension_sample;
+  std::array<double, 2> rocker{};  ///< rad, rocker hinge angles (left, right)
+  std::array<double, 2> bogie{};   ///< rad, bogie hinge angles (left, right)
+
+  SampleTime arm_sample;
+  ArmVector arm_q;  ///< rad, one per arm joint
+};
+
+/// \brief When a sensor of `rate_hz` samples, on a physics step of `dt`: step k is a sample step when
+/// floor(k dt rate) differs from the last sample step's (step 0 always is).
+class SampleClock {
+ public:
+  SampleClock(double rate_hz, double dt) : rate_dt_(rate_hz * dt) {}
+  /// True when step `step` (the state after `step` steps) is sampled; call once per step, in order.
+  bool due(long step) {
+    const auto n = static_cast<long>(static_cast<double>(step) * rate_dt_ + 1e-9);
+    if (step != 0 && n == last_) return false;
+    last_ = n;
+    return true;
+  }
+
+ private:
+  double rate_dt_;
+  long last_ = -1;
+};
+
+/// A standard normal deviate from `rng` (Box-Muller, one of the pair).
+double standard_normal(mobmanip::detail::SplitMix64& rng);
+
+/// \brief The IMU's noise model: exact kinematics of the IMU link in, accelerometer and gyro out.
+class ImuModel {
+ public:
+  /// `gravity`: m/s^2, world frame, the gravity the simulation applies (effective_gravity(): tilted on a slope).
+  ImuModel(const ImuSpec& spec, const Eigen::Vector3d& gravity, std::uint64_t seed);
+  /// \brief One sample at sim time `t` (s) of the IMU link with world rotation `rotation` (IMU -> world),
+  /// world velocity `velocity` (m/s) of its origin and world angular velocity `omega` (rad/s).
+  /// The accelerometer reads R^T (a - g) with a the mean acceleration since the last sample,
+  /// (v - v_last) / (t - t_last) (0 at the first sample); the gyro reads the rotation vector of
+  /// R_last^T R over t - t_last (at the first sample R^T omega). Then bias + white noise, then saturation.
+  void sample(double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& velocity, const Eigen::Vector3d& omega,
+              SensorReadings& out);
+
+ private:
+  ImuSpec spec_;
+  Eigen::Vector3d gravity_;
+  mobmanip::detail::SplitMix64 rng_;
+  double last_t_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3d last_rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero(), gyro_bias_ = Eigen::Vector3d::Zero();
+};
+
+/// \brief The wheel encoders: angle (rad) in, ticks, quantised angle and tick-difference rate out.
+class WheelEncoderModel {
+ public:
+  explicit WheelEncoderModel(const EncoderSpec& spec)
+      : rad_per_tick_(2.0 * 3.14159265358979323846 / spec.ticks_per_rev) {}
+  /// One sample at sim time `t` (s) of the accumulated wheel angles (rad).
+  void sample(double t, const std::array<double, kWheelCount>& angle, SensorReadings& out);
+
+ private:
+  double rad_per_tick_;
+  double last_t_ = std::numeric_limits<double>::quiet_NaN();
+  std::array<std::int64_t, kWheelCount> last_ticks_{};
+};
+
+/// \brief An angle sensor group: true angle + white noise, rounded to the resolution.
+class AngleSensorModel {
+ public:
+  AngleSensorModel(const AngleSensorSpec& spec, std::uint64_t seed) : spec_(spec), rng_(seed) {}
+  /// The measured value of the true angle `value` (rad).
+  double measure(double value);
+
+ private:
+  AngleSensorSpec spec_;
+  mobmanip::detail::SplitMix64 rng_;
+};
+
+/// \brief Checks the sensors of a world: every rate at most the physics rate 1 / dt.
+/// \throws InputError "FILE:LINE: ..." at the sensor's line in `world_path`.
+void check_sensor_rates(const SensorsSpec& sensors, double dt, const std::string& world_path);
+
+}  // namespace mobmanip::sim

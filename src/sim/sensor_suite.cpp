@@ -1,0 +1,91 @@
+// The sensors a Simulation owns: clocks, models, readings.
+
+#include "sensor_suite.hpp"
+
+#include <string>
+
+#include "mobmanip/sim/error.hpp"
+#include "text.hpp"
+
+namespace mobmanip::sim {
+namespace {
+
+// each sensor kind its own noise stream, derived from the world seed
+std::uint64_t stream_seed(std::uint64_t world_seed, std::uint64_t kind) {
+  mobmanip::detail::SplitMix64 mix(world_seed ^ (0x5e45u + kind * 0x9e3779b97f4a7c15ULL));
+  return mix.next();
+}
+
+template <class Model, class... Args>
+void make_if(bool enabled, std::optional<Model>& model, SampleTime& sample, Args&&... args) {
+  sample.present = enabled;
+  if (enabled) model.emplace(std::forward<Args>(args)...);
+}
+
+void stamp(SampleTime& sample, double t) {
+  sample.time = t;
+  ++sample.samples;
+}
+
+}  // namespace
+
+SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
+    : imu_clock_(world.sensors.imu.rate_hz, world.physics.dt),
+      encoder_clock_(world.sensors.encoders.rate_hz, world.physics.dt),
+      steer_clock_(world.sensors.steering.rate_hz, world.physics.dt),
+      suspension_clock_(world.sensors.suspension.rate_hz, world.physics.dt),
+      arm_clock_(world.sensors.arm_encoders.rate_hz, world.physics.dt) {
+  const SensorsSpec& s = world.sensors;
+  check_sensor_rates(s, world.physics.dt, world.path);
+  make_if(s.imu.enabled, imu_, readings_.imu_sample, s.imu, effective_gravity(world.physics),
+          stream_seed(world.seed, 1));
+  make_if(s.encoders.enabled, encoders_, readings_.encoder_sample, s.encoders);
+  make_if(s.steering.enabled, steering_, readings_.steer_sample, s.steering, stream_seed(world.seed, 2));
+  make_if(s.suspension.enabled, suspension_, readings_.suspension_sample, s.suspension, stream_seed(world.seed, 3));
+  make_if(s.arm_encoders.enabled, arm_, readings_.arm_sample, s.arm_encoders, stream_seed(world.seed, 4));
+  readings_.arm_q = ArmVector::Zero(model.arm_dof());
+  for (std::size_t i = 0; i < kWheelCount; ++i) steerable_[i] = model.steer_joints[i] >= 0;
+  if (s.imu.enabled) {
+    imu_link_ = s.imu.link.empty() ? 0 : model.link_index(s.imu.link);  // link 0 is base_link
+    if (imu_link_ < 0) {
+      std::string links;
+      for (const auto& l : model.links) links += (links.empty() ? "" : ", ") + l.name;
+      throw InputError(world.path + ":" + std::to_string(s.imu.line) +
+                       ": attribute 'link' of <imu>: the rover has no link " + detail::quote(s.imu.link) +
+                       " (links: " + links + ")");
+    }
+  }
+}
+
+void SensorSuite::sample_imu(double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& velocity,
+                             const Eigen::Vector3d& omega) {
+  imu_->sample(t, rotation, velocity, omega, readings_);
+  stamp(readings_.imu_sample, t);
+}
+
+void SensorSuite::update(long step, const RoverState& state) {
+  const double t = state.time;
+  if (encoders_ && encoder_clock_.due(step)) {
+    encoders_->sample(t, state.wheel_angle, readings_);
+    stamp(readings_.encoder_sample, t);
+  }
+  if (steering_ && steer_clock_.due(step)) {
+    for (std::size_t i = 0; i < kWheelCount; ++i)
+      readings_.steer[i] = steerable_[i] ? steering_->measure(state.steer[i]) : 0.0;
+    stamp(readings_.steer_sample, t);
+  }
+  if (suspension_ && suspension_clock_.due(step)) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      readings_.rocker[i] = suspension_->measure(state.rocker[i]);
+      readings_.bogie[i] = suspension_->measure(state.bogie[i]);
+    }
+    stamp(readings_.suspension_sample, t);
+  }
+  if (arm_ && arm_clock_.due(step)) {
+    for (Eigen::Index j = 0; j < readings_.arm_q.size() && j < state.arm_q.size(); ++j)
+      readings_.arm_q[j] = arm_->measure(state.arm_q[j]);
+    stamp(readings_.arm_sample, t);
+  }
+}
+
+}  // namespace mobmanip::sim

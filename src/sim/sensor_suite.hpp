@@ -1,0 +1,47 @@
+#pragma once
+// The sensors a Simulation owns (internal): one noise model and one sample clock per declared sensor,
+// sampled after each step from the state the readout produced (and, for the IMU, the IMU link's motion).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+
+#include "mobmanip/sim/rover_model.hpp"
+#include "mobmanip/sim/sensors.hpp"
+#include "mobmanip/sim/simulation.hpp"
+#include "mobmanip/sim/world.hpp"
+
+namespace mobmanip::sim {
+
+/// \brief Every sensor of a world. No allocation after construction.
+class SensorSuite {
+ public:
+  /// The sensors of `world` on `model` (the arm encoders report one value per arm joint, the steering
+  /// sensors 0 for the fixed wheels).
+  /// \throws InputError "FILE:LINE: ..." for a rate above the physics rate or an IMU link the model lacks.
+  SensorSuite(const WorldDescription& world, const RoverModel& model);
+  /// The model link the IMU is fixed to (-1 without an IMU).
+  int imu_link() const { return imu_link_; }
+  /// True when the IMU samples the state after `step` steps (call once per step, before update()).
+  bool imu_due(long step) { return imu_ && imu_clock_.due(step); }
+  /// The IMU sample of the due step: the IMU link's world rotation, origin velocity (m/s) and angular
+  /// velocity (rad/s) at sim time `t` (s).
+  void sample_imu(double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& velocity,
+                  const Eigen::Vector3d& omega);
+  /// Samples the joint sensors that are due after `step` steps from `state`.
+  void update(long step, const RoverState& state);
+  const SensorReadings& readings() const { return readings_; }
+
+ private:
+  SensorReadings readings_;
+  int imu_link_ = -1;
+  std::array<bool, kWheelCount> steerable_{};
+  std::optional<ImuModel> imu_;
+  SampleClock imu_clock_;
+  std::optional<WheelEncoderModel> encoders_;
+  SampleClock encoder_clock_;
+  std::optional<AngleSensorModel> steering_, suspension_, arm_;
+  SampleClock steer_clock_, suspension_clock_, arm_clock_;
+};
+
+}  // namespace mobmanip::sim

@@ -1,0 +1,97 @@
+// The sensor noise models (sensors.hpp): IMU, wheel encoders, angle sensors, and the rate check of a
+// world's <sensors>.
+
+#include "mobmanip/sim/sensors.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "mobmanip/sim/error.hpp"
+#include "text.hpp"
+
+namespace mobmanip::sim {
+namespace {
+
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+// `v` plus `sigma` times a standard normal deviate per axis (nothing drawn when sigma is 0: exact)
+void add_noise(Eigen::Vector3d& v, double sigma, mobmanip::detail::SplitMix64& rng) {
+  if (sigma == 0.0) return;
+  for (int i = 0; i < 3; ++i) v[i] += sigma * standard_normal(rng);
+}
+
+Eigen::Vector3d saturated(const Eigen::Vector3d& v, double range) {
+  return v.cwiseMax(-range).cwiseMin(range);
+}
+
+}  // namespace
+
+double standard_normal(mobmanip::detail::SplitMix64& rng) {
+  const double u1 = 1.0 - rng.uniform();  // (0, 1]: the log stays finite
+  const double u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
+ImuModel::ImuModel(const ImuSpec& spec, const Eigen::Vector3d& gravity, std::uint64_t seed)
+    : spec_(spec), gravity_(gravity), rng_(seed) {}
+
+void ImuModel::sample(double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& velocity,
+                      const Eigen::Vector3d& omega, SensorReadings& out) {
+  Eigen::Vector3d accel_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro = rotation.transpose() * omega;
+  const double interval = t - last_t_;
+  if (interval > 0.0) {  // false at the first sample (NaN)
+    accel_world = (velocity - last_velocity_) / interval;
+    const Eigen::AngleAxisd turn(last_rotation_.transpose() * rotation);
+    gyro = turn.axis() * (turn.angle() / interval);
+    // bias random walk over the interval
+    add_noise(accel_bias_, spec_.accel_bias_random_walk * std::sqrt(interval), rng_);
+    add_noise(gyro_bias_, spec_.gyro_bias_random_walk * std::sqrt(interval), rng_);
+  }
+  Eigen::Vector3d accel = rotation.transpose() * (accel_world - gravity_) + accel_bias_;
+  gyro += gyro_bias_;
+  const double root_rate = std::sqrt(spec_.rate_hz);
+  add_noise(accel, spec_.accel_noise_density * root_rate, rng_);
+  add_noise(gyro, spec_.gyro_noise_density * root_rate, rng_);
+  out.accel = saturated(accel, spec_.accel_range);
+  out.gyro = saturated(gyro, spec_.gyro_range);
+  last_t_ = t;
+  last_rotation_ = rotation;
+  last_velocity_ = velocity;
+}
+
+void WheelEncoderModel::sample(double t, const std::array<double, kWheelCount>& angle, SensorReadings& out) {
+  const double interval = t - last_t_;
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const auto ticks = static_cast<std::int64_t>(std::floor(angle[i] / rad_per_tick_));
+    out.wheel_ticks[i] = ticks;
+    out.wheel_angle[i] = static_cast<double>(ticks) * rad_per_tick_;
+    out.wheel_rate[i] = interval > 0.0 ? static_cast<double>(ticks - last_ticks_[i]) * rad_per_tick_ / interval : 0.0;
+    last_ticks_[i] = ticks;
+  }
+  last_t_ = t;
+}
+
+double AngleSensorModel::measure(double value) {
+  if (spec_.noise != 0.0) value += spec_.noise * standard_normal(rng_);
+  if (spec_.resolution > 0.0) value = spec_.resolution * std::round(value / spec_.resolution);
+  return value;
+}
+
+void check_sensor_rates(const SensorsSpec& sensors, double dt, const std::string& world_path) {
+  const auto check = [&](bool enabled, int line, double rate, const char* element) {
+    if (!enabled || rate <= 1.0 / dt * (1.0 + 1e-12)) return;
+    throw InputError(world_path + ":" + std::to_string(line) + ": attribute 'rate_hz' of <" + element +
+                     ">: " + detail::format_number(rate) + " Hz is above the physics rate of " +
+                     detail::format_number(1.0 / dt) + " Hz (1 / physics dt)");
+  };
+  check(sensors.imu.enabled, sensors.imu.line, sensors.imu.rate_hz, "imu");
+  check(sensors.encoders.enabled, sensors.encoders.line, sensors.encoders.rate_hz, "encoders");
+  check(sensors.steering.enabled, sensors.steering.line, sensors.steering.rate_hz, "steering");
+  check(sensors.suspension.enabled, sensors.suspension.line, sensors.suspension.rate_hz, "suspension");
+  check(sensors.arm_encoders.enabled, sensors.arm_encoders.line, sensors.arm_encoders.rate_hz, "arm_encoders");
+}
+
+}  // namespace mobmanip::sim
