@@ -31,6 +31,7 @@ mobmanip_add_test(cartesian_line_test)
 mobmanip_add_test(cartesian_line_search_test)
 mobmanip_add_test(no_allocation_test)
 mobmanip_add_test(rocker_bogie_test)
+mobmanip_add_test(odometry_test)
 mobmanip_add_test(icr_test)
 mobmanip_add_test(stability_test)
 

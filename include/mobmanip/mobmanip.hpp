@@ -11,6 +11,7 @@
 #include "mobmanip/ik.hpp"
 #include "mobmanip/joint_chain.hpp"
 #include "mobmanip/joint_type.hpp"
+#include "mobmanip/odometry.hpp"
 #include "mobmanip/paper_arm.hpp"
 #include "mobmanip/paper_arm_batch.hpp"
 #include "mobmanip/rocker_bogie.hpp"
