@@ -54,6 +54,23 @@ void BM_SimStep(benchmark::State& state, const char* world) {
   step_world(state, bench_world(world));
 }
 BENCHMARK_CAPTURE(BM_SimStep, flat, "flat.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// flat.world with every sensor at the physics rate (the worst case), noise on: against BM_SimStep/flat
+// the cost of the sensors (docs/performance-sim.md)
+void BM_SimStepSensors(benchmark::State& state) {
+  WorldDescription world = bench_world("flat.world");
+  SensorsSpec& s = world.sensors;
+  const double rate = 1.0 / world.physics.dt;
+  s.imu.enabled = s.encoders.enabled = s.steering.enabled = s.suspension.enabled = s.arm_encoders.enabled = true;
+  s.imu.rate_hz = s.encoders.rate_hz = s.steering.rate_hz = s.suspension.rate_hz = s.arm_encoders.rate_hz = rate;
+  s.imu.accel_noise_density = 0.002;
+  s.imu.accel_bias_random_walk = 1e-4;
+  s.imu.gyro_noise_density = 2e-4;
+  s.imu.gyro_bias_random_walk = 1e-5;
+  s.steering.noise = s.suspension.noise = s.arm_encoders.noise = 1e-4;
+  step_world(state, world);
+}
+BENCHMARK(BM_SimStepSensors)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_SimStep, rocks, "rocks.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_SimStep, terrain, "terrain.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 

@@ -17,9 +17,9 @@ namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
 // `v` plus `sigma` times a standard normal deviate per axis (nothing drawn when sigma is 0: exact)
-void add_noise(Eigen::Vector3d& v, double sigma, mobmanip::detail::SplitMix64& rng) {
+void add_noise(Eigen::Vector3d& v, double sigma, NormalDeviates& rng) {
   if (sigma == 0.0) return;
-  for (int i = 0; i < 3; ++i) v[i] += sigma * standard_normal(rng);
+  for (int i = 0; i < 3; ++i) v[i] += sigma * rng.next();
 }
 
 Eigen::Vector3d saturated(const Eigen::Vector3d& v, double range) {
@@ -28,10 +28,17 @@ Eigen::Vector3d saturated(const Eigen::Vector3d& v, double range) {
 
 }  // namespace
 
-double standard_normal(mobmanip::detail::SplitMix64& rng) {
-  const double u1 = 1.0 - rng.uniform();  // (0, 1]: the log stays finite
-  const double u2 = rng.uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+double NormalDeviates::next() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  const double u1 = 1.0 - rng_.uniform();  // (0, 1]: the log stays finite
+  const double u2 = rng_.uniform();
+  const double radius = std::sqrt(-2.0 * std::log(u1));
+  spare_ = radius * std::sin(kTwoPi * u2);
+  has_spare_ = true;
+  return radius * std::cos(kTwoPi * u2);
 }
 
 ImuModel::ImuModel(const ImuSpec& spec, const Eigen::Vector3d& gravity, std::uint64_t seed)
@@ -75,7 +82,7 @@ void WheelEncoderModel::sample(double t, const std::array<double, kWheelCount>& 
 }
 
 double AngleSensorModel::measure(double value) {
-  if (spec_.noise != 0.0) value += spec_.noise * standard_normal(rng_);
+  if (spec_.noise != 0.0) value += spec_.noise * rng_.next();
   if (spec_.resolution > 0.0) value = spec_.resolution * std::round(value / spec_.resolution);
   return value;
 }

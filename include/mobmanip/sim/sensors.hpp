@@ -29,7 +29,7 @@ namespace mobmanip::sim {
 struct ImuSpec {
   bool enabled = false;                 ///< the world declares an <imu>
   int line = 0;                         ///< line in the world file, for messages
-  std::string link;  ///< the link it is fixed to (its frame is the IMU frame); empty: base_link
+  std::string link;                     ///< the link it is fixed to (its frame is the IMU frame); empty: base_link
   double rate_hz = 100.0;               ///< Hz, samples per simulated second (at most the physics rate)
   double accel_noise_density = 0.0;     ///< m/s^2/sqrt(Hz), white noise: sigma = density sqrt(rate)
   double accel_bias_random_walk = 0.0;  ///< m/s^3/sqrt(Hz), bias drift: sigma of a step = value sqrt(dt)
@@ -121,8 +121,17 @@ class SampleClock {
   long last_ = -1;
 };
 
-/// A standard normal deviate from `rng` (Box-Muller, one of the pair).
-double standard_normal(mobmanip::detail::SplitMix64& rng);
+/// \brief Standard normal deviates from a seeded SplitMix64 (Box-Muller: both of each pair are used).
+class NormalDeviates {
+ public:
+  explicit NormalDeviates(std::uint64_t seed) : rng_(seed) {}
+  double next();
+
+ private:
+  mobmanip::detail::SplitMix64 rng_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
 
 /// \brief The IMU's noise model: exact kinematics of the IMU link in, accelerometer and gyro out.
 class ImuModel {
@@ -140,7 +149,7 @@ class ImuModel {
  private:
   ImuSpec spec_;
   Eigen::Vector3d gravity_;
-  mobmanip::detail::SplitMix64 rng_;
+  NormalDeviates rng_;
   double last_t_ = std::numeric_limits<double>::quiet_NaN();
   Eigen::Matrix3d last_rotation_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
@@ -170,7 +179,7 @@ class AngleSensorModel {
 
  private:
   AngleSensorSpec spec_;
-  mobmanip::detail::SplitMix64 rng_;
+  NormalDeviates rng_;
 };
 
 /// \brief Checks the sensors of a world: every rate at most the physics rate 1 / dt.
