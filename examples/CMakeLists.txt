@@ -26,4 +26,6 @@ mobmanip_add_example(line_experiment LIB mobmanip::mobmanip)
 # A user controller plugged into the simulator (needs mobmanip_sim).
 if(MOBMANIP_BUILD_SIM)
   mobmanip_add_example(custom_controller LIB mobmanip::sim LABEL sim)
+  # Dead-reckoning drift from the simulated encoders and IMU (docs/validation.md, "Dead reckoning").
+  mobmanip_add_example(dead_reckoning LIB mobmanip::sim LABEL sim)
 endif()
