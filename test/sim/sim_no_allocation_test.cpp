@@ -36,11 +36,28 @@ extern "C" void* malloc(std::size_t n) {
 namespace mobmanip::sim::test {
 namespace {
 
+// every sensor of <sensors> at the physics rate, with noise
+void add_every_sensor(WorldDescription& world) {
+  SensorsSpec& s = world.sensors;
+  for (AngleSensorSpec* a : {&s.steering, &s.suspension, &s.arm_encoders}) {
+    a->enabled = true;
+    a->rate_hz = 1.0 / world.physics.dt;
+    a->noise = 1e-3;
+    a->resolution = 1e-3;
+  }
+  s.imu.enabled = s.encoders.enabled = true;
+  s.imu.rate_hz = s.encoders.rate_hz = 1.0 / world.physics.dt;
+  s.imu.accel_noise_density = s.imu.gyro_noise_density = 1e-3;
+  s.imu.accel_bias_random_walk = s.imu.gyro_bias_random_walk = 1e-4;
+}
+
 // mallocs counted while stepping `counted_steps` after `warm_steps`; with `allocate_on_purpose` the counted
-// region also makes one malloc and one operator new of its own, in the middle of the stepping.
+// region also makes one malloc and one operator new of its own, in the middle of the stepping; with
+// `sensors` every sensor samples every step.
 long mallocs_while_stepping(const std::string& world_file, int warm_steps, int counted_steps,
-                            bool allocate_on_purpose = false) {
-  const WorldDescription world = load_world(source_path("worlds/" + world_file));
+                            bool allocate_on_purpose = false, bool sensors = false) {
+  WorldDescription world = load_world(source_path("worlds/" + world_file));
+  if (sensors) add_every_sensor(world);
   Simulation sim(world, load_rover_model(world.rover.urdf));
   MissionController ctl;
   ctl.start(sim.model(), sim.world());
@@ -72,6 +89,7 @@ TEST(SimNoAllocation, StepLoopDoesNotAllocateOnceWarm) {
   EXPECT_EQ(mallocs_while_stepping("rocks.world", 3000, 4000), 0) << "rocks: driving among rocks";
   EXPECT_EQ(mallocs_while_stepping("reach.world", 3000, 9000), 0) << "reach: driving, turning, arm IK";
   EXPECT_EQ(mallocs_while_stepping("stairs.world", 3000, 4000), 0) << "stairs";
+  EXPECT_EQ(mallocs_while_stepping("rocks.world", 3000, 4000, false, true), 0) << "rocks, every sensor";
 }
 
 // The counter counts: the same counted region with two allocations made in it on purpose (a malloc, and
