@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "mobmanip/sim/model_loader.hpp"
 #include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/run.hpp"
+#include "mobmanip/sim/sensors.hpp"
 #include "mobmanip/sim/simulation.hpp"
 #include "mobmanip/sim/world.hpp"
 
@@ -71,6 +73,33 @@ void BM_SimStepSensors(benchmark::State& state) {
   step_world(state, world);
 }
 BENCHMARK(BM_SimStepSensors)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// one sample of every sensor model with noise (the IMU, six encoders, 6 steering + 4 suspension + 5 arm
+// angles): what BM_SimStepSensors adds to a step, without the step's own spread
+void BM_SensorSample(benchmark::State& state) {
+  ImuSpec imu_spec;
+  imu_spec.accel_noise_density = imu_spec.gyro_noise_density = 1e-3;
+  imu_spec.accel_bias_random_walk = imu_spec.gyro_bias_random_walk = 1e-4;
+  ImuModel imu(imu_spec, Eigen::Vector3d(0.0, 0.0, -9.81), 1);
+  WheelEncoderModel encoders(EncoderSpec{});
+  AngleSensorSpec angle_spec;
+  angle_spec.noise = angle_spec.resolution = 1e-3;
+  AngleSensorModel angles(angle_spec, 2);
+  SensorReadings out;
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.1, Eigen::Vector3d(0.3, 0.2, 1.0).normalized()).toRotationMatrix();
+  std::array<double, mobmanip::kWheelCount> wheel{};
+  double t = 0.0, sum = 0.0;
+  for (auto _ : state) {
+    t += 0.001;
+    imu.sample(t, r, Eigen::Vector3d(0.3 * t, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.2), out);
+    for (auto& w : wheel) w += 0.002;
+    encoders.sample(t, wheel, out);
+    for (int k = 0; k < 15; ++k) sum += angles.measure(0.01 * k);
+  }
+  benchmark::DoNotOptimize(sum);
+  benchmark::DoNotOptimize(out);
+}
+BENCHMARK(BM_SensorSample)->Unit(benchmark::kNanosecond)->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_SimStep, rocks, "rocks.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_SimStep, terrain, "terrain.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 
