@@ -278,7 +278,8 @@ struct ParameterInfo {
 const std::vector<ParameterInfo>& world_parameters();
 
 /// \brief The schema's world-file attributes: every numeric attribute of <world>, <physics>, <contact>,
-/// <rover>, <heightfield>, <rocks>, <stairs>, <ramp>, <outcome> and <telemetry> that is one number, with
+/// <rover>, <heightfield>, <rocks>, <stairs>, <ramp>, <outcome>, <telemetry> and the sensors of <sensors>
+/// (<imu>, <encoders>, <steering>, <suspension>, <arm_encoders>) that is one number, with
 /// its `--set` key where it has one ("" otherwise). load_world() reads and range-checks them from these
 /// rows, so an attribute and its key accept the same values.
 const std::vector<ParameterInfo>& world_file_parameters();
