@@ -204,13 +204,17 @@ std::vector<std::pair<std::string, std::string>> override_list(const nb::dict& o
   return out;
 }
 
+void def_simulator_queries(nb::class_<Simulator>& simulator);
+
 void bind_simulator(nb::module_& m) {
-  nb::class_<Simulator>(m, "Simulator",
-                        "A world and a rover in ODE, stepped from Python. The world file is looked up as rover_sim "
-                        "--world does (as given, ./worlds/, the package's worlds). `controller`: \"mission\" runs "
-                        "the world's <mission>; None leaves the actuators to set_command(); an object with "
-                        "update(state, command) (or a callable f(state) -> RoverCommand | None) is called at the "
-                        "control rate. `overrides` are rover_sim's --set KEY=VALUE pairs.")
+  nb::class_<Simulator> simulator(
+      m, "Simulator",
+      "A world and a rover in ODE, stepped from Python. The world file is looked up as rover_sim "
+      "--world does (as given, ./worlds/, the package's worlds). `controller`: \"mission\" runs "
+      "the world's <mission>; None leaves the actuators to set_command(); an object with "
+      "update(state, command) (or a callable f(state) -> RoverCommand | None) is called at the "
+      "control rate. `overrides` are rover_sim's --set KEY=VALUE pairs.");
+  simulator
       .def(
           "__init__",
           [](Simulator* self, const std::string& world, std::optional<std::string> rover, std::optional<long long> seed,
@@ -274,7 +278,13 @@ void bind_simulator(nb::module_& m) {
           nb::arg("command") = nb::none(), nb::kw_only(), nb::arg("wheel_rate").none() = nb::none(),
           nb::arg("steer").none() = nb::none(), nb::arg("arm_q").none() = nb::none(),
           nb::arg("arm_qd").none() = nb::none(),
-          "Sets the actuator targets (a RoverCommand, and / or fields by keyword; others keep their values).")
+          "Sets the actuator targets (a RoverCommand, and / or fields by keyword; others keep their values).");
+  def_simulator_queries(simulator);
+}
+
+// what a Simulator tells about itself: clock, world, model, terrain, goals
+void def_simulator_queries(nb::class_<Simulator>& simulator) {
+  simulator
       .def_prop_ro(
           "time", [](const Simulator& s) { return s.state().time; }, "s")
       .def_prop_ro(
