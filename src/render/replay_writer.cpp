@@ -98,7 +98,8 @@ void add_heightfield(gltf::Document& doc, const sim::SceneHeightfield& hf, int i
   gltf::Node node;
   node.name = "heightfield " + std::to_string(index);
   node.mesh = doc.add_mesh(a.position, a.normal, a.indices, doc.material(hf.rgba));
-  doc.node(root).children.push_back(doc.add_node(std::move(node)));
+  const int added = doc.add_node(std::move(node));  // first: adding a node may move the others
+  doc.node(root).children.push_back(added);
 }
 
 // The ground plane z = 0 as a quad over everything the run touched (bodies over all frames, static
@@ -128,7 +129,8 @@ void add_ground(gltf::Document& doc, const sim::SceneDescription& scene,
   node.name = "ground";
   node.mesh =
       doc.add_mesh(a.position, a.normal, a.indices, doc.material(Eigen::Vector4f(rgb.x(), rgb.y(), rgb.z(), 1)));
-  doc.node(root).children.push_back(doc.add_node(std::move(node)));
+  const int added = doc.add_node(std::move(node));  // first: adding a node may move the others
+  doc.node(root).children.push_back(added);
 }
 
 }  // namespace
