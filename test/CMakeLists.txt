@@ -34,6 +34,7 @@ mobmanip_add_test(rocker_bogie_test)
 mobmanip_add_test(odometry_test)
 mobmanip_add_test(icr_test)
 mobmanip_add_test(stability_test)
+mobmanip_add_test(terramechanics_test)
 
 # mobmanip_add_packaging_test(<consumer>): packaging_<consumer> installs the build tree to a staging prefix,
 # then configures, builds and runs examples/<consumer> against it (cmake/PackagingTest.cmake). The tests

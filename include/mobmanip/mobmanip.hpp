@@ -19,3 +19,4 @@
 #include "mobmanip/rotation.hpp"
 #include "mobmanip/seeded_ik.hpp"
 #include "mobmanip/stability.hpp"
+#include "mobmanip/terramechanics.hpp"
