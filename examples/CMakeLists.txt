@@ -28,4 +28,6 @@ if(MOBMANIP_BUILD_SIM)
   mobmanip_add_example(custom_controller LIB mobmanip::sim LABEL sim)
   # Dead-reckoning drift from the simulated encoders and IMU (docs/validation.md, "Dead reckoning").
   mobmanip_add_example(dead_reckoning LIB mobmanip::sim LABEL sim)
+  # The single-wheel soil bench's curves (docs/terramechanics.md).
+  mobmanip_add_example(wheel_bench LIB mobmanip::sim LABEL sim)
 endif()

@@ -28,6 +28,7 @@ target_sources(mobmanip_sim PRIVATE
   sensors.cpp
   sensor_suite.cpp
   simulation.cpp
+  wheel_bench.cpp
   telemetry.cpp
   teleop.cpp
   world_parameters.cpp

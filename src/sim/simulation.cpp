@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -19,23 +18,16 @@
 #include "physics/ode_handles.hpp"
 #include "physics/readout.hpp"
 #include "physics/rover_builder.hpp"
+#include "physics/soil.hpp"
 #include "physics/terrain_builder.hpp"
 #include "sensor_suite.hpp"
 
 namespace mobmanip::sim {
 namespace {
 
-void ode_init_once() {
-  static std::once_flag flag;
-  std::call_once(flag, [] {
-    dInitODE2(0);
-    dAllocateODEDataForThread(dAllocateMaskAll);
-  });
-}
-
 // the ODE world with the world file's gravity (tilted on a slope) and solver settings
 physics::WorldHandle make_world(const WorldDescription& world) {
-  ode_init_once();
+  physics::ode_init_once();
   // quickstep reorders its constraint rows with ODE's process-wide random generator: seeded here, and
   // each Simulation keeps its own generator state across its steps (Impl::step), so that a run depends
   // neither on what ran before it nor on other Simulations stepped in turn in the same process
@@ -81,6 +73,7 @@ struct Simulation::Impl {
   physics::Terrain terrain;
   physics::Rover rover;
   physics::ContactStage contacts;
+  physics::SoilStage soil;
   physics::Actuators actuators;
   physics::StateReadout readout;
   SensorSuite sensors;
@@ -97,6 +90,7 @@ struct Simulation::Impl {
         terrain(world, ode_world.get(), scene, static_cast<int>(model.links.size())),
         rover(physics::build_rover(model, world.rover, terrain, ode_world.get(), world.path)),
         contacts(world, rover, ode_world.get()),
+        soil(world, model, rover),
         actuators(model, world.rover, rover),
         readout(model, rover, world.physics),
         sensors(world, model) {
@@ -112,6 +106,7 @@ struct Simulation::Impl {
   // the state after step_count steps, then the sensors that are due
   void read_state() {
     readout.read(contacts.wheels(), step_count, state);
+    if (!soil.empty()) read_soil();
     if (sensors.imu_due(step_count)) {
       Eigen::Matrix3d r;
       Eigen::Vector3d v, w;
@@ -122,11 +117,23 @@ struct Simulation::Impl {
     state.sensors = &sensors.readings();
   }
 
+  void read_soil() {
+    for (std::size_t i = 0; i < kWheelCount; ++i) {
+      const physics::WheelSoil& w = soil.wheels()[i];
+      state.wheel_on_soil[i] = w.on_soil;
+      state.wheel_sinkage[i] = w.sinkage;
+      state.wheel_slip[i] = w.slip;
+      state.wheel_soil_force[i] = w.normal;
+    }
+  }
+
   void step() {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     actuators.apply(command, readout.joints().positions(), world.physics.dt);
-    contacts.collide(rover, terrain);
+    soil.locate(rover);
+    contacts.collide(rover, terrain, soil.on_soil());
+    soil.apply(rover, terrain, contacts.wheels());
     const auto t1 = Clock::now();
     dRandSetSeed(rand_seed);
     dWorldQuickStep(ode_world.get(), world.physics.dt);
@@ -205,6 +212,9 @@ Frame Simulation::link_pose(int link) const {
 }
 double Simulation::terrain_height(double x, double y) const {
   return impl_->terrain.height(x, y);
+}
+double Simulation::soil_surface(double x, double y) const {
+  return impl_->soil.surface(impl_->terrain, x, y);
 }
 const SceneDescription& Simulation::scene() const {
   return impl_->scene;

@@ -55,8 +55,13 @@ struct RoverState {
   std::array<Eigen::Vector3d, kWheelCount> wheel_centre{};     ///< m, world
   std::array<bool, kWheelCount> wheel_contact{};               ///< the wheel touched something in the last 0.1 s
   std::array<Eigen::Vector3d, kWheelCount> wheel_ground{};     ///< m, world: last contact point (or below the centre)
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();               ///< m, whole-rover centre of mass, world
-  int contacts = 0;                                            ///< contact points this step
+  // soft soil (<soil>, docs/terramechanics.md); all false / 0 in a world without soil
+  std::array<bool, kWheelCount> wheel_on_soil{};       ///< the wheel's centre is over a soil patch
+  std::array<double, kWheelCount> wheel_sinkage{};     ///< m, below the soil's surface (0: not touching it)
+  std::array<double, kWheelCount> wheel_slip{};        ///< longitudinal slip (r w - v) / max(|r w|, |v|), -1 .. 1
+  std::array<double, kWheelCount> wheel_soil_force{};  ///< N, the soil's normal force on the wheel
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();       ///< m, whole-rover centre of mass, world
+  int contacts = 0;                                    ///< contact points this step
   /// The sensor readings after this step (Simulation::sensors(); never null once a Simulation filled the
   /// state): each group with the time of its last sample, `present` false for a sensor the world lacks.
   /// It points into the Simulation, so a copy of the state sees later readings.
@@ -110,6 +115,8 @@ class Simulation {
   Frame link_pose(int link) const;
   /// Height of the terrain (ground plane, heightfields; not obstacles) below (x, y), m.
   double terrain_height(double x, double y) const;
+  /// The surface of the soil at (x, y): the terrain's height minus the ruts pressed into it there, m.
+  double soil_surface(double x, double y) const;
 
   /// The static scene for a renderer (links are the bodies, in model link order).
   const SceneDescription& scene() const;

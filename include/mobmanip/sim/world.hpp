@@ -13,6 +13,7 @@
 
 #include "mobmanip/sim/arm_vector.hpp"
 #include "mobmanip/sim/sensors.hpp"
+#include "mobmanip/terramechanics.hpp"
 
 namespace mobmanip::sim {
 
@@ -183,6 +184,26 @@ struct MarkerSpec {
   Eigen::Vector4f rgba{0.9f, 0.2f, 0.1f, 1.0f};
 };
 
+/// \brief A patch of soft soil (<soil>, docs/terramechanics.md): over its region the wheels meet the soil's
+/// terramechanics model (terramechanics.hpp) instead of the rigid contact with the ground plane or
+/// heightfields; obstacles (rocks, stairs, ramps, boxes) keep their rigid contacts. The soil lies on the
+/// terrain's surface and deforms: the wheels leave ruts on a grid that later wheels feel.
+struct SoilSpec {
+  int line = 0;
+  std::string type;                                  ///< the preset it starts from (soil_preset), or "custom"
+  SoilParameters params;                             ///< the preset's values with the element's overrides
+  Eigen::Vector4d region{-10.0, -10.0, 10.0, 10.0};  ///< m, x_min y_min x_max y_max
+  double cell = 0.02;                                ///< m, spacing of the rut grid
+  double damping = 400.0;                            ///< N s/m, per wheel along the surface normal
+  double rebound = 0.0;  ///< fraction of a rut's depth the soil recovers once a wheel has passed, 0..1
+  bool deform = true;    ///< wheels leave ruts (false: the soil keeps its surface)
+  int points = 12;       ///< quadrature nodes on each side of the max-stress angle
+  double v_min = 0.01;   ///< m/s, the speed below which slip is regularised (wheel_slip)
+};
+
+/// The most rut-grid nodes of one <soil> (4 bytes each).
+inline constexpr double kMaxSoilNodes = 16e6;
+
 /// A fixed camera (<camera>), selected with `rover_sim --camera NAME`; visual only.
 struct CameraSpec {
   int line = 0;
@@ -237,6 +258,7 @@ struct WorldDescription {
   std::vector<StairsSpec> stairs;
   std::vector<RampSpec> ramps;
   std::vector<BoxSpec> boxes;
+  std::vector<SoilSpec> soils;  ///< <soil> patches, the first containing a wheel applies
   std::vector<MarkerSpec> markers;
   std::vector<CameraSpec> cameras;
   std::vector<MissionTask> mission;

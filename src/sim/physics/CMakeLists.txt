@@ -7,5 +7,6 @@ target_sources(mobmanip_sim PRIVATE
   differential.cpp
   readout.cpp
   rover_builder.cpp
+  soil.cpp
   terrain_builder.cpp
 )

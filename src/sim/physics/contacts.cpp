@@ -22,7 +22,8 @@ ContactStage::ContactStage(const WorldDescription& world, const Rover& rover, dW
   merge_count_.resize(buffer_.size());
 }
 
-void ContactStage::collide(const Rover& rover, Terrain& terrain) {
+void ContactStage::collide(const Rover& rover, Terrain& terrain, const std::array<bool, kWheelCount>& skip_ground) {
+  skip_ground_ = skip_ground;
   wheels_.contacts = 0;
   wheels_.touch.fill(false);
   const auto static_space = reinterpret_cast<dGeomID>(terrain.static_space());
@@ -57,10 +58,12 @@ void ContactStage::collide_pair(dGeomID o1, dGeomID o2) {
     const double dx = c1[0] - c2[0], dy = c1[1] - c2[1], dz = c1[2] - c2[2];
     if (dx * dx + dy * dy + dz * dz > (r1 + r2) * (r1 + r2)) return;
   }
+  const std::intptr_t t1 = geom_tag(o1), t2 = geom_tag(o2);
+  const int w1 = wheel_of_tag(t1);
+  const int wheel = w1 >= 0 ? w1 : wheel_of_tag(t2);
+  if (wheel >= 0 && skip_ground_[static_cast<std::size_t>(wheel)] && (t1 == kTagGround || t2 == kTagGround)) return;
   int n = dCollide(o1, o2, settings_.max_per_pair, &buffer_[0].geom, sizeof(dContact));
   if (n <= 0) return;
-  const int w1 = wheel_of_tag(geom_tag(o1));
-  const int wheel = w1 >= 0 ? w1 : wheel_of_tag(geom_tag(o2));
   if (wheel >= 0 && n > 1) n = merge(n);
   Eigen::Vector3d axle = Eigen::Vector3d::Zero();
   if (wheel >= 0) {

@@ -35,12 +35,15 @@ class ContactStage {
   ContactStage(const ContactStage&) = delete;
   ContactStage& operator=(const ContactStage&) = delete;
 
-  /// Collides the rover's geoms and the dynamic obstacles with the terrain and with each other; no allocation.
-  void collide(const Rover& rover, Terrain& terrain);
+  /// \brief Collides the rover's geoms and the dynamic obstacles with the terrain and with each other; no
+  /// allocation. The wheels `skip_ground` marks get no contacts with the ground plane and heightfields
+  /// (they stand on soil, soil.hpp).
+  void collide(const Rover& rover, Terrain& terrain, const std::array<bool, kWheelCount>& skip_ground);
   /// Removes this step's contact joints (after the solver step).
   void clear() { dJointGroupEmpty(group_.get()); }
   /// What the last collide() touched.
   const WheelContacts& wheels() const { return wheels_; }
+  WheelContacts& wheels() { return wheels_; }
 
  private:
   static void near_callback(void* data, dGeomID o1, dGeomID o2);
@@ -57,6 +60,7 @@ class ContactStage {
   std::vector<ContactPoint> points_;  // scratch of the merge
   std::vector<int> merge_count_;
   WheelContacts wheels_;
+  std::array<bool, kWheelCount> skip_ground_{};
 };
 
 }  // namespace mobmanip::sim::physics

@@ -19,8 +19,9 @@
 
 namespace mobmanip::sim::physics {
 
-/// The tags: wheel i is kTagWheel0 + i; the rover's other geoms, static and dynamic obstacles.
-enum GeomTag : std::intptr_t { kTagWheel0 = 0, kTagRover = 16, kTagStatic = 32, kTagDynamic = 48 };
+/// The tags: wheel i is kTagWheel0 + i; the rover's other geoms, static obstacles, the ground (plane and
+/// heightfields, static too) and dynamic obstacles.
+enum GeomTag : std::intptr_t { kTagWheel0 = 0, kTagRover = 16, kTagStatic = 32, kTagGround = 40, kTagDynamic = 48 };
 
 inline constexpr double kMaxBoundRadius = 1e9;  // m: 1e15 micrometres, well within 55 bits
 

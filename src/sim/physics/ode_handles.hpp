@@ -4,9 +4,19 @@
 
 #include <ode/ode.h>
 
+#include <mutex>
 #include <utility>
 
 namespace mobmanip::sim::physics {
+
+/// Initialises ODE once per process (every ODE world of the simulator is made after it).
+inline void ode_init_once() {
+  static std::once_flag flag;
+  std::call_once(flag, [] {
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+  });
+}
 
 /// \brief Owns one ODE handle `Id` and destroys it with `Destroy` (null: nothing to destroy).
 /// Invariant: at most one OdeHandle holds a given handle.

@@ -89,7 +89,7 @@ Terrain::Terrain(const WorldDescription& world, dWorldID ode_world, SceneDescrip
   dynamic_space_.reset(dHashSpaceCreate(nullptr));
   if (world.ground.enabled) {
     dGeomID g = dCreatePlane(static_space(), 0, 0, 1, world.ground.height);
-    dGeomSetData(g, tag_ptr(kTagStatic));
+    dGeomSetData(g, tag_ptr(kTagGround));
     static_geoms_.push_back(g);
   }
   for (const auto& spec : world.heightfields) build_heightfield(spec, world, scene);
@@ -146,7 +146,7 @@ void Terrain::build_heightfield(const HeightfieldSpec& spec, const WorldDescript
   dRFromAxisAndAngle(R, 1, 0, 0, 0.5 * kPi);
   dGeomSetRotation(g, R);
   dGeomSetPosition(g, hg.centre.x(), hg.centre.y(), hg.centre.z());
-  dGeomSetData(g, tag_ptr(kTagStatic));
+  dGeomSetData(g, tag_ptr(kTagGround));
   static_geoms_.push_back(g);
   scene.heightfields.push_back(scene_heightfield(hg));
 }
