@@ -106,6 +106,21 @@ void RunMetrics::after_step(const Simulation& sim) {
     const double pr = roll_pitch_yaw(sim.link_pose(rocker_link_[1]).rotation).y();
     max_differential_error_ = std::max(max_differential_error_, std::fabs(s.pitch - 0.5 * (pl + pr)) * kRadToDeg);
   }
+  if (!sim.world().soils.empty()) add_soil(s);
+}
+
+void RunMetrics::add_soil(const RoverState& s) {
+  has_soil_ = true;
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    if (!s.wheel_on_soil[i] || !(s.wheel_sinkage[i] > 0.0)) continue;
+    max_sinkage_ = std::max(max_sinkage_, s.wheel_sinkage[i]);
+    max_slip_ = std::max(max_slip_, std::fabs(s.wheel_slip[i]));
+    max_soil_force_ = std::max(max_soil_force_, s.wheel_soil_force[i]);
+    if (std::fabs(s.wheel_rate[i]) > 0.01) {
+      slip_sum_ += s.wheel_slip[i];
+      ++slip_samples_;
+    }
+  }
 }
 
 void RunMetrics::add_margin(double margin) {
@@ -117,6 +132,11 @@ void RunMetrics::fill(RunSummary& sum) const {
   sum.max_roll_deg = max_roll_;
   sum.max_pitch_deg = max_pitch_;
   sum.max_differential_error_deg = max_differential_error_;
+  sum.has_soil = has_soil_;
+  sum.soil_max_sinkage_m = max_sinkage_;
+  sum.soil_max_slip = max_slip_;
+  sum.soil_max_normal_force_n = max_soil_force_;
+  sum.soil_mean_slip = slip_samples_ > 0 ? slip_sum_ / static_cast<double>(slip_samples_) : 0.0;
   sum.min_stability_margin = std::isfinite(min_margin_) ? min_margin_ : std::numeric_limits<double>::quiet_NaN();
 }
 

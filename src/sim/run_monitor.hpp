@@ -46,6 +46,10 @@ class RunMetrics {
 
  private:
   double distance_ = 0.0, max_roll_ = 0.0, max_pitch_ = 0.0, max_differential_error_ = 0.0;
+  bool has_soil_ = false;
+  double max_sinkage_ = 0.0, max_slip_ = 0.0, max_soil_force_ = 0.0, slip_sum_ = 0.0;
+  long slip_samples_ = 0;
+  void add_soil(const RoverState& s);
   double min_margin_;
   Eigen::Vector3d last_pos_;
   int rocker_link_[2] = {-1, -1};

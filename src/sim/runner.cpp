@@ -87,6 +87,10 @@ std::string summary_json(const RunSummary& s) {
   o << "  \"max_pitch_deg\": " << json_number(s.max_pitch_deg) << ",\n";
   o << "  \"min_stability_margin\": " << json_number(s.min_stability_margin) << ",\n";
   o << "  \"max_differential_error_deg\": " << json_number(s.max_differential_error_deg) << ",\n";
+  if (s.has_soil)
+    o << "  \"soil\": {\"max_sinkage_m\": " << json_number(s.soil_max_sinkage_m)
+      << ", \"max_slip\": " << json_number(s.soil_max_slip) << ", \"mean_slip\": " << json_number(s.soil_mean_slip)
+      << ", \"max_normal_force_n\": " << json_number(s.soil_max_normal_force_n) << "},\n";
   o << "  \"final_pose\": {\"x\": " << json_number(s.final_x) << ", \"y\": " << json_number(s.final_y)
     << ", \"z\": " << json_number(s.final_z) << ", \"roll\": " << json_number(s.final_roll)
     << ", \"pitch\": " << json_number(s.final_pitch) << ", \"yaw\": " << json_number(s.final_yaw) << "},\n";

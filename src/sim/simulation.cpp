@@ -121,7 +121,8 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < kWheelCount; ++i) {
       const physics::WheelSoil& w = soil.wheels()[i];
       state.wheel_on_soil[i] = w.on_soil;
-      state.wheel_sinkage[i] = w.sinkage;
+      state.wheel_sinkage[i] = w.sinkage > 0.0 ? w.sinkage + w.rut : 0.0;
+      state.wheel_rut[i] = w.rut;
       state.wheel_slip[i] = w.slip;
       state.wheel_soil_force[i] = w.normal;
     }
@@ -132,7 +133,7 @@ struct Simulation::Impl {
     const auto t0 = Clock::now();
     actuators.apply(command, readout.joints().positions(), world.physics.dt);
     soil.locate(rover);
-    contacts.collide(rover, terrain, soil.on_soil());
+    contacts.collide(rover, terrain, soil.on_soil(), actuators.braking());
     soil.apply(rover, terrain, contacts.wheels());
     const auto t1 = Clock::now();
     dRandSetSeed(rand_seed);

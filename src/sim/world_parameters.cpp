@@ -254,6 +254,8 @@ std::vector<SchemaRow> rover_rows() {
                         rover("wheel_torque", &R::wheel_torque))),
       number(kNoKey, "1/s", 0.1, 1e3, "steering servo gain", rover("steer_gain", &R::steer_gain)),
       number(kNoKey, "1/s", 0.1, 1e3, "arm servo gain", rover("arm_gain", &R::arm_gain)),
+      number("rover.brake_gain", "1/s", 0.0, 1e3, "servo gain of a wheel holding its angle at a 0 rad/s command (0: off)",
+             rover("brake_gain", &R::brake_gain)),
       number(kNoKey, "N m", 0.0, 1e3, "Coulomb friction of the rocker and bogie hinges",
              rover("passive_friction", &R::passive_friction)),
       derived("rover.x", T::Number, "m", -kMaxCoordinate, kMaxCoordinate, rv.position.x(), "spawn x",

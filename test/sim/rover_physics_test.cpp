@@ -110,7 +110,9 @@ TEST(Icr, DriveToGoalStaysOnPlannedCircleAndArrives) {
 // The differential: with the left bogie's wheels on a 10 cm block and the rear wheel on the ground, the left
 // rocker turns; the body pitch is the mean of the two rockers' pitch angles (the URDF mimic, -1).
 TEST(Differential, BodyPitchIsMeanRockerPitchWithLeftBogieOnBlock) {
-  const WorldDescription world = world_from_text(rover_line("position=\"0 0 0.12\"") +
+  // brakes off: the wheels roll as the suspension settles onto the block (a braked rover dropped there can
+  // keep a wheel in the air, its wheels held where they landed)
+  const WorldDescription world = world_from_text(rover_line("position=\"0 0 0.12\" brake_gain=\"0\"") +
                                                  "<ground/><box position=\"0.25 0.35 0.05\" size=\"0.6 0.3 0.1\"/>");
   Simulation sim(world, load_rover_model(world.rover.urdf));
   FixedCommand ctl;

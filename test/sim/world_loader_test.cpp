@@ -112,7 +112,7 @@ TEST(WorldLoader, ParsesEveryAttribute) {
       "obstacle_mu=\"0.45\" max_per_pair=\"7\" surface_layer=\"0.002\" max_correcting_vel=\"0.75\"/>\n"
       "<rover urdf=\"../urdf/rover.urdf\" position=\"0.5 -0.25 0.05\" rpy_deg=\"2 -3 45\" clearance=\"0.02\" "
       "speed=\"0.35\" wheel_radius=\"0.11\" wheel_torque=\"33\" steer_gain=\"17\" arm_gain=\"26\" "
-      "passive_friction=\"0.55\" control_rate=\"250\"/>\n"
+      "brake_gain=\"9\" passive_friction=\"0.55\" control_rate=\"250\"/>\n"
       "<ground height=\"0.15\"/>\n"
       "<heightfield size=\"12 9\" samples=\"61 46\" position=\"1 2 -0.1\" amplitude=\"0.35\" feature=\"3.5\" "
       "octaves=\"5\" seed=\"8\" flat_radius=\"2.25\"/>\n"
@@ -179,6 +179,7 @@ TEST(WorldLoader, ParsesEveryAttribute) {
   expect_set("rover wheel_torque", w.rover.wheel_torque, 33.0, r0.wheel_torque);
   expect_set("rover steer_gain", w.rover.steer_gain, 17.0, r0.steer_gain);
   expect_set("rover arm_gain", w.rover.arm_gain, 26.0, r0.arm_gain);
+  expect_set("rover brake_gain", w.rover.brake_gain, 9.0, r0.brake_gain);
   expect_set("rover passive_friction", w.rover.passive_friction, 0.55, r0.passive_friction);
   expect_set("rover control_rate", w.rover.control_rate, 250.0, r0.control_rate);
 
@@ -547,6 +548,7 @@ std::vector<double> numbers_of(const WorldDescription& w) {
                            r.wheel_torque,
                            r.steer_gain,
                            r.arm_gain,
+                           r.brake_gain,
                            r.passive_friction,
                            r.control_rate,
                            o.tip_angle,

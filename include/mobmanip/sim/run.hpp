@@ -105,6 +105,11 @@ struct RunSummary {
   double mean_solve_us = 0.0;               ///< of which dWorldQuickStep
   double mean_contacts = 0.0;               ///< contact points per step
   double max_differential_error_deg = 0.0;  ///< max |pitch - mean rocker world pitch| (deg), a physics check
+  /// Soft soil (worlds with <soil>, written as the summary's "soil" object): the deepest sinkage of any
+  /// wheel (m), the largest slip and soil normal force (N) of any wheel, and the mean slip of the wheels
+  /// on soil while they were driven (|rate| > 0.01 rad/s), over the run
+  bool has_soil = false;
+  double soil_max_sinkage_m = 0.0, soil_max_slip = 0.0, soil_mean_slip = 0.0, soil_max_normal_force_n = 0.0;
 };
 
 /// \brief The world a run simulates: the world file, then `rover`, the overrides in order, duration, seed

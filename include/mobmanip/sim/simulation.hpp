@@ -57,7 +57,8 @@ struct RoverState {
   std::array<Eigen::Vector3d, kWheelCount> wheel_ground{};     ///< m, world: last contact point (or below the centre)
   // soft soil (<soil>, docs/terramechanics.md); all false / 0 in a world without soil
   std::array<bool, kWheelCount> wheel_on_soil{};       ///< the wheel's centre is over a soil patch
-  std::array<double, kWheelCount> wheel_sinkage{};     ///< m, below the soil's surface (0: not touching it)
+  std::array<double, kWheelCount> wheel_sinkage{};     ///< m, below the undisturbed soil surface (0: not touching it)
+  std::array<double, kWheelCount> wheel_rut{};         ///< m, the depth of the rut the wheel rolls in (pre-sinkage)
   std::array<double, kWheelCount> wheel_slip{};        ///< longitudinal slip (r w - v) / max(|r w|, |v|), -1 .. 1
   std::array<double, kWheelCount> wheel_soil_force{};  ///< N, the soil's normal force on the wheel
   Eigen::Vector3d com = Eigen::Vector3d::Zero();       ///< m, whole-rover centre of mass, world

@@ -103,6 +103,7 @@ struct RoverSpawn {
   double wheel_torque = 0.0;       ///< N m, overrides the wheel motors' torque limit when > 0
   double steer_gain = 20.0;        ///< 1/s, steering servo proportional gain
   double arm_gain = 20.0;          ///< 1/s, arm servo proportional gain
+  double brake_gain = 20.0;        ///< 1/s, a wheel commanded to 0 rad/s holds its angle with this servo gain (0: off)
   double passive_friction = 0.2;   ///< N m, Coulomb friction of the passive rocker and bogie hinges
   double control_rate = 100.0;     ///< Hz, how often the controller runs
   bool suspension_locked = false;  ///< `--set suspension.locked=1`: rockers and bogies held rigid at spawn

@@ -37,7 +37,13 @@ Actuators::Actuators(const RoverModel& model, const RoverSpawn& spawn, const Rov
   const ServoGains arm_gains = critically_damped_gains(spawn.arm_gain);
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     wheel_joint_[i] = rover.wheel_joint[i];
-    wheel_effort_[i] = model.joints[static_cast<std::size_t>(model.wheel_joints[i])].effort;
+    const auto wj = static_cast<std::size_t>(model.wheel_joints[i]);
+    wheel_effort_[i] = model.joints[wj].effort;
+    if (spawn.brake_gain > 0.0) {
+      brake_[i].joint = rover.wheel_joint[i];
+      brake_[i].index = wj;
+      brake_[i].law = servo_law_for(model.joints[wj], critically_damped_gains(spawn.brake_gain));
+    }
     if (!rover.steer_joint[i]) continue;
     steer_[i].joint = rover.steer_joint[i];
     steer_[i].index = static_cast<std::size_t>(model.steer_joints[i]);
@@ -59,10 +65,28 @@ void Actuators::drive(Servo& s, double q, double target, double qd_ff, double dt
   dJointSetHingeParam(s.joint, dParamFMax, m.max_force);
 }
 
+void Actuators::drive_wheel(std::size_t i, double rate, const std::vector<double>& joint_position, double dt) {
+  Servo& b = brake_[i];
+  if (rate != 0.0 || !b.joint) {
+    braking_[i] = false;
+    dJointSetHingeParam(wheel_joint_[i], dParamVel, rate);
+    dJointSetHingeParam(wheel_joint_[i], dParamFMax, wheel_effort_[i]);
+    return;
+  }
+  const double q = joint_position[b.index];
+  if (!braking_[i]) {  // the command just became 0: hold here
+    braking_[i] = true;
+    brake_angle_[i] = q;
+    b.integral = 0.0;
+  }
+  const MotorCommand m = b.law.update(q, brake_angle_[i], 0.0, dt, b.integral);
+  dJointSetHingeParam(wheel_joint_[i], dParamVel, m.velocity);
+  dJointSetHingeParam(wheel_joint_[i], dParamFMax, wheel_effort_[i]);
+}
+
 void Actuators::apply(const RoverCommand& command, const std::vector<double>& joint_position, double dt) {
   for (std::size_t i = 0; i < kWheelCount; ++i) {
-    dJointSetHingeParam(wheel_joint_[i], dParamVel, command.wheel_rate[i]);
-    dJointSetHingeParam(wheel_joint_[i], dParamFMax, wheel_effort_[i]);
+    drive_wheel(i, command.wheel_rate[i], joint_position, dt);
     Servo& s = steer_[i];
     if (s.joint) drive(s, joint_position[s.index], command.steer[i], 0.0, dt);
   }

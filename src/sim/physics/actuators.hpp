@@ -52,7 +52,9 @@ struct ServoLaw {
 ServoLaw servo_law_for(const Joint& joint, const ServoGains& gains);
 
 /// \brief The rover's actuators, applied each step before the collision: wheel motors at the commanded
-/// rates with the wheels' effort, the steering servos (steer_gain) and the arm servos (arm_gain).
+/// rates with the wheels' effort, the steering servos (steer_gain) and the arm servos (arm_gain). A wheel
+/// commanded to exactly 0 rad/s brakes: a position servo (brake_gain, critically damped) holds the angle
+/// it had when the command became 0, so that the solver's residual does not let it creep.
 class Actuators {
  public:
   Actuators(const RoverModel& model, const RoverSpawn& spawn, const Rover& rover);
@@ -60,6 +62,8 @@ class Actuators {
   /// Sets every motor for `command`, the joints at `joint_position` (rad or m, per model joint); no allocation.
   /// \pre command.arm_q has one value per arm joint, command.arm_qd as many or none (Simulation checks).
   void apply(const RoverCommand& command, const std::vector<double>& joint_position, double dt);
+  /// The wheels whose brake holds them this step (commanded 0 rad/s, brake_gain > 0).
+  const std::array<bool, kWheelCount>& braking() const { return braking_; }
 
  private:
   struct Servo {
@@ -69,9 +73,13 @@ class Actuators {
     double integral = 0.0;  // rad s
   };
   void drive(Servo& s, double q, double target, double qd_ff, double dt);
+  void drive_wheel(std::size_t i, double rate, const std::vector<double>& joint_position, double dt);
 
   std::array<dJointID, kWheelCount> wheel_joint_{};
   std::array<double, kWheelCount> wheel_effort_{};  // N m
+  std::array<Servo, kWheelCount> brake_{};          // joint null: no brake
+  std::array<bool, kWheelCount> braking_{};         // the brake holds brake_angle_
+  std::array<double, kWheelCount> brake_angle_{};   // rad
   std::array<Servo, kWheelCount> steer_{};
   std::array<Servo, kMaxArmJoints> arm_{};
   std::size_t arm_count_ = 0;  // the arm's joints

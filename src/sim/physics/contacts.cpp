@@ -22,8 +22,33 @@ ContactStage::ContactStage(const WorldDescription& world, const Rover& rover, dW
   merge_count_.resize(buffer_.size());
 }
 
-void ContactStage::collide(const Rover& rover, Terrain& terrain, const std::array<bool, kWheelCount>& skip_ground) {
+namespace {
+constexpr double kHoldGain = 20.0;      // 1/s: a braked wheel's drift is removed at this rate
+constexpr double kHoldMaxSpeed = 0.05;  // m/s: the most the correction asks of the friction rows
+constexpr double kHoldSlide = 0.01;     // m: a braked wheel pushed further than this slides; held anew
+}  // namespace
+
+// the braked wheels' places: set when the brake engages, dropped when it releases or the wheel slid away
+void ContactStage::update_anchors(const std::array<bool, kWheelCount>& hold) {
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    if (!hold[i]) {
+      anchored_[i] = false;
+      drift_[i].setZero();
+      continue;
+    }
+    const Eigen::Vector3d at = to_eigen(dBodyGetPosition(dJointGetBody(wheel_joint_[i], 0)));
+    if (!anchored_[i] || (at - anchor_[i]).norm() > kHoldSlide) {
+      anchored_[i] = true;
+      anchor_[i] = at;
+    }
+    drift_[i] = at - anchor_[i];
+  }
+}
+
+void ContactStage::collide(const Rover& rover, Terrain& terrain, const std::array<bool, kWheelCount>& skip_ground,
+                           const std::array<bool, kWheelCount>& hold) {
   skip_ground_ = skip_ground;
+  update_anchors(hold);
   wheels_.contacts = 0;
   wheels_.touch.fill(false);
   const auto static_space = reinterpret_cast<dGeomID>(terrain.static_space());
@@ -76,6 +101,7 @@ void ContactStage::collide_pair(dGeomID o1, dGeomID o2) {
   for (int i = 0; i < n; ++i) {
     dContact& c = buffer_[static_cast<std::size_t>(i)];
     set_surface(c, wheel, axle);
+    if (wheel >= 0 && anchored_[static_cast<std::size_t>(wheel)]) hold_surface(c, wheel, w1 >= 0);
     dJointID j = dJointCreateContact(ode_world_, group_.get(), &c);
     dJointAttach(j, b1, b2);
   }
@@ -136,6 +162,19 @@ void ContactStage::set_surface(dContact& c, int wheel, const Eigen::Vector3d& ax
     c.surface.mode |= dContactSlip2;
     c.surface.slip2 = k.slip2;
   }
+}
+
+// ODE's friction row i asks (v_body1 - v_body2) . fdir_i = motion_i: the braked wheel's contact point is
+// asked to move back along its drift, at most kHoldMaxSpeed
+void ContactStage::hold_surface(dContact& c, int wheel, bool wheel_is_first) const {
+  if (!(c.surface.mode & dContactFDir1)) return;
+  const Eigen::Vector3d n = to_eigen(c.geom.normal), d1(c.fdir1[0], c.fdir1[1], c.fdir1[2]);
+  const Eigen::Vector3d d2 = n.cross(d1);  // ODE's second friction direction
+  const Eigen::Vector3d& drift = drift_[static_cast<std::size_t>(wheel)];
+  const double sign = wheel_is_first ? -1.0 : 1.0;
+  c.surface.mode |= dContactMotion1 | dContactMotion2;
+  c.surface.motion1 = sign * std::clamp(kHoldGain * drift.dot(d1), -kHoldMaxSpeed, kHoldMaxSpeed);
+  c.surface.motion2 = sign * std::clamp(kHoldGain * drift.dot(d2), -kHoldMaxSpeed, kHoldMaxSpeed);
 }
 
 }  // namespace mobmanip::sim::physics

@@ -37,8 +37,12 @@ class ContactStage {
 
   /// \brief Collides the rover's geoms and the dynamic obstacles with the terrain and with each other; no
   /// allocation. The wheels `skip_ground` marks get no contacts with the ground plane and heightfields
-  /// (they stand on soil, soil.hpp).
-  void collide(const Rover& rover, Terrain& terrain, const std::array<bool, kWheelCount>& skip_ground);
+  /// (they stand on soil, soil.hpp). The wheels `hold` marks (braked) keep their place: their contacts'
+  /// friction rows get a surface velocity that pulls the wheel back to where it stood when the brake
+  /// engaged (within the friction cone: a wheel the friction cannot hold slides, and is held anew where it
+  /// stops), so the iterative solver's residual does not let a standing rover creep.
+  void collide(const Rover& rover, Terrain& terrain, const std::array<bool, kWheelCount>& skip_ground,
+               const std::array<bool, kWheelCount>& hold);
   /// Removes this step's contact joints (after the solver step).
   void clear() { dJointGroupEmpty(group_.get()); }
   /// What the last collide() touched.
@@ -50,6 +54,8 @@ class ContactStage {
   void collide_pair(dGeomID o1, dGeomID o2);
   int merge(int n);
   void set_surface(dContact& c, int wheel, const Eigen::Vector3d& axle) const;
+  void update_anchors(const std::array<bool, kWheelCount>& hold);
+  void hold_surface(dContact& c, int wheel, bool wheel_is_first) const;
 
   ContactSettings settings_;
   double erp_ = 0.2, cfm_ = 1e-5;
@@ -61,6 +67,8 @@ class ContactStage {
   std::vector<int> merge_count_;
   WheelContacts wheels_;
   std::array<bool, kWheelCount> skip_ground_{};
+  std::array<bool, kWheelCount> anchored_{};                     // a braked wheel's place is set
+  std::array<Eigen::Vector3d, kWheelCount> anchor_{}, drift_{};  // m, world: its place, and how far it moved
 };
 
 }  // namespace mobmanip::sim::physics
