@@ -16,6 +16,7 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 # sources, one per line
 target_sources(mobmanip_sim PRIVATE
   control_loop.cpp
+  lidar.cpp
   link_tree.cpp
   mesh_import.cpp
   model_loader.cpp

@@ -2,6 +2,7 @@
 
 #include "sensor_suite.hpp"
 
+#include <limits>
 #include <string>
 
 #include "mobmanip/sim/error.hpp"
@@ -27,6 +28,17 @@ void stamp(SampleTime& sample, double t) {
   ++sample.samples;
 }
 
+// the model link `link` names (empty: base_link, link 0)
+int sensor_link(const RoverModel& model, const std::string& link, const std::string& world_path, int line,
+                const char* element) {
+  const int index = link.empty() ? 0 : model.link_index(link);
+  if (index >= 0) return index;
+  std::string links;
+  for (const auto& l : model.links) links += (links.empty() ? "" : ", ") + l.name;
+  throw InputError(world_path + ":" + std::to_string(line) + ": attribute 'link' of <" + element +
+                   ">: the rover has no link " + detail::quote(link) + " (links: " + links + ")");
+}
+
 }  // namespace
 
 SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
@@ -36,7 +48,7 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
       suspension_clock_(world.sensors.suspension.rate_hz, world.physics.dt),
       arm_clock_(world.sensors.arm_encoders.rate_hz, world.physics.dt) {
   const SensorsSpec& s = world.sensors;
-  check_sensor_rates(s, world.physics.dt, world.path);
+  check_sensors(s, world.physics.dt, world.path);
   make_if(s.imu.enabled, imu_, readings_.imu_sample, s.imu, effective_gravity(world.physics),
           stream_seed(world.seed, 1));
   make_if(s.encoders.enabled, encoders_, readings_.encoder_sample, s.encoders);
@@ -45,15 +57,19 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
   make_if(s.arm_encoders.enabled, arm_, readings_.arm_sample, s.arm_encoders, stream_seed(world.seed, 4));
   readings_.arm_q = ArmVector::Zero(model.arm_dof());
   for (std::size_t i = 0; i < kWheelCount; ++i) steerable_[i] = model.steer_joints[i] >= 0;
-  if (s.imu.enabled) {
-    imu_link_ = s.imu.link.empty() ? 0 : model.link_index(s.imu.link);  // link 0 is base_link
-    if (imu_link_ < 0) {
-      std::string links;
-      for (const auto& l : model.links) links += (links.empty() ? "" : ", ") + l.name;
-      throw InputError(world.path + ":" + std::to_string(s.imu.line) +
-                       ": attribute 'link' of <imu>: the rover has no link " + detail::quote(s.imu.link) +
-                       " (links: " + links + ")");
-    }
+  if (s.imu.enabled) imu_link_ = sensor_link(model, s.imu.link, world.path, s.imu.line, "imu");
+  for (std::size_t k = 0; k < s.lidars.size(); ++k) {
+    const LidarSpec& l = s.lidars[k];
+    lidar_links_.push_back(sensor_link(model, l.link, world.path, l.line, "lidar"));
+    lidar_mounts_.push_back(Frame{rotation_from_rpy(l.rpy), l.xyz});
+    lidars_.emplace_back(l, stream_seed(world.seed, 16 + k));
+    lidar_clocks_.emplace_back(l.rate_hz, world.physics.dt);
+    LidarScan& scan = readings_.lidars.emplace_back();
+    scan.name = l.name;
+    scan.sample.present = true;
+    scan.channels = l.channels;
+    scan.beams = l.beams;
+    scan.ranges.assign(static_cast<std::size_t>(l.rays()), std::numeric_limits<double>::infinity());
   }
 }
 
@@ -61,6 +77,12 @@ void SensorSuite::sample_imu(double t, const Eigen::Matrix3d& rotation, const Ei
                              const Eigen::Vector3d& omega) {
   imu_->sample(t, rotation, velocity, omega, readings_);
   stamp(readings_.imu_sample, t);
+}
+
+void SensorSuite::scan_lidar(std::size_t k, double t, const Frame& link_pose, physics::RayCaster& caster) {
+  LidarScan& scan = readings_.lidars[k];
+  lidars_[k].scan(link_pose * lidar_mounts_[k], caster, scan);
+  stamp(scan.sample, t);
 }
 
 void SensorSuite::update(long step, const RoverState& state) {

@@ -5,7 +5,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
+#include "lidar.hpp"
 #include "mobmanip/sim/rover_model.hpp"
 #include "mobmanip/sim/sensors.hpp"
 #include "mobmanip/sim/simulation.hpp"
@@ -28,6 +30,14 @@ class SensorSuite {
   /// velocity (rad/s) at sim time `t` (s).
   void sample_imu(double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& velocity,
                   const Eigen::Vector3d& omega);
+  /// The lidars (the world file's order).
+  std::size_t lidar_count() const { return lidars_.size(); }
+  /// True when lidar `k` scans after `step` steps (call once per step and lidar, in order).
+  bool lidar_due(std::size_t k, long step) { return lidar_clocks_[k].due(step); }
+  /// The model link lidar `k` is mounted on.
+  int lidar_link(std::size_t k) const { return lidar_links_[k]; }
+  /// Lidar `k`'s scan at sim time `t` (s), its link at world pose `link_pose`, rays cast by `caster`.
+  void scan_lidar(std::size_t k, double t, const Frame& link_pose, physics::RayCaster& caster);
   /// Samples the joint sensors that are due after `step` steps from `state`.
   void update(long step, const RoverState& state);
   const SensorReadings& readings() const { return readings_; }
@@ -42,6 +52,10 @@ class SensorSuite {
   SampleClock encoder_clock_;
   std::optional<AngleSensorModel> steering_, suspension_, arm_;
   SampleClock steer_clock_, suspension_clock_, arm_clock_;
+  std::vector<LidarModel> lidars_;
+  std::vector<SampleClock> lidar_clocks_;
+  std::vector<int> lidar_links_;
+  std::vector<Frame> lidar_mounts_;  // sensor -> link
 };
 
 }  // namespace mobmanip::sim

@@ -87,7 +87,22 @@ double AngleSensorModel::measure(double value) {
   return value;
 }
 
-void check_sensor_rates(const SensorsSpec& sensors, double dt, const std::string& world_path) {
+// a lidar's ranges and angles in order; one line at its <lidar>
+void check_lidar(const LidarSpec& l, const std::string& world_path) {
+  const std::string where = world_path + ":" + std::to_string(l.line) + ": <lidar> " + detail::quote(l.name) + ": ";
+  if (!(l.range_min < l.range_max))
+    throw InputError(where + "range_min " + detail::format_number(l.range_min) + " m is not below range_max " +
+                     detail::format_number(l.range_max) + " m");
+  if (l.azimuth_min > l.azimuth_max || l.azimuth_max - l.azimuth_min > kTwoPi * (1.0 + 1e-12))
+    throw InputError(where + "azimuth_min_deg must not exceed azimuth_max_deg, and they span at most 360 deg");
+  if (l.elevation_min > l.elevation_max)
+    throw InputError(where + "elevation_min_deg must not exceed elevation_max_deg");
+  if (static_cast<long>(l.beams) * l.channels > kMaxLidarRays)
+    throw InputError(where + "channels x beams = " + std::to_string(static_cast<long>(l.beams) * l.channels) +
+                     " rays, more than " + std::to_string(kMaxLidarRays));
+}
+
+void check_sensors(const SensorsSpec& sensors, double dt, const std::string& world_path) {
   const auto check = [&](bool enabled, int line, double rate, const char* element) {
     if (!enabled || rate <= 1.0 / dt * (1.0 + 1e-12)) return;
     throw InputError(world_path + ":" + std::to_string(line) + ": attribute 'rate_hz' of <" + element +
@@ -99,6 +114,10 @@ void check_sensor_rates(const SensorsSpec& sensors, double dt, const std::string
   check(sensors.steering.enabled, sensors.steering.line, sensors.steering.rate_hz, "steering");
   check(sensors.suspension.enabled, sensors.suspension.line, sensors.suspension.rate_hz, "suspension");
   check(sensors.arm_encoders.enabled, sensors.arm_encoders.line, sensors.arm_encoders.rate_hz, "arm_encoders");
+  for (const LidarSpec& l : sensors.lidars) {
+    check(true, l.line, l.rate_hz, "lidar");
+    check_lidar(l, world_path);
+  }
 }
 
 }  // namespace mobmanip::sim

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "physics/contacts.hpp"
 #include "physics/ode_convert.hpp"
 #include "physics/ode_handles.hpp"
+#include "physics/ray_cast.hpp"
 #include "physics/readout.hpp"
 #include "physics/rover_builder.hpp"
 #include "physics/soil.hpp"
@@ -71,6 +73,7 @@ struct Simulation::Impl {
   SceneDescription scene;
   physics::WorldHandle ode_world;
   physics::Terrain terrain;
+  std::optional<physics::RayCaster> rays;  // only with lidars
   physics::Rover rover;
   physics::ContactStage contacts;
   physics::SoilStage soil;
@@ -94,6 +97,7 @@ struct Simulation::Impl {
         actuators(model, world.rover, rover),
         readout(model, rover, world.physics),
         sensors(world, model) {
+    if (sensors.lidar_count() > 0) rays.emplace(terrain);
     physics::add_rover_to_scene(model, scene);
     for (const auto& d : terrain.dynamic_obstacles()) scene.body_names.push_back(d.name);
     read_state();
@@ -114,6 +118,9 @@ struct Simulation::Impl {
       sensors.sample_imu(state.time, r, v, w);
     }
     sensors.update(step_count, state);
+    for (std::size_t k = 0; k < sensors.lidar_count(); ++k)
+      if (sensors.lidar_due(k, step_count))
+        sensors.scan_lidar(k, state.time, rover.link_pose(sensors.lidar_link(k)), *rays);
     state.sensors = &sensors.readings();
   }
 

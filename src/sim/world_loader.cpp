@@ -364,8 +364,38 @@ void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 // <sensors>: each sensor at most once, none with children
+// a <lidar> of <sensors>: mount, rays, ranges, noise (the cross checks are check_sensors()'s)
+void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::string, int>& names) {
+  Element e(t, wr.path,
+            {"name", "link", "xyz", "rpy_deg", "rate_hz", "beams", "channels", "azimuth_min_deg", "azimuth_max_deg",
+             "elevation_min_deg", "elevation_max_deg", "range_min", "range_max", "noise"});
+  LidarSpec l;
+  l.line = e.line();
+  l.name = e.text("name", "lidar_" + std::to_string(wr.w.sensors.lidars.size() + 1));
+  unique_name(wr.path, e.line(), "lidar", l.name, names);
+  l.link = e.text("link", l.link);
+  if (e.has("link") && l.link.empty()) e.fail("attribute 'link' of <lidar> is empty");
+  e.vec3("xyz", l.xyz, 100.0);
+  e.angles3("rpy_deg", l.rpy);
+  e.number("rate_hz", l.rate_hz, 0.1, 1.0 / kMinDt);
+  double beams = l.beams, channels = l.channels;
+  e.scalar("beams", beams, 1.0, 65536.0, true);
+  e.scalar("channels", channels, 1.0, 1024.0, true);
+  l.beams = static_cast<int>(beams);
+  l.channels = static_cast<int>(channels);
+  e.angle("azimuth_min_deg", l.azimuth_min, -360.0, 360.0);
+  e.angle("azimuth_max_deg", l.azimuth_max, -360.0, 360.0);
+  e.angle("elevation_min_deg", l.elevation_min, -90.0, 90.0);
+  e.angle("elevation_max_deg", l.elevation_max, -90.0, 90.0);
+  e.number("range_min", l.range_min, 0.0, 1e4);
+  e.number("range_max", l.range_max, 1e-3, 1e4);
+  e.number("noise", l.noise, 0.0, 10.0);
+  wr.w.sensors.lidars.push_back(l);
+}
+
 void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
   Element(c, wr.path, {});
+  std::map<std::string, int> lidar_names;
   SensorsSpec& s = wr.w.sensors;
   struct Kind {
     const char* name;
@@ -380,13 +410,17 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
   for (const tinyxml2::XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement()) {
     check_no_children(t, wr.path);
     const std::string kind = t->Name();
+    if (kind == "lidar") {
+      read_lidar(t, wr, lidar_names);
+      continue;
+    }
     const Kind* k = nullptr;
     for (const Kind& candidate : kinds)
       if (kind == candidate.name) k = &candidate;
     const std::string where = wr.path + ":" + std::to_string(t->GetLineNum()) + ": ";
     if (!k)
       throw InputError(where + "unknown element <" + kind +
-                       "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders)");
+                       "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders, lidar)");
     if (k->enabled)
       throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(k->line) + ")");
     Element e(t, wr.path, kind == "imu" ? attributes(kind, {"link"}) : attributes(kind, {}));
@@ -528,7 +562,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
   if (!w.ground.enabled && w.heightfields.empty())
     throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
-  check_sensor_rates(w.sensors, w.physics.dt, path);
+  check_sensors(w.sensors, w.physics.dt, path);
   return w;
 }
 

@@ -49,6 +49,13 @@ void add_every_sensor(WorldDescription& world) {
   s.imu.rate_hz = s.encoders.rate_hz = 1.0 / world.physics.dt;
   s.imu.accel_noise_density = s.imu.gyro_noise_density = 1e-3;
   s.imu.accel_bias_random_walk = s.imu.gyro_bias_random_walk = 1e-4;
+  LidarSpec& l = s.lidars.emplace_back();  // a small 3D lidar: its scan casts into buffers made up front
+  l.name = "lidar";
+  l.rate_hz = 1.0 / world.physics.dt;
+  l.channels = 4;
+  l.beams = 64;
+  l.elevation_min = -0.5;
+  l.noise = 0.01;
 }
 
 // mallocs counted while stepping `counted_steps` after `warm_steps`; with `allocate_on_purpose` the counted

@@ -17,8 +17,10 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "mobmanip/detail/random.hpp"
+#include "mobmanip/dh.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/sim/arm_vector.hpp"
 
@@ -58,15 +60,43 @@ struct AngleSensorSpec {
   double noise = 0.0;       ///< rad, standard deviation of the white noise of one sample
 };
 
+/// The most rays one lidar scan may have (channels x beams).
+inline constexpr long kMaxLidarRays = 1L << 21;
+
+/// \brief A scanning range finder (`<lidar>`, any number, each with a name) on one link: `channels` rows
+/// of `beams` rays each. Ray (c, b) leaves the sensor origin along (cos e cos a, cos e sin a, sin e) in the
+/// sensor frame, a = azimuth_min + b (azimuth_max - azimuth_min) / (beams - 1) (or / beams when the span is
+/// a full turn: no beam twice), e = elevation_min + c (elevation_max - elevation_min) / (channels - 1).
+/// A 2D scanner is one channel at elevation 0.
+struct LidarSpec {
+  int line = 0;
+  std::string name;                                 ///< unique among the lidars
+  std::string link;                                 ///< the link it is mounted on; empty: base_link
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();    ///< m, sensor origin in the link frame
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();    ///< rad, sensor axes in the link frame (Z-Y-X)
+  double rate_hz = 10.0;                            ///< Hz, scans per simulated second
+  int beams = 360;                                  ///< rays per channel (per revolution)
+  int channels = 1;                                 ///< rows of rays (1: a 2D scanner)
+  double azimuth_min = -3.14159265358979323846;     ///< rad
+  double azimuth_max = 3.14159265358979323846;      ///< rad
+  double elevation_min = 0.0, elevation_max = 0.0;  ///< rad
+  double range_min = 0.05;                          ///< m, nothing nearer is seen (the rays start here)
+  double range_max = 30.0;                          ///< m, the farthest return
+  double noise = 0.0;                               ///< m, standard deviation of the range noise of a return
+  int rays() const { return beams * channels; }
+};
+
 /// The sensors of a world (<sensors>); none is enabled unless the world declares it.
 struct SensorsSpec {
+  std::vector<LidarSpec> lidars;  ///< in the order of the world file
   ImuSpec imu;
   EncoderSpec encoders;
   AngleSensorSpec steering;      ///< one per wheel (0 for the fixed wheels)
   AngleSensorSpec suspension;    ///< rocker and bogie hinges (left, right)
   AngleSensorSpec arm_encoders;  ///< one per arm joint
   bool any() const {
-    return imu.enabled || encoders.enabled || steering.enabled || suspension.enabled || arm_encoders.enabled;
+    return imu.enabled || encoders.enabled || steering.enabled || suspension.enabled || arm_encoders.enabled ||
+           !lidars.empty();
   }
 };
 
@@ -75,6 +105,17 @@ struct SampleTime {
   bool present = false;                                    ///< the world declares this sensor
   double time = std::numeric_limits<double>::quiet_NaN();  ///< s, sim time of the last sample (NaN: none yet)
   long samples = 0;                                        ///< samples so far
+};
+
+/// \brief One lidar's last scan: all its rays at the sample time (no motion within a scan).
+struct LidarScan {
+  std::string name;  ///< the <lidar>'s name
+  SampleTime sample;
+  int channels = 0, beams = 0;
+  Frame pose;  ///< sensor frame -> world at the sample (the rays' origin and axes)
+  /// m, ranges[c * beams + b] of ray (c, b) (LidarSpec): the distance to the nearest surface of the
+  /// world (terrain, obstacles; never the rover) in [range_min, range_max], plus noise; +inf: no return
+  std::vector<double> ranges;
 };
 
 /// \brief What the sensors report: the last sample of each, held until the next.
@@ -101,6 +142,8 @@ struct SensorReadings {
 
   SampleTime arm_sample;
   ArmVector arm_q;  ///< rad, one per arm joint
+
+  std::vector<LidarScan> lidars;  ///< one per <lidar>, in the world file's order
 };
 
 /// \brief When a sensor of `rate_hz` samples, on a physics step of `dt`: step k is a sample step when
@@ -182,8 +225,9 @@ class AngleSensorModel {
   NormalDeviates rng_;
 };
 
-/// \brief Checks the sensors of a world: every rate at most the physics rate 1 / dt.
+/// \brief Checks the sensors of a world: every rate at most the physics rate 1 / dt, and each lidar's
+/// ranges and angles in order (range_min < range_max, min <= max angles, at most a full turn of azimuth).
 /// \throws InputError "FILE:LINE: ..." at the sensor's line in `world_path`.
-void check_sensor_rates(const SensorsSpec& sensors, double dt, const std::string& world_path);
+void check_sensors(const SensorsSpec& sensors, double dt, const std::string& world_path);
 
 }  // namespace mobmanip::sim

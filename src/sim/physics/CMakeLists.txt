@@ -5,6 +5,7 @@ target_sources(mobmanip_sim PRIVATE
   contact_merge.cpp
   contacts.cpp
   differential.cpp
+  ray_cast.cpp
   readout.cpp
   rover_builder.cpp
   soil.cpp
