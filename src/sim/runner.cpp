@@ -149,7 +149,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   // both opened now, under temporary names: a bad path fails before the run, a killed run leaves no torn file
   OutputFile telemetry(opt.telemetry_path, "--telemetry");
   OutputFile summary_file(opt.summary_path, "--summary");
-  telemetry.write(telemetry_header(sim.model().arm_dof()) + "\n");
+  telemetry.write(telemetry_header(sim.model().arm_dof(), telemetry_sensors(&sim.sensors())) + "\n");
 
   RunSummary sum;
   sum.world = world.name;
@@ -184,7 +184,7 @@ RunSummary run_simulation(const RunOptions& opt) {
       metrics.add_margin(margin);
     }
     if (telemetry.is_open() && step % telemetry_every == 0) {
-      char row[1024];
+      char row[2048];
       telemetry.write(row, format_telemetry_row(TelemetrySample{s, controller.tool_target(), margin}, row, sizeof row));
       ++sum.telemetry_rows;
     }

@@ -13,8 +13,55 @@ namespace {
 // the steerable wheels of Table 2 (1-based numbers 1, 3, 4, 6)
 constexpr int kSteerable[] = {0, 2, 3, 5};
 
-std::vector<TelemetryColumn> make_columns(int arm_joints) {
-  using S = const TelemetrySample&;
+using S = const TelemetrySample&;
+using Add = void (*)(std::vector<TelemetryColumn>&, std::string, int, double (*)(S, int), int);
+
+void add_column(std::vector<TelemetryColumn>& c, std::string name, int decimals, double (*value)(S, int), int index) {
+  c.push_back(TelemetryColumn{std::move(name), decimals, value, index});
+}
+
+// the columns of the sensors in `sensors`: their last readings (state.sensors is set when any is present)
+void add_sensor_columns(std::vector<TelemetryColumn>& c, int arm_joints, unsigned sensors) {
+  const Add add = add_column;
+  if (sensors & kTelemetryImu) {
+    const char* accel[] = {"imu_ax_m_s2", "imu_ay_m_s2", "imu_az_m_s2"};
+    const char* gyro[] = {"imu_gx_rad_s", "imu_gy_rad_s", "imu_gz_rad_s"};
+    for (int i = 0; i < 3; ++i)
+      add(
+          c, accel[i], 5, [](S s, int k) { return s.state.sensors->accel[k]; }, i);
+    for (int i = 0; i < 3; ++i)
+      add(
+          c, gyro[i], 6, [](S s, int k) { return s.state.sensors->gyro[k]; }, i);
+  }
+  if (sensors & kTelemetryEncoders)
+    for (int w = 0; w < kWheelCount; ++w)
+      add(
+          c, "enc_ticks_" + std::to_string(w + 1), 0,
+          [](S s, int k) { return static_cast<double>(s.state.sensors->wheel_ticks[static_cast<std::size_t>(k)]); }, w);
+  if (sensors & kTelemetrySteering)
+    for (int w : kSteerable)
+      add(
+          c, "steer_meas_" + std::to_string(w + 1) + "_rad", 6,
+          [](S s, int k) { return s.state.sensors->steer[static_cast<std::size_t>(k)]; }, w);
+  if (sensors & kTelemetrySuspension) {
+    const char* sides[] = {"left", "right"};
+    for (int i = 0; i < 2; ++i)
+      add(
+          c, std::string("rocker_meas_") + sides[i] + "_rad", 6,
+          [](S s, int k) { return s.state.sensors->rocker[static_cast<std::size_t>(k)]; }, i);
+    for (int i = 0; i < 2; ++i)
+      add(
+          c, std::string("bogie_meas_") + sides[i] + "_rad", 6,
+          [](S s, int k) { return s.state.sensors->bogie[static_cast<std::size_t>(k)]; }, i);
+  }
+  if (sensors & kTelemetryArmEncoders)
+    for (int j = 0; j < arm_joints; ++j)
+      add(
+          c, "arm_meas_q" + std::to_string(j + 1) + "_rad", 6,
+          [](S s, int k) { return k < s.state.sensors->arm_q.size() ? s.state.sensors->arm_q[k] : std::nan(""); }, j);
+}
+
+std::vector<TelemetryColumn> make_columns(int arm_joints, unsigned sensors) {
   std::vector<TelemetryColumn> c;
   auto add = [&](std::string name, int decimals, double (*value)(S, int), int index = 0) {
     c.push_back(TelemetryColumn{std::move(name), decimals, value, index});
@@ -57,30 +104,43 @@ std::vector<TelemetryColumn> make_columns(int arm_joints) {
         cmd[i], 6, [](S s, int k) { return s.tool_target[k]; }, i);
   add("stability_margin_rad", 5, [](S s, int) { return s.stability_margin; });
   add("contacts", 0, [](S s, int) { return static_cast<double>(s.state.contacts); });
+  add_sensor_columns(c, arm_joints, sensors);
   return c;
 }
 
 }  // namespace
 
-const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints) {
-  static const std::array<std::vector<TelemetryColumn>, kMaxArmJoints + 1> columns = [] {
-    std::array<std::vector<TelemetryColumn>, kMaxArmJoints + 1> c;
-    for (int n = 0; n <= kMaxArmJoints; ++n) c[static_cast<std::size_t>(n)] = make_columns(n);
-    return c;
-  }();
-  return columns[static_cast<std::size_t>(std::clamp(arm_joints, 0, kMaxArmJoints))];
+unsigned telemetry_sensors(const SensorReadings* r) {
+  if (!r) return 0;
+  return (r->imu_sample.present ? kTelemetryImu : 0u) | (r->encoder_sample.present ? kTelemetryEncoders : 0u) |
+         (r->steer_sample.present ? kTelemetrySteering : 0u) |
+         (r->suspension_sample.present ? kTelemetrySuspension : 0u) |
+         (r->arm_sample.present ? kTelemetryArmEncoders : 0u);
 }
 
-std::string telemetry_header(int arm_joints) {
+const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints, unsigned sensors) {
+  constexpr std::size_t kSets = kTelemetryAllSensors + 1;
+  using Table = std::array<std::array<std::vector<TelemetryColumn>, kSets>, kMaxArmJoints + 1>;
+  static const Table columns = [] {
+    Table c;
+    for (int n = 0; n <= kMaxArmJoints; ++n)
+      for (unsigned m = 0; m < kSets; ++m) c[static_cast<std::size_t>(n)][m] = make_columns(n, m);
+    return c;
+  }();
+  return columns[static_cast<std::size_t>(std::clamp(arm_joints, 0, kMaxArmJoints))][sensors & kTelemetryAllSensors];
+}
+
+std::string telemetry_header(int arm_joints, unsigned sensors) {
   std::string h;
-  for (const auto& c : telemetry_columns(arm_joints)) h += (h.empty() ? "" : ",") + c.name;
+  for (const auto& c : telemetry_columns(arm_joints, sensors)) h += (h.empty() ? "" : ",") + c.name;
   return h;
 }
 
 std::size_t format_telemetry_row(const TelemetrySample& sample, char* buf, std::size_t size) {
   std::size_t n = 0;
   bool first = true;
-  for (const auto& c : telemetry_columns(static_cast<int>(sample.state.arm_q.size()))) {
+  for (const auto& c :
+       telemetry_columns(static_cast<int>(sample.state.arm_q.size()), telemetry_sensors(sample.state.sensors))) {
     const double v = c.value(sample, c.index);
     const char* sep = first ? "" : ",";
     first = false;

@@ -171,5 +171,59 @@ TEST(Telemetry, SteeringAndWheelRateColumns) {
     EXPECT_NEAR(drive.at(drive.rows.size() - 1, "steer_" + std::to_string(w) + "_rad"), 0.0, 0.02);
 }
 
+// Sensor columns come only with the sensors a world declares, after the ground truth's: a world without
+// <sensors> has none. On a 10 deg slope facing uphill, at rest, the IMU reads the specific force
+// (g sin 10 deg, 0, g cos 10 deg) and no rate (means over a second); the angle sensors without noise read the true
+// angles of the same row; driving, the encoder ticks are the integral of the wheel rate columns.
+TEST(Telemetry, SensorColumnsOnlyForDeclaredSensors) {
+  const std::string sensors =
+      "<sensors><imu rate_hz=\"100\"/><encoders/><steering/><suspension/><arm_encoders/><lidar beams=\"4\"/></sensors>";
+  const Csv plain = run_csv("<ground/>\n<mission><wait duration=\"30\"/></mission>", {}, 0.2, "no_sensors");
+  for (const auto& n : plain.names)
+    EXPECT_TRUE(n.find("imu_") == std::string::npos && n.find("enc_") == std::string::npos &&
+                n.find("_meas") == std::string::npos)
+        << n;
+  const Csv rest = run_csv("<ground/>\n<mission><wait duration=\"30\"/></mission>" + sensors,
+                           {{"slope_deg", "10"}, {"arm.q", "0.4,0.7,-1.1,0.25,-0.3"}}, 2.0, "sensors_rest");
+  ASSERT_EQ(rest.names.size(), plain.names.size() + 6 + 6 + 4 + 4 + 5);
+  EXPECT_EQ(rest.names[plain.names.size()], "imu_ax_m_s2");
+  EXPECT_EQ(rest.names.back(), "arm_meas_q5_rad");
+  // means over the last second (the contacts make the body chatter by a few 0.1 m/s^2 from sample to sample)
+  const auto mean = [&](const std::string& name) {
+    double sum = 0.0;
+    for (std::size_t r = rest.rows.size() - 50; r < rest.rows.size(); ++r) sum += rest.at(r, name);
+    return sum / 50.0;
+  };
+  const double g = 9.81, s10 = std::sin(10.0 * kDeg), c10 = std::cos(10.0 * kDeg);
+  EXPECT_NEAR(mean("imu_ax_m_s2"), g * s10, 0.05);  // nose up: the body x axis has a component along -g
+  EXPECT_NEAR(mean("imu_ay_m_s2"), 0.0, 0.05);
+  EXPECT_NEAR(mean("imu_az_m_s2"), g * c10, 0.05);
+  for (const char* a : {"imu_gx_rad_s", "imu_gy_rad_s", "imu_gz_rad_s"}) EXPECT_NEAR(mean(a), 0.0, 1e-3) << a;
+  for (std::size_t r = 1; r < rest.rows.size(); ++r) {  // row 0 is before the first sample
+    for (const char* side : {"left", "right"}) {
+      EXPECT_EQ(rest.at(r, std::string("rocker_meas_") + side + "_rad"),
+                rest.at(r, std::string("rocker_") + side + "_rad"));
+      EXPECT_EQ(rest.at(r, std::string("bogie_meas_") + side + "_rad"),
+                rest.at(r, std::string("bogie_") + side + "_rad"));
+    }
+    for (int w : {1, 3, 4, 6})
+      EXPECT_EQ(rest.at(r, "steer_meas_" + std::to_string(w) + "_rad"),
+                rest.at(r, "steer_" + std::to_string(w) + "_rad"));
+    for (int j = 1; j <= 5; ++j)
+      EXPECT_EQ(rest.at(r, "arm_meas_q" + std::to_string(j) + "_rad"),
+                rest.at(r, "arm_q" + std::to_string(j) + "_rad"));
+  }
+  const Csv drive =
+      run_csv("<ground/>\n<mission><drive_to position=\"5 0\"/></mission>" + sensors, {}, 3.0, "sensors_drive");
+  for (int w = 1; w <= 6; ++w) {
+    const std::string rate = "wheel_rate_" + std::to_string(w) + "_rad_s";
+    double angle = 0.0;  // trapezoidal integral of the 50 Hz rate column
+    for (std::size_t r = 1; r < drive.rows.size(); ++r) angle += 0.01 * (drive.at(r - 1, rate) + drive.at(r, rate));
+    const double ticks = drive.at(drive.rows.size() - 1, "enc_ticks_" + std::to_string(w));
+    EXPECT_GT(angle, 3.0) << w;
+    EXPECT_NEAR(ticks * 2.0 * 3.14159265358979323846 / 4096.0, angle, 0.02 * angle) << w;
+  }
+}
+
 }  // namespace
 }  // namespace mobmanip::sim::test

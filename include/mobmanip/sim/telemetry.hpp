@@ -8,6 +8,11 @@
 /// the steering angles of the steerable wheels 1, 3, 4, 6 (Table 2 numbering); the six wheel rates; the
 /// arm joints; the tool point (world); the controller's tool target (empty when it has none); the
 /// force-angle stability margin (empty when fewer than 3 contacts); the contact points of the step.
+/// Then, only for the sensors the world declares (docs/world-format.md, `<sensors>`; a world without
+/// sensors has none of them), their last readings: the IMU's specific force and rate (imu_ax_m_s2 ..
+/// imu_gz_rad_s), the six encoders' ticks (enc_ticks_N), the steering sensors of wheels 1, 3, 4, 6
+/// (steer_meas_N_rad), the rocker and bogie sensors (rocker_meas_left_rad ..), the arm encoders
+/// (arm_meas_qN_rad). Lidar scans are not in the CSV.
 /// A non-finite value is written as an empty field.
 
 #include <Eigen/Core>
@@ -34,15 +39,28 @@ struct TelemetryColumn {
   int index = 0;  ///< passed to `value` (the wheel, joint or axis of a column family)
 };
 
-/// The columns, in file order, for a rover whose arm has `arm_joints` joints (0 .. kMaxArmJoints): one
-/// arm_qN_rad column per joint.
-const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints);
+/// Which sensors have telemetry columns: a bit per sensor kind.
+enum TelemetrySensor : unsigned {
+  kTelemetryImu = 1u,
+  kTelemetryEncoders = 2u,
+  kTelemetrySteering = 4u,
+  kTelemetrySuspension = 8u,
+  kTelemetryArmEncoders = 16u,
+  kTelemetryAllSensors = 31u,
+};
 
-/// The telemetry CSV header line (no newline) for an arm of `arm_joints` joints.
-std::string telemetry_header(int arm_joints);
+/// The sensor columns of readings `r`: the kinds present in it (0 for none, or for null).
+unsigned telemetry_sensors(const SensorReadings* r);
+
+/// The columns, in file order, for a rover whose arm has `arm_joints` joints (0 .. kMaxArmJoints): one
+/// arm_qN_rad column per joint; then the columns of the sensors in `sensors` (TelemetrySensor bits).
+const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints, unsigned sensors = 0);
+
+/// The telemetry CSV header line (no newline) for an arm of `arm_joints` joints and `sensors`.
+std::string telemetry_header(int arm_joints, unsigned sensors = 0);
 
 /// \brief Writes one row, newline included, into `buf` (never more than `size` bytes, NUL-terminated), with
-/// the columns of telemetry_columns(sample.state.arm_q.size()).
+/// the columns of telemetry_columns(sample.state.arm_q.size(), telemetry_sensors(sample.state.sensors)).
 /// \return The length of the row, or 0 when `size` is too small. Allocation-free.
 std::size_t format_telemetry_row(const TelemetrySample& sample, char* buf, std::size_t size);
 
