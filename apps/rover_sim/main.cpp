@@ -59,6 +59,7 @@ const char* kUsage =
     "  --dt S                physics step (default: the world's, usually 0.001)\n"
     "  --summary FILE.json   write the run summary (default: print it on stdout)\n"
     "  --telemetry FILE.csv  write telemetry rows at the world's telemetry rate\n"
+    "  --sensors-out DIR     write each <lidar>'s scans, as taken, to DIR/NAME.scan (docs/simulator.md)\n"
     "  --frames DIR          write PNG frames            (needs the renderer)\n"
     "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
     "  --replay FILE.glb     write the run as one glTF 2.0 binary any glTF viewer plays (needs the renderer)\n"
@@ -137,6 +138,11 @@ const ValueOption kValueOptions[] = {
      }},
     {"--summary", [](Args& a, const std::string&, const std::string& v) { a.run.summary_path = v; }},
     {"--telemetry", [](Args& a, const std::string&, const std::string& v) { a.run.telemetry_path = v; }},
+    {"--sensors-out",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v.empty()) throw InputError("option " + o + ": needs a folder");
+       a.run.sensors_out_dir = v;
+     }},
     {"--frames", [](Args& a, const std::string&, const std::string& v) { a.render.frames_dir = v; }},
     {"--video", [](Args& a, const std::string&, const std::string& v) { a.render.video_path = v; }},
     {"--replay",

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "lidar_scan_file.hpp"
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/control_loop.hpp"
 #include "mobmanip/sim/error.hpp"
@@ -137,6 +138,39 @@ void select_world_camera(const std::string& world_path, FrameOutputOptions& r) {
                    "<camera> elements of " + world_path + ")");
 }
 
+namespace {
+
+// A run's files, all opened before it starts under temporary names: a bad path fails before the run, a
+// killed run leaves no torn file.
+struct RunOutputs {
+  OutputFile telemetry, summary;
+  detail::LidarScanFiles scans;
+
+  RunOutputs(const RunOptions& opt, const Simulation& sim)
+      : telemetry(opt.telemetry_path, "--telemetry"), summary(opt.summary_path, "--summary") {
+    telemetry.write(telemetry_header(sim.model().arm_dof(), telemetry_sensors(&sim.sensors())) + "\n");
+    if (!opt.sensors_out_dir.empty()) scans = detail::LidarScanFiles(opt.sensors_out_dir, sim.world().sensors.lidars);
+  }
+  // the telemetry rows and the scans so far, after a failure
+  void keep_partial() {
+    try {
+      telemetry.commit();
+      scans.commit();
+    } catch (const OutputError&) {  // the failure being reported may be this very file's
+    }
+  }
+  void commit(const RunSummary& sum) {
+    telemetry.commit();
+    scans.commit();
+    if (summary.is_open()) {
+      summary.write(summary_json(sum));
+      summary.commit();
+    }
+  }
+};
+
+}  // namespace
+
 RunSummary run_simulation(const RunOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const WorldDescription world = load_run_world(opt);
@@ -146,10 +180,8 @@ RunSummary run_simulation(const RunOptions& opt) {
   Controller& controller = opt.controller ? *opt.controller : static_cast<Controller&>(mission);
   controller.start(sim.model(), sim.world());
 
-  // both opened now, under temporary names: a bad path fails before the run, a killed run leaves no torn file
-  OutputFile telemetry(opt.telemetry_path, "--telemetry");
-  OutputFile summary_file(opt.summary_path, "--summary");
-  telemetry.write(telemetry_header(sim.model().arm_dof(), telemetry_sensors(&sim.sensors())) + "\n");
+  RunOutputs out(opt, sim);
+  OutputFile& telemetry = out.telemetry;
 
   RunSummary sum;
   sum.world = world.name;
@@ -188,6 +220,7 @@ RunSummary run_simulation(const RunOptions& opt) {
       telemetry.write(row, format_telemetry_row(TelemetrySample{s, controller.tool_target(), margin}, row, sizeof row));
       ++sum.telemetry_rows;
     }
+    out.scans.write_new(sim.sensors());
     if (opt.frame_sink && frame_every > 0 && step % frame_every == 0) {
       sim.scene_poses(poses);
       controller.overlays(poses.overlay_lines);
@@ -214,11 +247,7 @@ RunSummary run_simulation(const RunOptions& opt) {
     }
     if (!outcome) outcome = world.mission.empty() ? Outcome::Completed : Outcome::Timeout;
   } catch (...) {
-    // a run that fails midway keeps what it wrote: the telemetry rows so far, the frames so far
-    try {
-      telemetry.commit();
-    } catch (const OutputError&) {  // the failure being reported may be this very file's
-    }
+    out.keep_partial();  // a run that fails midway keeps what it wrote
     if (opt.frame_sink) opt.frame_sink->end();
     throw;
   }
@@ -229,11 +258,7 @@ RunSummary run_simulation(const RunOptions& opt) {
            thread_cpu_s() - cpu_start, sum);
   metrics.fill(sum);
   if (opt.frame_sink) sum.frames_written = opt.frame_sink->end();
-  telemetry.commit();
-  if (summary_file.is_open()) {
-    summary_file.write(summary_json(sum));
-    summary_file.commit();
-  }
+  out.commit(sum);
   return sum;
 }
 

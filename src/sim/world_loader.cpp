@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -373,6 +374,10 @@ void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::st
   l.line = e.line();
   l.name = e.text("name", "lidar_" + std::to_string(wr.w.sensors.lidars.size() + 1));
   unique_name(wr.path, e.line(), "lidar", l.name, names);
+  const auto file_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
+  if (!std::all_of(l.name.begin(), l.name.end(), file_char))
+    e.fail("attribute 'name' of <lidar>: " + quote(l.name) +
+           " may hold only letters, digits, '_' and '-' (it names the scan file NAME.scan)");
   l.link = e.text("link", l.link);
   if (e.has("link") && l.link.empty()) e.fail("attribute 'link' of <lidar> is empty");
   e.vec3("xyz", l.xyz, 100.0);

@@ -15,7 +15,9 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include "sim_test_util.hpp"
 
@@ -83,6 +85,15 @@ TEST(RoverSimCli, BadWorldFilesExit2WithFileAndLine) {
   const std::string no_urdf =
       temp_file("nourdf.world", "<world>\n<ground/>\n\n<rover urdf=\"missing/rover.urdf\"/>\n</world>");
   expect_bad_input(run_cli("--quiet --world " + no_urdf), "nourdf.world:4: file not found");
+  // a lidar: a negative noise, zero beams, a rate above the physics rate, a range_min above range_max
+  for (const auto& [attrs, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"noise=\"-1\"", "attribute 'noise' of <lidar>: -1 is out of range"},
+           {"beams=\"0\"", "attribute 'beams' of <lidar>: 0 is out of range"},
+           {"rate_hz=\"5000\"", "attribute 'rate_hz' of <lidar>: 5000 Hz is above the physics rate"},
+           {"range_min=\"9\" range_max=\"2\"", "<lidar> 'lidar_1': range_min 9 m is not below range_max 2 m"}}) {
+    const std::string lidar = bad_world("lidar.world", "<ground/>\n<sensors><lidar " + attrs + "/></sensors>");
+    expect_bad_input(run_cli("--quiet --world " + lidar), "lidar.world:4: " + needle);
+  }
 }
 
 TEST(RoverSimCli, BadOptionsExit2NamingTheOption) {
@@ -106,6 +117,8 @@ TEST(RoverSimCli, BadOptionsExit2NamingTheOption) {
   const std::string plain = temp_file("plain.txt", "a file, not a folder");
   expect_bad_input(run_cli(flat + " --summary " + plain + "/s.json"), "option --summary");
   expect_bad_input(run_cli(flat + " --telemetry " + plain + "/t.csv"), "option --telemetry");
+  expect_bad_input(run_cli(flat + " --sensors-out " + plain + "/scans"), "option --sensors-out");
+  expect_bad_input(run_cli(flat + " --sensors-out="), "option --sensors-out");
   expect_bad_input(run_cli("--world no_such_world.world"), "option --world");
   expect_bad_input(run_cli("--duration 1"), "option --world");
   expect_bad_input(run_cli(flat + " --bogus"), "--bogus");

@@ -66,11 +66,12 @@ struct RunOptions {
   std::vector<std::pair<std::string, std::string>> overrides;  ///< --set KEY=VALUE, in order
   std::string telemetry_path;                                  ///< CSV; empty = none
   std::string summary_path;                                    ///< JSON; empty = none
-  bool progress = false;                                       ///< a progress line on stderr
-  const std::atomic<bool>* interrupt = nullptr;                ///< set asynchronously to stop the run
-  Controller* controller = nullptr;                            ///< null = MissionController
-  FrameSink* frame_sink = nullptr;                             ///< null = no frames
-  double fps = 30.0;                                           ///< frame rate for frame_sink (sim time)
+  std::string sensors_out_dir;  ///< folder for the lidars' scan files NAME.scan (docs/simulator.md); empty = none
+  bool progress = false;        ///< a progress line on stderr
+  const std::atomic<bool>* interrupt = nullptr;  ///< set asynchronously to stop the run
+  Controller* controller = nullptr;              ///< null = MissionController
+  FrameSink* frame_sink = nullptr;               ///< null = no frames
+  double fps = 30.0;                             ///< frame rate for frame_sink (sim time)
 };
 
 /// How a run ended: the checks above, in their order (Timeout also when no check ended it).

@@ -12,7 +12,7 @@
 /// sensors has none of them), their last readings: the IMU's specific force and rate (imu_ax_m_s2 ..
 /// imu_gz_rad_s), the six encoders' ticks (enc_ticks_N), the steering sensors of wheels 1, 3, 4, 6
 /// (steer_meas_N_rad), the rocker and bogie sensors (rocker_meas_left_rad ..), the arm encoders
-/// (arm_meas_qN_rad). Lidar scans are not in the CSV.
+/// (arm_meas_qN_rad). Lidar scans are not in the CSV (RunOptions::sensors_out_dir, rover_sim --sensors-out).
 /// A non-finite value is written as an empty field.
 
 #include <Eigen/Core>
