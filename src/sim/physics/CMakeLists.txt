@@ -6,6 +6,7 @@ target_sources(mobmanip_sim PRIVATE
   contacts.cpp
   differential.cpp
   ray_cast.cpp
+  ray_heightfield.cpp
   readout.cpp
   rover_builder.cpp
   soil.cpp

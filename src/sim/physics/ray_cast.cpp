@@ -9,12 +9,14 @@
 
 #include "geom_tag.hpp"
 #include "ode_convert.hpp"
+#include "ray_heightfield.hpp"
 #include "terrain_builder.hpp"
 
 namespace mobmanip::sim::physics {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 
 // The parameter interval [t_near, t_far] of the ray o + t d inside the slab |x_i| <= h_i of every axis
 // (o, d, h in the box's own axes); false when the ray misses.
@@ -53,13 +55,17 @@ bool may_hit_sphere(const Eigen::Vector3d& oc, double r, const Eigen::Vector3d& 
 
 }  // namespace
 
-RayCaster::RayCaster(const Terrain& terrain) {
+RayCaster::RayCaster(const Terrain& terrain) : grids_(&terrain.height_grids()) {
   const int n = dSpaceGetNumGeoms(terrain.static_space());
   for (int i = 0; i < n; ++i) geoms_.push_back(dSpaceGetGeom(terrain.static_space(), i));
   for (const auto& d : terrain.dynamic_obstacles()) geoms_.push_back(d.geom);
   planes_.reserve(geoms_.size());
   boxes_.reserve(geoms_.size());
   others_.reserve(geoms_.size());
+  sector_range_.reserve(geoms_.size());
+  sector_start_.assign(kSectors + 1, 0);
+  sector_fill_.assign(kSectors, 0);
+  sector_items_.reserve(geoms_.size() * static_cast<std::size_t>(kSectors));
   ray_ = dCreateRay(nullptr, 1.0);
   dGeomRaySetFirstContact(ray_, 0);  // every contact
   dGeomRaySetBackfaceCull(ray_, 0);  // no back-face culling
@@ -72,6 +78,7 @@ RayCaster::~RayCaster() {
 
 void RayCaster::add_candidate(dGeomID g, double max_range) {
   const int cls = dGeomGetClass(g);
+  if (cls == dHeightfieldClass) return;  // cast() marches through the terrain's samples
   if (cls == dPlaneClass) {
     dVector4 p;
     dGeomPlaneGetParams(g, p);
@@ -105,6 +112,45 @@ void RayCaster::prepare(const Eigen::Vector3d& origin, double max_range) {
   boxes_.clear();
   others_.clear();
   for (dGeomID g : geoms_) add_candidate(g, max_range);
+  sort_into_sectors();
+}
+
+int RayCaster::sector_of(double azimuth) const {
+  const double s = std::floor((azimuth + kPi) * (kSectors / (2.0 * kPi)));
+  return static_cast<int>(std::clamp(s, 0.0, static_cast<double>(kSectors - 1)));
+}
+
+// each geom of others_ into the sectors its xy shadow spans (all of them when the origin is inside the
+// shadow, or for a heightfield), a counting pass, then the fill (compressed rows)
+void RayCaster::sort_into_sectors() {
+  sector_range_.clear();
+  for (const Other& o : others_) {
+    const double dx = o.centre.x() - origin_.x(), dy = o.centre.y() - origin_.y(), d = std::hypot(dx, dy);
+    if (o.radius <= 0.0 || d <= o.radius) {
+      sector_range_.push_back({0, kSectors - 1});
+      continue;
+    }
+    const double centre = std::atan2(dy, dx), half = std::asin(o.radius / d) + 1e-9;
+    const double lo = centre - half, hi = centre + half;  // within (-2 pi, 2 pi)
+    sector_range_.push_back({sector_of(lo < -kPi ? lo + 2.0 * kPi : lo), sector_of(hi > kPi ? hi - 2.0 * kPi : hi)});
+  }
+  const auto for_each_sector = [](const std::array<int, 2>& r, auto f) {
+    for (int s = r[0];; s = (s + 1) % kSectors) {
+      f(s);
+      if (s == r[1]) break;
+    }
+  };
+  std::fill(sector_start_.begin(), sector_start_.end(), 0);
+  for (const auto& r : sector_range_)
+    for_each_sector(r, [&](int s) { ++sector_start_[static_cast<std::size_t>(s) + 1]; });
+  for (int s = 0; s < kSectors; ++s)
+    sector_start_[static_cast<std::size_t>(s) + 1] += sector_start_[static_cast<std::size_t>(s)];
+  sector_items_.resize(static_cast<std::size_t>(sector_start_.back()));
+  std::copy(sector_start_.begin(), sector_start_.end() - 1, sector_fill_.begin());
+  for (std::size_t i = 0; i < sector_range_.size(); ++i)
+    for_each_sector(sector_range_[i], [&](int s) {
+      sector_items_[static_cast<std::size_t>(sector_fill_[static_cast<std::size_t>(s)]++)] = static_cast<int>(i);
+    });
 }
 
 double RayCaster::cast(const Eigen::Vector3d& dir, double range_min, double range_max) {
@@ -122,7 +168,13 @@ double RayCaster::cast(const Eigen::Vector3d& dir, double range_min, double rang
     if (slab_interval(b.axes.transpose() * -oc, b.axes.transpose() * dir, b.half, t_near, t_far))
       best = std::min(best, first_crossing(t_near, t_far, range_min, range_max));
   }
-  for (const Other& o : others_) {
+  for (const auto& grid : *grids_)
+    best = std::min(best, ray_heightfield(grid, origin_, dir, range_min, std::min(best, range_max)));
+  const int sector = sector_of(std::atan2(dir.y(), dir.x()));
+  const int* item = sector_items_.data() + sector_start_[static_cast<std::size_t>(sector)];
+  const int* end = sector_items_.data() + sector_start_[static_cast<std::size_t>(sector) + 1];
+  for (; item != end; ++item) {
+    const Other& o = others_[static_cast<std::size_t>(*item)];
     const double hi = std::min(best, range_max);
     if (o.radius > 0.0) {
       if (!may_hit_sphere(o.centre - origin_, o.radius, dir, range_min, hi)) continue;

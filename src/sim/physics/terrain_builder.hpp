@@ -47,6 +47,8 @@ class Terrain {
   dSpaceID static_space() const { return static_space_.get(); }
   dSpaceID dynamic_space() const { return dynamic_space_.get(); }
   const std::vector<DynamicObstacle>& dynamic_obstacles() const { return dynamic_obstacles_; }
+  /// The heightfields' samples, in the world file's order (the lidars' ray casts march through them).
+  const std::deque<detail::HeightGrid>& height_grids() const { return grids_; }
 
  private:
   struct ConvexData {  // what ODE's convex and trimesh geoms of a rock point into

@@ -66,5 +66,38 @@ TEST(RayCaster, AgreesWithOdesRayColliderOnEveryKindOfGeom) {
   EXPECT_GT(misses, 300);
 }
 
+// The heightfield march alone, on a finer grid (0.1 m cells, hills of 0.5 m): 1500 grazing rays (up to
+// 17 deg below the horizon, up to 6 m) from points 0.05 .. 0.6 m above the surface cross many cells
+// before they hit; the march and ODE's collider agree within 1e-9 m.
+TEST(RayCaster, MarchesThroughAHeightfieldAsOdeCollidesWithIt) {
+  const WorldDescription world = world_from_text(
+      rover_line("position=\"40 40 0\"") +
+      "<heightfield size=\"6 5\" samples=\"61 51\" position=\"0.5 -0.2 0.3\" amplitude=\"0.5\" feature=\"1\" "
+      "octaves=\"3\" seed=\"8\" flat_radius=\"0\"/>");
+  WorldHandle ode = make_ode_world();
+  SceneDescription scene;
+  Terrain terrain(world, ode.get(), scene, 0);
+  RayCaster caster(terrain);
+  mobmanip::detail::SplitMix64 rng(5);
+  int hits = 0;
+  for (int origin = 0; origin < 60; ++origin) {
+    Eigen::Vector3d o(rng.uniform(-2.4, 3.4), rng.uniform(-2.6, 2.2), rng.uniform(0.05, 0.6));
+    o.z() += terrain.height(o.x(), o.y());
+    caster.prepare(o, 6.0);
+    for (int k = 0; k < 25; ++k) {
+      const double z = rng.uniform(-0.3, 0.0), phi = rng.uniform(0.0, 6.283185307179586);
+      const Eigen::Vector3d d(std::sqrt(1.0 - z * z) * std::cos(phi), std::sqrt(1.0 - z * z) * std::sin(phi), z);
+      const double fast = caster.cast(d, 0.0, 6.0), want = caster.cast_ode(o, d, 0.0, 6.0);
+      if (std::isinf(want)) {
+        EXPECT_TRUE(std::isinf(fast)) << o.transpose() << " / " << d.transpose() << ": " << fast;
+      } else {
+        EXPECT_NEAR(fast, want, 1e-9) << o.transpose() << " / " << d.transpose();
+        ++hits;
+      }
+    }
+  }
+  EXPECT_GT(hits, 600);
+}
+
 }  // namespace
 }  // namespace mobmanip::sim::physics::test
