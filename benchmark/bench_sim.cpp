@@ -36,9 +36,11 @@ void step_world(benchmark::State& state, const WorldDescription& world) {
   mission->start(sim->model(), sim->world());
   auto loop = std::make_unique<ControlLoop>(*sim, *mission);
   const long run_steps = static_cast<long>(world.duration / world.physics.dt);
+  double state_s = 0.0;  // the readout and the sensors (StepTiming::state_s), over every run
   for (auto _ : state) {
     if (loop->steps() >= run_steps || mission->finished()) {
       state.PauseTiming();
+      state_s += sim->timing().state_s;
       loop.reset();
       sim = std::make_unique<Simulation>(world, model);
       mission = std::make_unique<MissionController>();
@@ -50,6 +52,8 @@ void step_world(benchmark::State& state, const WorldDescription& world) {
   }
   state.counters["real_time_factor"] =
       benchmark::Counter(world.physics.dt * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // us per step reading the state back and sampling the sensors (wall clock): what a sensor adds
+  state.counters["state_us"] = 1e6 * (state_s + sim->timing().state_s) / static_cast<double>(state.iterations());
 }
 
 void BM_SimStep(benchmark::State& state, const char* world) {
@@ -108,6 +112,37 @@ void BM_SimStepRocks(benchmark::State& state) {
   step_world(state, bench_world("rocks.world", std::to_string(state.range(0))));
 }
 BENCHMARK(BM_SimStepRocks)->Arg(10)->Arg(1000)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// rocks.world with one lidar at 10 Hz, 0.4 m above base_link, 30 m range, noise on: against
+// BM_SimStep/rocks the cost of a 2D scanner (360 beams over 360 deg) and of a 3D one (32 channels over
+// -25 .. +15 deg x 1024 beams), docs/performance-sim.md; the 3D one on terrain.world too (its rays meet
+// the heightfield, which ODE's collider casts)
+void BM_SimStepLidar(benchmark::State& state, const char* world_name, int channels, int beams) {
+  WorldDescription world = bench_world(world_name);
+  LidarSpec& l = world.sensors.lidars.emplace_back();
+  l.name = "bench";
+  l.xyz = Eigen::Vector3d(0.0, 0.0, 0.4);
+  l.channels = channels;
+  l.beams = beams;
+  if (channels > 1) {
+    l.elevation_min = -25.0 * 3.14159265358979323846 / 180.0;
+    l.elevation_max = 15.0 * 3.14159265358979323846 / 180.0;
+  }
+  l.noise = 0.01;
+  step_world(state, world);
+}
+BENCHMARK_CAPTURE(BM_SimStepLidar, rocks, "rocks.world", 1, 360)
+    ->Name("BM_SimStepLidar2D/rocks")
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_SimStepLidar, rocks, "rocks.world", 32, 1024)
+    ->Name("BM_SimStepLidar3D/rocks")
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_SimStepLidar, terrain, "terrain.world", 32, 1024)
+    ->Name("BM_SimStepLidar3D/terrain")
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
 
 // what the Python package's step loop is compared with: one step with wheels commanded and the state read
 // (copied, as the binding does) on flat ground, no controller
