@@ -224,6 +224,9 @@ RunSummary run_simulation(const RunOptions& opt) {
     if (opt.frame_sink && frame_every > 0 && step % frame_every == 0) {
       sim.scene_poses(poses);
       controller.overlays(poses.overlay_lines);
+      poses.roll = s.roll;
+      poses.pitch = s.pitch;
+      poses.stability_margin = margin;
       opt.frame_sink->frame(poses);
     }
   };

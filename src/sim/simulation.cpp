@@ -99,6 +99,7 @@ struct Simulation::Impl {
         sensors(world, model) {
     if (sensors.lidar_count() > 0) rays.emplace(terrain);
     physics::add_rover_to_scene(model, scene);
+    scene.rover_bodies = static_cast<int>(scene.body_names.size());
     for (const auto& d : terrain.dynamic_obstacles()) scene.body_names.push_back(d.name);
     read_state();
     command.steer.fill(0.0);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,7 @@ struct SceneDescription {
   bool ground_plane = true;                         ///< an infinite plane z = 0 with a grid
   Eigen::Vector3d sun_direction{-0.4, -0.3, -1.0};  ///< direction the light travels (world)
   std::vector<std::string> body_names;              ///< for ScenePoses::bodies
+  int rover_bodies = 0;  ///< the first this many bodies are the rover's links (the rest: pushable obstacles)
 };
 
 /// The moving part of one frame: world pose of every body, plus optional overlay polylines.
@@ -74,6 +76,10 @@ struct ScenePoses {
   std::vector<Eigen::Vector3f> overlay_rgb;  ///< colour of each overlay line (0..1); missing: the renderer's default
   Eigen::Vector3d focus = Eigen::Vector3d::Zero();  ///< what chase / side / top cameras look at (rover body)
   double focus_yaw = 0.0;                           ///< rad, heading of the focus (for the chase camera)
+  /// rad, the rover body's roll and pitch (RoverState) and the stability margin last computed (the telemetry's
+  /// value); NaN when whoever filled these poses does not know them
+  double roll = std::numeric_limits<double>::quiet_NaN(), pitch = std::numeric_limits<double>::quiet_NaN();
+  double stability_margin = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace mobmanip::sim
