@@ -16,6 +16,14 @@ option(MOBMANIP_BUILD_EXAMPLES "Build the example programs" ${MOBMANIP_TOP_LEVEL
 option(MOBMANIP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MOBMANIP_BUILD_PYTHON "Build the Python package's extension module (pip install . sets it)" OFF)
 option(MOBMANIP_BUILD_FUZZERS "Build the libFuzzer harnesses fuzz_* (clang; scripts/fuzz.sh)" OFF)
+# rover_sim --replay-html's viewer script (web/): built with node and npm, off when they are missing; the
+# Python package's build (which ships no rover_sim) leaves it out by default
+if(MOBMANIP_BUILD_PYTHON)
+  set(mobmanip_web_default OFF)
+else()
+  set(mobmanip_web_default ${MOBMANIP_TOP_LEVEL})
+endif()
+option(MOBMANIP_BUILD_WEB_VIEWER "Build the replay page's viewer (three.js, esbuild: node and npm)" ${mobmanip_web_default})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -41,6 +49,11 @@ target_compile_features(mobmanip INTERFACE cxx_std_17)
 if(MOBMANIP_BUILD_SIM)
   add_subdirectory(src)
   add_subdirectory(apps/rover_sim)
+  if(MOBMANIP_BUILD_WEB_VIEWER)
+    add_subdirectory(web)
+  elseif(TARGET rover_sim)
+    target_compile_definitions(rover_sim PRIVATE MOBMANIP_HAVE_WEB_VIEWER=0)
+  endif()
 endif()
 
 if(MOBMANIP_BUILD_PYTHON)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, the Debian packages mobmanip needs that are not installed yet.
-# Usage: scripts/install_deps.sh [--with-video] [--with-kdl] [--with-plots] [--with-python]
+# Usage: scripts/install_deps.sh [--with-video] [--with-kdl] [--with-plots] [--with-python] [--with-web]
 #   --with-video  ffmpeg (rover_sim --video)
 #   --with-kdl    Orocos KDL (the benchmark baselines)
 #   --with-plots  matplotlib, numpy and Pillow for Python 3 (scripts/experiments/, scripts/render_arm_line.py;
 #                 pip users: pip install -r scripts/requirements.txt)
 #   --with-python the Python headers and venv (building the Python package: scripts/python_env.sh)
+#   --with-web    node and npm (building rover_sim --replay-html's viewer, web/), Chromium and ChromeDriver
+#                 (the page's browser tests, test/python/test_replay_html.py; selenium comes from pip)
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config python3
@@ -18,6 +20,12 @@ for arg in "$@"; do
     --with-kdl) packages+=(liborocos-kdl-dev) ;;
     --with-plots) packages+=(python3-matplotlib python3-numpy python3-pil) ;;
     --with-python) packages+=(python3-dev python3-venv) ;;
+    --with-web)
+      packages+=(chromium chromium-driver)
+      # a node of another origin (which brings its own npm) is kept: Debian's npm would conflict with it
+      command -v node >/dev/null || packages+=(nodejs)
+      command -v npm >/dev/null || packages+=(npm)
+      ;;
     *) echo "install_deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done

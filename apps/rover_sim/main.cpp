@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
@@ -19,12 +21,18 @@
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/number_text.hpp"
 #include "mobmanip/sim/output_file.hpp"
+#include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/run.hpp"
 #include "mobmanip/sim/world.hpp"
 
 #if MOBMANIP_HAVE_RENDER
+#include "mobmanip/render/replay_html.hpp"
 #include "mobmanip/render/replay_writer.hpp"
 #include "mobmanip/render/run_frame_sink.hpp"
+#endif
+
+#ifndef MOBMANIP_HAVE_WEB_VIEWER
+#define MOBMANIP_HAVE_WEB_VIEWER 0
 #endif
 
 #ifndef MOBMANIP_VERSION
@@ -63,6 +71,8 @@ const char* kUsage =
     "  --frames DIR          write PNG frames            (needs the renderer)\n"
     "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
     "  --replay FILE.glb     write the run as one glTF 2.0 binary any glTF viewer plays (needs the renderer)\n"
+    "  --replay-html FILE.html  write the run as one self-contained web page that plays it, with a plot of\n"
+    "                        pitch, roll and stability margin (needs the renderer and the web viewer)\n"
     "  --fps N               frames (and replay keys) per simulated second (default 30)\n"
     "  --width W --height H  frame size in pixels (default 640x480, which renders in real time on one core)\n"
     "  --camera NAME         chase (default), side, top, or a <camera name> of the world file\n"
@@ -85,7 +95,8 @@ const char* kUsage =
 struct Args {
   mobmanip::sim::RunOptions run;
   mobmanip::sim::FrameOutputOptions render;
-  std::string replay_path;  // --replay FILE.glb
+  std::string replay_path;       // --replay FILE.glb
+  std::string replay_html_path;  // --replay-html FILE.html
   std::string world;
   bool quiet = false;
 };
@@ -149,6 +160,11 @@ const ValueOption kValueOptions[] = {
      [](Args& a, const std::string& o, const std::string& v) {
        if (v.empty()) throw InputError("option " + o + ": needs a file name");
        a.replay_path = v;
+     }},
+    {"--replay-html",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v.empty()) throw InputError("option " + o + ": needs a file name");
+       a.replay_html_path = v;
      }},
     {"--fps",
      [](Args& a, const std::string& o, const std::string& v) { a.render.fps = to_int(parse_integer(o, v, 1, 1000)); }},
@@ -222,16 +238,67 @@ void prepare_outputs(const Args& a) {
   if (!a.render.video_path.empty()) mobmanip::sim::prepare_output_parent(a.render.video_path, "--video");
 }
 
-// What receives the run's frames: the renderer's writer (--frames, --video) and the replay (--replay), through
-// one fan-out; the summary's frames_written counts the rendered frames only.
+// What receives the run's frames: the renderer's writer (--frames, --video) and the replay (--replay,
+// --replay-html: one ReplayWriter builds the .glb both write), through one fan-out; the summary's
+// frames_written counts the rendered frames only.
 struct FrameSinks {
 #if MOBMANIP_HAVE_RENDER
-  std::unique_ptr<mobmanip::sim::OutputFile> replay_file;  // opened now: a bad path is exit 2 before the run
+  // opened now: a bad path is exit 2 before the run
+  std::unique_ptr<mobmanip::sim::OutputFile> replay_file, replay_html_file;
   std::unique_ptr<mobmanip::render::ReplayWriter> replay;
+  std::unique_ptr<mobmanip::render::ReplayHtmlWriter> replay_html;
   std::unique_ptr<mobmanip::render::RunFrameSink> frames;
   mobmanip::render::FanOutFrameSink fan;
 #endif
 };
+
+#if MOBMANIP_HAVE_RENDER
+// The whole file, written and committed at once (at the end of the run, also one that failed midway)
+mobmanip::render::ReplayWriter::Write commit_to(mobmanip::sim::OutputFile& file) {
+  return [&file](const std::string& bytes) {
+    file.write(bytes);
+    file.commit();
+  };
+}
+
+// The replay page's viewer script: web/mobmanip-replay.js in the data folders, else in the build tree
+std::string load_web_viewer() {
+#if MOBMANIP_HAVE_WEB_VIEWER
+  std::vector<std::string> candidates;
+  for (const std::string& folder : mobmanip::sim::data_directories())
+    candidates.push_back(folder + "/web/mobmanip-replay.js");
+  candidates.emplace_back(MOBMANIP_WEB_VIEWER_BUILD_FILE);
+  for (const std::string& path : candidates) {
+    std::ifstream in(path, std::ios::binary);
+    if (in) return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  throw InputError(
+      "option --replay-html: the web viewer (web/mobmanip-replay.js) is in none of the data folders "
+      "or the build tree (set MOBMANIP_DATA_DIR to the installed share/mobmanip)");
+#else
+  throw InputError(
+      "option --replay-html: this rover_sim was built without the web viewer (node and npm were "
+      "not found when it was configured, or MOBMANIP_BUILD_WEB_VIEWER is off)");
+#endif
+}
+
+void make_replays(Args& a, FrameSinks& s) {
+  if (!a.replay_html_path.empty()) {
+    std::string viewer = load_web_viewer();
+    s.replay_html_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_html_path, "--replay-html");
+    if (!a.replay_path.empty()) s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
+    std::string title = a.run.world_path.substr(a.run.world_path.find_last_of('/') + 1);
+    s.replay_html = std::make_unique<mobmanip::render::ReplayHtmlWriter>(
+        std::move(viewer), std::move(title), a.render.fps, commit_to(*s.replay_html_file),
+        s.replay_file ? commit_to(*s.replay_file) : mobmanip::render::ReplayWriter::Write{});
+    s.fan.add(s.replay_html.get(), false);
+  } else if (!a.replay_path.empty()) {
+    s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
+    s.replay = std::make_unique<mobmanip::render::ReplayWriter>(commit_to(*s.replay_file));
+    s.fan.add(s.replay.get(), false);
+  }
+}
+#endif
 
 void make_frame_sinks(Args& a, FrameSinks& s) {
 #if MOBMANIP_HAVE_RENDER
@@ -239,22 +306,14 @@ void make_frame_sinks(Args& a, FrameSinks& s) {
     s.frames = std::make_unique<mobmanip::render::RunFrameSink>(a.render, "rover_sim");
     s.fan.add(s.frames.get(), true);
   }
-  if (!a.replay_path.empty()) {
-    s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
-    mobmanip::sim::OutputFile& file = *s.replay_file;
-    // written at the end of the run, also one that failed midway (complete or absent)
-    s.replay = std::make_unique<mobmanip::render::ReplayWriter>([&file](const std::string& glb) {
-      file.write(glb);
-      file.commit();
-    });
-    s.fan.add(s.replay.get(), false);
-  }
+  make_replays(a, s);
   if (!s.fan.empty()) a.run.frame_sink = &s.fan;
 #else
   (void)s;
   const char* option = !a.render.frames_dir.empty()   ? "--frames"
                        : !a.render.video_path.empty() ? "--video"
                        : !a.replay_path.empty()       ? "--replay"
+                       : !a.replay_html_path.empty()  ? "--replay-html"
                                                       : nullptr;
   if (option)
     throw InputError(std::string("option ") + option +

@@ -23,6 +23,7 @@ add_library(mobmanip_render STATIC
   png_io.cpp
   primitives.cpp
   renderer.cpp
+  replay_html.cpp
   replay_writer.cpp
   run_frame_sink.cpp
   scene_upload.cpp
