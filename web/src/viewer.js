@@ -74,7 +74,7 @@ class Player {
     this.scene.background = new THREE.Color().setRGB(0.78, 0.85, 0.93, THREE.SRGBColorSpace);
     this.scene.fog = new THREE.Fog(this.scene.background, 0, 200);
     const ground = gltf.scene.getObjectByName('ground');
-    if (ground) ground.scale.set(40, 40, 1);
+    if (ground) ground.scale.set(10, 10, 1);
     this.scene.add(gltf.scene);
     addLights(this.scene, run);
     if (options.silhouette) applySilhouette(this.scene, gltf.scene, run);
