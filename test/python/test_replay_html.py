@@ -191,10 +191,13 @@ def test_a_minute_of_rocks_loads_and_plays_within_3_s(browser, tmp_path):
     assert severe(browser) == []
     duration = float(browser.find_element("id", "mobmanip-scrub").get_attribute("max"))
     assert duration == pytest.approx(59.994, abs=0.01)
-    t0 = browser.execute_script("return window.replayTime")
-    time.sleep(0.5)
-    assert browser.execute_script("return window.replayTime") > t0  # playing
-    drawn = browser.execute_script("return window.replayTimings.drawn") / 1000  # since navigation began
-    print(f"rocks 60 s replay page: {page.stat().st_size / 1e6:.2f} MB, ready after {seconds:.2f} s "
-          f"(first frame drawn {drawn:.2f} s after navigation began)")
-    assert seconds <= 3.0
+    # the page's own clock, from the navigation's start: the first frame drawn, and the first one played on
+    deadline = time.perf_counter() + 10
+    while not browser.execute_script("return window.replayTimings.playing"):
+        assert time.perf_counter() < deadline, "the animation does not play"
+        time.sleep(0.02)
+    timings = browser.execute_script("return window.replayTimings")
+    drawn, playing = timings["drawn"] / 1000, timings["playing"] / 1000
+    print(f"rocks 60 s replay page: {page.stat().st_size / 1e6:.2f} MB; first frame {drawn:.2f} s, playing "
+          f"{playing:.2f} s after the navigation began; window.replayReady seen by WebDriver after {seconds:.2f} s")
+    assert playing <= 3.0

@@ -86,6 +86,7 @@ class Player {
     this.time = Math.min(Math.max(options.t, 0), this.duration);
     this.playing = !options.paused;
     this.speed = 1;
+    this.dirty = true;
     this.renderer = new THREE.WebGLRenderer({canvas: page.view, antialias: !options.silhouette,
                                              preserveDrawingBuffer: true});
     this.renderer.setPixelRatio(options.size ? 1 : window.devicePixelRatio || 1);
@@ -110,13 +111,18 @@ class Player {
 
   wire() {
     const page = this.page;
+    const changed = () => {
+      this.dirty = true;
+    };
     page.play.addEventListener('click', () => {
       if (!this.playing && this.time >= this.duration) this.time = 0;
       this.playing = !this.playing;
+      changed();
     });
     page.scrub.max = String(this.duration);
     page.scrub.addEventListener('input', () => {
       this.time = Number(page.scrub.value);
+      changed();
     });
     page.speed.addEventListener('change', () => {
       this.speed = Number(page.speed.value);
@@ -125,8 +131,13 @@ class Player {
       const r = page.plot.getBoundingClientRect();
       const t = plotTimeAt(this.run, this.duration, (e.clientX - r.left) / r.width);
       if (t !== null) this.time = t;
+      changed();
     });
-    window.addEventListener('resize', () => this.resize());
+    this.controls.addEventListener('change', changed);
+    window.addEventListener('resize', () => {
+      this.resize();
+      changed();
+    });
   }
 
   advance(dt) {
@@ -135,7 +146,10 @@ class Player {
     if (this.time > this.duration) this.time = this.duration > 0 ? this.time % this.duration : 0;
   }
 
+  // draws when playing or when something changed (paused, the page costs nothing)
   draw() {
+    if (!this.playing && !this.dirty) return;
+    this.dirty = false;
     // LoopRepeat wraps at the clip's end: keep just inside it so that the last key shows
     this.mixer.setTime(Math.min(this.time, Math.max(0, this.duration - 1e-6)));
     this.renderer.render(this.scene, this.camera);
@@ -171,12 +185,13 @@ function start() {
     timings.parsed = performance.now();
     const player = new Player(page, run, gltf, options);
     let last = performance.now();
+    const start = player.time;
     const tick = (now) => {
       player.advance(Math.min(0.1, Math.max(0, (now - last) / 1000)));
       last = now;
       player.draw();
-      window.replayReady = true;
       window.replayTime = player.time;
+      if (!timings.playing && player.time !== start) timings.playing = performance.now();  // the first step
       requestAnimationFrame(tick);
     };
     player.draw();
