@@ -35,7 +35,8 @@ def write_page(tmp, name, args):
     r = subprocess.run([ROVER_SIM, "--quiet", "--summary", os.devnull, *args, "--replay-html", str(page)],
                        capture_output=True, text=True, timeout=600)
     if r.returncode == 2 and "without the web viewer" in r.stderr:
-        pytest.skip("this rover_sim was built without the web viewer (node and npm missing at configure time)")
+        pytest.skip("this rover_sim was built without the web viewer (no node and npm at configure time, or "
+                    "MOBMANIP_BUILD_WEB_VIEWER off)")
     assert r.returncode == 0, r.stderr
     return page
 

@@ -176,13 +176,6 @@ Cli rover_sim(const std::string& args) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
 }
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void expect_exit_2_naming(const Cli& r, const std::string& needle) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
@@ -192,6 +185,13 @@ void expect_exit_2_naming(const Cli& r, const std::string& needle) {
 const std::string kRun = "--quiet --world rocks --duration 1.5 --seed 3 --summary /dev/null ";
 
 #if MOBMANIP_TEST_HAVE_WEB_VIEWER
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 // The page's .glb is byte for byte what --replay writes: in the same run, and in another run of the same
 // world and seed (--replay alone)
 TEST(RoverSimReplayHtml, PageEmbedsTheGlbOfReplay) {
