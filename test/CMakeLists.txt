@@ -70,6 +70,10 @@ if(MOBMANIP_PYTHON_TEST_INTERPRETER)
       set_tests_properties(python_${unit} PROPERTIES ENVIRONMENT "MOBMANIP_ROVER_SIM=$<TARGET_FILE:rover_sim>")
     endif()
   endforeach()
+  # the replay page's load time is measured: not beside other tests on the same cores
+  if(TEST python_test_replay_html)
+    set_tests_properties(python_test_replay_html PROPERTIES RUN_SERIAL TRUE)
+  endif()
   # the example that runs a scripted baseline through every environment
   add_test(NAME python_example_baselines
            COMMAND ${MOBMANIP_PYTHON_TEST_INTERPRETER} ${PROJECT_SOURCE_DIR}/examples/python/baselines.py --episodes 2)
