@@ -24,6 +24,9 @@ if(TARGET mobmanip_sim)
   target_sources(mobmanip_bench PRIVATE bench_sim.cpp)
   target_link_libraries(mobmanip_bench PRIVATE mobmanip::sim)
 endif()
+if(TARGET mobmanip_sim AND TARGET mobmanip_render)  # the replay page: a run, then its page
+  target_sources(mobmanip_bench PRIVATE bench_replay_html.cpp)
+endif()
 
 if(MOBMANIP_BUILD_TESTS)
   # smoke test: the suite starts and the fast benchmarks run (timings are read from a real run, not here)
