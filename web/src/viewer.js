@@ -37,6 +37,23 @@ function addLights(scene, run) {
   scene.add(sun);
 }
 
+// the renderer's 1 m grid on the ground plane z = 0, 200 m across, faded by the fog
+function groundGrid() {
+  // in 2 m pieces: a line through the camera's plane is lost whole by some software rasterisers
+  const half = 100, piece = 2, points = [];
+  for (let k = -half; k <= half; ++k)
+    for (let a = -half; a < half; a += piece) {
+      points.push(k, 0, a, k, 0, a + piece);  // three.js coordinates: y up, the plane y = 0
+      points.push(a, 0, k, a + piece, 0, k);
+    }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+  const colour = new THREE.Color().setRGB(0.45, 0.44, 0.41, THREE.SRGBColorSpace);
+  const grid = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({color: colour}));
+  grid.position.y = 0.002;
+  return grid;
+}
+
 // silhouette=1: the rover's meshes flat white, everything else hidden, on black
 function applySilhouette(scene, root, run) {
   scene.background = new THREE.Color(0x000000);
@@ -74,8 +91,18 @@ class Player {
     this.scene.background = new THREE.Color().setRGB(0.78, 0.85, 0.93, THREE.SRGBColorSpace);
     this.scene.fog = new THREE.Fog(this.scene.background, 0, 200);
     const ground = gltf.scene.getObjectByName('ground');
-    if (ground) ground.scale.set(10, 10, 1);
+    if (ground) {
+      ground.scale.set(10, 10, 1);
+      ground.traverse((o) => {  // pushed back in depth, so that the grid drawn on it is not lost in it
+        if (!o.isMesh) return;
+        o.material = o.material.clone();
+        o.material.polygonOffset = true;
+        o.material.polygonOffsetFactor = 2;
+        o.material.polygonOffsetUnits = 2;
+      });
+    }
     this.scene.add(gltf.scene);
+    if (ground && !options.silhouette) this.scene.add(groundGrid());
     addLights(this.scene, run);
     if (options.silhouette) applySilhouette(this.scene, gltf.scene, run);
     this.mixer = new THREE.AnimationMixer(gltf.scene);
