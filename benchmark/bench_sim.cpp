@@ -162,4 +162,18 @@ void BM_SimStepLoopFlat(benchmark::State& state) {
 }
 BENCHMARK(BM_SimStepLoopFlat)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 
+// rocks.world and terrain.world with every wheel on dry sand (one <soil> over the whole course; rocks stay
+// rigid): the wheel-soil model, its quadrature and the ruts against BM_SimStep of the same world
+void BM_SimStepSoil(benchmark::State& state, const char* world_name) {
+  WorldDescription world = bench_world(world_name);
+  SoilSpec soil;
+  soil.type = "dry_sand";
+  mobmanip::soil_preset(soil.type, soil.params);
+  soil.region = Eigen::Vector4d(-15.0, -15.0, 15.0, 15.0);  // both courses (terrain.world: its 30 m heightfield)
+  world.soils.push_back(soil);
+  step_world(state, world);
+}
+BENCHMARK_CAPTURE(BM_SimStepSoil, rocks, "rocks.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_SimStepSoil, terrain, "terrain.world")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
 }  // namespace

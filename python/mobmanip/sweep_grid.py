@@ -81,18 +81,18 @@ def slug(text):
 
 
 def flatten_summary(summary):
-    """Numeric top-level keys (bools as 0/1), final_pose as final_pose_<axis>, goals as counts and per
-    goal <name>_reached / <name>_error_m."""
+    """Numeric top-level keys (bools as 0/1), final_pose as final_pose_<axis>, the soil's peaks as
+    soil_<key>, goals as counts and per goal <name>_reached / <name>_error_m."""
     flat = {}
     for key, value in summary.items():
         if isinstance(value, bool):
             flat[key] = int(value)
         elif isinstance(value, (int, float)):
             flat[key] = value
-        elif key == "final_pose" and isinstance(value, dict):
+        elif key in ("final_pose", "soil") and isinstance(value, dict):
             for axis, v in value.items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
-                    flat["final_pose_" + axis] = v
+                    flat[key + "_" + axis] = v
         elif key == "goals" and isinstance(value, list):
             goals = [g for g in value if isinstance(g, dict)]
             flat["goals_total"] = len(goals)

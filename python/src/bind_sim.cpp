@@ -118,7 +118,17 @@ void bind_state(nb::module_& m) {
           "wheel_ground", [](const S& s) { return points6(s.wheel_ground); },
           "m, world: each wheel's last contact point, or the point below its centre (6x3).")
       .def_ro("com", &S::com, "m, whole-rover centre of mass, world (3,).")
-      .def_ro("contacts", &S::contacts, "Contact points this step.");
+      .def_ro("contacts", &S::contacts, "Contact points this step.")
+      .def_ro("has_soil", &S::has_soil, "The world has soft soil (<soil>, docs/terramechanics.md).")
+      .def_prop_ro(
+          "wheel_sinkage", [](const S& s) { return vec6(s.wheel_sinkage); },
+          "m, each wheel's sinkage below the undisturbed soil surface, 0 off soil or not touching (6,).")
+      .def_prop_ro(
+          "wheel_slip", [](const S& s) { return vec6(s.wheel_slip); },
+          "Each wheel's longitudinal slip on soil, (r w - v) / max(|r w|, |v|), 0 off soil (6,).")
+      .def_prop_ro(
+          "wheel_soil_force", [](const S& s) { return vec6(s.wheel_soil_force); },
+          "N, the soil's normal force on each wheel, 0 off soil (6,).");
 }
 
 void bind_command(nb::module_& m) {

@@ -3,7 +3,7 @@
 and wheel width (docs/validation.md, "Slopes of sand"). The rovers are generated from the paper preset
 with the sweep's gen.wheel.radius / gen.wheel.width keys; each drives 2 m straight up a slope (gravity
 tilted, --set slope_deg) of sand (worlds/sand.world's soil over the whole course) at 0.1 m/s. A run that
-makes less than 5 cm of progress in 8 s is stuck. The slip is the summary's soil.mean_slip: the mean over
+makes less than 5 cm of progress in 8 s is stuck. The slip is the summary's soil mean_slip: the mean over
 the run of the driven wheels' slip on the soil.
 
 usage: scripts/experiments/soil_slope.py [--jobs N] [--soil NAME]      (ROVER_SIM=path/to/rover_sim)
@@ -16,9 +16,9 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
-RADII = [0.10, 0.125, 0.15]  # m
-WIDTHS = [0.06, 0.08, 0.12]  # m
-SLOPES = [0, 5, 10, 15, 20, 25, 30]  # deg
+RADII = [0.08, 0.10, 0.125]  # m (the steering plate of the paper layout sits 0.14 m above the axle)
+WIDTHS = [0.05, 0.075, 0.10]  # m (at most the paper hub's 0.10 m)
+SLOPES = [0, 2.5, 5, 7.5, 10, 12.5, 15]  # deg (in steps of 5 deg to 30, none of these rovers climbed 15)
 SPEED = 0.1  # m/s
 DISTANCE = 2.0  # m
 
@@ -40,14 +40,15 @@ def main():
     world = course(out, args.soil)
     rows = common.run_sweep(out, [
         "--world", world, "--quiet", "--duration", "%g" % (2.5 * DISTANCE / SPEED), "--set", "speed=%g" % SPEED,
-        "--rover-preset", "paper", "--param", "gen.wheel.radius=" + ",".join("%g" % r for r in RADII),
+        "--rover-preset", "paper", "--set", "gen.wheel.tread_radius=0.07",
+        "--param", "gen.wheel.radius=" + ",".join("%g" % r for r in RADII),
         "--param", "gen.wheel.width=" + ",".join("%g" % w for w in WIDTHS),
         "--param", "slope_deg=" + ",".join("%g" % s for s in SLOPES)], jobs=args.jobs, allow_failures=True)
     table = {}
     for row in rows:
         key = (float(row["gen.wheel.radius"]), float(row["gen.wheel.width"]))
-        table.setdefault(key, []).append((float(row["slope_deg"]), row["outcome"], common.num(row, "soil.mean_slip"),
-                                          common.num(row, "soil.max_sinkage_m")))
+        table.setdefault(key, []).append((float(row["slope_deg"]), row["outcome"], common.num(row, "soil_mean_slip"),
+                                          common.num(row, "soil_max_sinkage_m")))
     print("\n| wheel radius | wheel width | steepest slope climbed | mean slip there | deepest sinkage there | first failure |")
     print("|---|---|---|---|---|---|")
     best = {}

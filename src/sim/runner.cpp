@@ -148,7 +148,7 @@ struct RunOutputs {
 
   RunOutputs(const RunOptions& opt, const Simulation& sim)
       : telemetry(opt.telemetry_path, "--telemetry"), summary(opt.summary_path, "--summary") {
-    telemetry.write(telemetry_header(sim.model().arm_dof(), telemetry_sensors(&sim.sensors())) + "\n");
+    telemetry.write(telemetry_header(sim.model().arm_dof(), telemetry_groups(sim.state())) + "\n");
     if (!opt.sensors_out_dir.empty()) scans = detail::LidarScanFiles(opt.sensors_out_dir, sim.world().sensors.lidars);
   }
   // the telemetry rows and the scans so far, after a failure

@@ -101,6 +101,7 @@ struct Simulation::Impl {
     physics::add_rover_to_scene(model, scene);
     scene.rover_bodies = static_cast<int>(scene.body_names.size());
     for (const auto& d : terrain.dynamic_obstacles()) scene.body_names.push_back(d.name);
+    state.has_soil = !world.soils.empty();
     read_state();
     command.steer.fill(0.0);
     command.arm_q = state.arm_q;

@@ -61,6 +61,22 @@ void add_sensor_columns(std::vector<TelemetryColumn>& c, int arm_joints, unsigne
           [](S s, int k) { return k < s.state.sensors->arm_q.size() ? s.state.sensors->arm_q[k] : std::nan(""); }, j);
 }
 
+// the soil's columns: each wheel's sinkage below the undisturbed surface, slip and normal force
+void add_soil_columns(std::vector<TelemetryColumn>& c) {
+  for (int w = 0; w < kWheelCount; ++w)
+    add_column(
+        c, "sinkage_" + std::to_string(w + 1) + "_m", 6,
+        [](S s, int k) { return s.state.wheel_sinkage[static_cast<std::size_t>(k)]; }, w);
+  for (int w = 0; w < kWheelCount; ++w)
+    add_column(
+        c, "slip_" + std::to_string(w + 1), 4,
+        [](S s, int k) { return s.state.wheel_slip[static_cast<std::size_t>(k)]; }, w);
+  for (int w = 0; w < kWheelCount; ++w)
+    add_column(
+        c, "soil_force_" + std::to_string(w + 1) + "_n", 3,
+        [](S s, int k) { return s.state.wheel_soil_force[static_cast<std::size_t>(k)]; }, w);
+}
+
 std::vector<TelemetryColumn> make_columns(int arm_joints, unsigned sensors) {
   std::vector<TelemetryColumn> c;
   auto add = [&](std::string name, int decimals, double (*value)(S, int), int index = 0) {
@@ -105,6 +121,7 @@ std::vector<TelemetryColumn> make_columns(int arm_joints, unsigned sensors) {
   add("stability_margin_rad", 5, [](S s, int) { return s.stability_margin; });
   add("contacts", 0, [](S s, int) { return static_cast<double>(s.state.contacts); });
   add_sensor_columns(c, arm_joints, sensors);
+  if (sensors & kTelemetrySoil) add_soil_columns(c);
   return c;
 }
 
@@ -116,6 +133,10 @@ unsigned telemetry_sensors(const SensorReadings* r) {
          (r->steer_sample.present ? kTelemetrySteering : 0u) |
          (r->suspension_sample.present ? kTelemetrySuspension : 0u) |
          (r->arm_sample.present ? kTelemetryArmEncoders : 0u);
+}
+
+unsigned telemetry_groups(const RoverState& state) {
+  return telemetry_sensors(state.sensors) | (state.has_soil ? kTelemetrySoil : 0u);
 }
 
 const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints, unsigned sensors) {
@@ -139,8 +160,7 @@ std::string telemetry_header(int arm_joints, unsigned sensors) {
 std::size_t format_telemetry_row(const TelemetrySample& sample, char* buf, std::size_t size) {
   std::size_t n = 0;
   bool first = true;
-  for (const auto& c :
-       telemetry_columns(static_cast<int>(sample.state.arm_q.size()), telemetry_sensors(sample.state.sensors))) {
+  for (const auto& c : telemetry_columns(static_cast<int>(sample.state.arm_q.size()), telemetry_groups(sample.state))) {
     const double v = c.value(sample, c.index);
     const char* sep = first ? "" : ",";
     first = false;

@@ -36,6 +36,23 @@ def test_state_arrays_have_their_documented_shapes():
     assert s.rpy[0] == s.roll and s.rpy[2] == s.yaw
 
 
+def test_on_sand_the_wheels_sink_and_slip_and_the_soil_carries_the_rover():
+    sim = mobmanip.Simulator("sand", controller=None)
+    assert sim.state.has_soil and not mobmanip.Simulator("flat", controller=None).state.has_soil
+    sim.step(2000)  # settle onto the sand
+    s = sim.state
+    assert s.wheel_sinkage.shape == (6,) and np.all(s.wheel_sinkage > 0.005)
+    # at rest the soil's normal forces carry the weight (Newton): sum F = m g within 1 %
+    assert s.wheel_soil_force.sum() == pytest.approx(sim.model.total_mass * 9.81, rel=0.01)
+    sim.set_command(wheel_rate=np.full(6, 2.0))
+    sim.step(3000)
+    assert np.all(sim.state.wheel_slip > 0.0)  # driving on sand slips
+    # slower than the rim speed r w: the slip is the lost fraction
+    x0, t0 = sim.state.position[0], sim.time
+    sim.step(1000)
+    assert (sim.state.position[0] - x0) / (sim.time - t0) < 0.97 * 2.0 * 0.1
+
+
 def test_same_seed_gives_bit_identical_states_and_reset_reproduces_a_fresh_run():
     def trajectory(sim):
         rows = []

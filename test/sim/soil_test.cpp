@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/model_loader.hpp"
+#include "mobmanip/sim/run.hpp"
 #include "mobmanip/sim/simulation.hpp"
+#include "mobmanip/sim/telemetry.hpp"
 #include "sim_test_util.hpp"
 
 namespace mobmanip::sim::test {
@@ -99,6 +103,40 @@ TEST(Soil, SameWorldSameRun) {
   EXPECT_EQ(a.state().body.translation, b.state().body.translation);
   EXPECT_EQ(a.state().wheel_sinkage, b.state().wheel_sinkage);
   EXPECT_EQ(a.soil_surface(0.3, 0.3), b.soil_surface(0.3, 0.3));
+}
+
+TEST(Soil, TelemetryAndSummaryReportTheWheelsInTheSoil) {
+  RunOptions o;
+  o.world_path = source_path("worlds/sand.world");
+  o.duration = 6.0;
+  o.telemetry_path = temp_file("sand.csv", "");
+  const RunSummary sum = run_simulation(o);
+  ASSERT_TRUE(sum.has_soil);
+  EXPECT_GT(sum.soil_max_sinkage_m, 0.005);
+  EXPECT_GT(sum.soil_mean_slip, 0.0);  // driving on sand slips
+  EXPECT_LE(sum.soil_max_slip, 1.0);
+  EXPECT_GT(sum.soil_max_normal_force_n, 0.0);
+  std::ifstream in(o.telemetry_path);
+  std::string header, row, last;
+  std::getline(in, header);
+  while (std::getline(in, row)) last = row;
+  EXPECT_NE(header.find(",sinkage_1_m,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",slip_6,"), std::string::npos) << header;
+  EXPECT_EQ(header.rfind(",soil_force_6_n"), header.size() - std::string(",soil_force_6_n").size()) << header;
+  // the last row's sinkages: in the soil, within the summary's deepest
+  std::vector<std::string> names, values;
+  for (auto* list : {&names, &values}) {
+    std::stringstream line(list == &names ? header : last);
+    for (std::string cell; std::getline(line, cell, ',');) list->push_back(cell);
+  }
+  ASSERT_EQ(names.size(), values.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].rfind("sinkage_", 0) != 0) continue;
+    EXPECT_GT(std::stod(values[i]), 0.0) << names[i];
+    EXPECT_LE(std::stod(values[i]), sum.soil_max_sinkage_m + 1e-6) << names[i];
+  }
+  // a world without soil has no soil columns
+  EXPECT_EQ(telemetry_header(5).find("sinkage"), std::string::npos);
 }
 
 std::string soil_error(const std::string& soil) {

@@ -56,6 +56,7 @@ struct RoverState {
   std::array<bool, kWheelCount> wheel_contact{};               ///< the wheel touched something in the last 0.1 s
   std::array<Eigen::Vector3d, kWheelCount> wheel_ground{};     ///< m, world: last contact point (or below the centre)
   // soft soil (<soil>, docs/terramechanics.md); all false / 0 in a world without soil
+  bool has_soil = false;                               ///< the world has soil (its telemetry has the soil's columns)
   std::array<bool, kWheelCount> wheel_on_soil{};       ///< the wheel's centre is over a soil patch
   std::array<double, kWheelCount> wheel_sinkage{};     ///< m, below the undisturbed soil surface (0: not touching it)
   std::array<double, kWheelCount> wheel_rut{};         ///< m, the depth of the rut the wheel rolls in (pre-sinkage)

@@ -46,11 +46,14 @@ enum TelemetrySensor : unsigned {
   kTelemetrySteering = 4u,
   kTelemetrySuspension = 8u,
   kTelemetryArmEncoders = 16u,
-  kTelemetryAllSensors = 31u,
+  kTelemetrySoil = 32u,  ///< not a sensor: the soil's per-wheel sinkage, slip and force (worlds with <soil>)
+  kTelemetryAllSensors = 63u,
 };
 
 /// The sensor columns of readings `r`: the kinds present in it (0 for none, or for null).
 unsigned telemetry_sensors(const SensorReadings* r);
+/// The column groups of a state: telemetry_sensors(state.sensors), and kTelemetrySoil when the world has soil.
+unsigned telemetry_groups(const RoverState& state);
 
 /// The columns, in file order, for a rover whose arm has `arm_joints` joints (0 .. kMaxArmJoints): one
 /// arm_qN_rad column per joint; then the columns of the sensors in `sensors` (TelemetrySensor bits).
@@ -60,7 +63,7 @@ const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints, unsigned s
 std::string telemetry_header(int arm_joints, unsigned sensors = 0);
 
 /// \brief Writes one row, newline included, into `buf` (never more than `size` bytes, NUL-terminated), with
-/// the columns of telemetry_columns(sample.state.arm_q.size(), telemetry_sensors(sample.state.sensors)).
+/// the columns of telemetry_columns(sample.state.arm_q.size(), telemetry_groups(sample.state)).
 /// \return The length of the row, or 0 when `size` is too small. Allocation-free.
 std::size_t format_telemetry_row(const TelemetrySample& sample, char* buf, std::size_t size);
 
