@@ -42,8 +42,12 @@ def test_on_sand_the_wheels_sink_and_slip_and_the_soil_carries_the_rover():
     sim.step(2000)  # settle onto the sand
     s = sim.state
     assert s.wheel_sinkage.shape == (6,) and np.all(s.wheel_sinkage > 0.005)
-    # at rest the soil's normal forces carry the weight (Newton): sum F = m g within 1 %
-    assert s.wheel_soil_force.sum() == pytest.approx(sim.model.total_mass * 9.81, rel=0.01)
+    # at rest the soil's normal forces carry the weight (Newton): their mean over 1 s is m g within 1 %
+    total = 0.0
+    for _ in range(1000):
+        sim.step(1)
+        total += sim.state.wheel_soil_force.sum()
+    assert total / 1000 == pytest.approx(sim.model.total_mass * 9.81, rel=0.01)
     sim.set_command(wheel_rate=np.full(6, 2.0))
     sim.step(3000)
     assert np.all(sim.state.wheel_slip > 0.0)  # driving on sand slips

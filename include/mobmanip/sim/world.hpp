@@ -199,7 +199,7 @@ struct SoilSpec {
   double rebound = 0.0;  ///< fraction of a rut's depth the soil recovers once a wheel has passed, 0..1
   bool deform = true;    ///< wheels leave ruts (false: the soil keeps its surface)
   int points = 12;       ///< quadrature nodes on each side of the max-stress angle
-  double v_min = 0.01;   ///< m/s, the speed below which slip is regularised (wheel_slip)
+  double v_min = 0.05;   ///< m/s, the speed below which slip is regularised (wheel_slip; see docs/terramechanics.md)
 };
 
 /// The most rut-grid nodes of one <soil> (4 bytes each).

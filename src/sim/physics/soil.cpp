@@ -155,7 +155,10 @@ WheelSoil soil_wheel_step(SoilPatch& patch, const Terrain& terrain, dBodyID body
   }
   const Eigen::Vector3d l = n.cross(f);
   const double vx = v.dot(f), vy = v.dot(l);
-  if (std::fabs(vx) > 1e-4) travel_sign = vx > 0.0 ? 1.0 : -1.0;
+  // the wheel travels (and presses its rut) only above half the regularising speed: a standing wheel's
+  // jitter must not flip the side it samples the surface on (ahead: virgin soil; behind: its own rut)
+  const bool travelling = std::fabs(vx) > 0.5 * spec.v_min;
+  if (travelling) travel_sign = vx > 0.0 ? 1.0 : -1.0;
   const Eigen::Vector3d travel = travel_sign * f;
   // the surface ahead of the wheel, beyond the grid nodes its own rut reaches
   const double lead = 1.5 * spec.cell;
@@ -183,7 +186,7 @@ WheelSoil soil_wheel_step(SoilPatch& patch, const Terrain& terrain, dBodyID body
   out.drawbar_pull = soil.drawbar_pull;
   out.torque = soil.torque;
   contact = c - (shape.radius - sinkage) * n;
-  if (spec.deform) patch.press(c, travel, l, shape, shape.radius * std::sin(soil.entry_angle), terrain);
+  if (spec.deform && travelling) patch.press(c, travel, l, shape, shape.radius * std::sin(soil.entry_angle), terrain);
   return out;
 }
 
