@@ -26,10 +26,7 @@ def main():
     args = ap.parse_args()
     common.check_plotting()
     out = common.out_dir("climbing_friction")
-    world = common.derive_world(
-        os.path.join(common.REPO, "worlds", "stairs.world"), os.path.join(out, "step.world"), name="step",
-        edits={"stairs": {"position": "0.8 0 0", "steps": 1, "run": 1.0, "landing": 3.0, "width": 2.0}},
-        mission=[("drive_to", {"name": "top", "position": "2.6 0", "tolerance": 0.05})])
+    world = common.one_step_world(out)
     rows = common.run_sweep(out, ["--world", world, "--duration", "40", "--quiet", "--set", "speed=0.2",
                                   "--param", "friction=" + ",".join(map(str, FRICTIONS)),
                                   "--range", "step_height=" + STEPS], jobs=args.jobs, allow_failures=True)

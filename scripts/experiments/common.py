@@ -110,6 +110,15 @@ PRESET_SETS = {"msl": {"contact.stiffness": "1e7", "contact.damping": "1e5"}}
 
 
 @functools.lru_cache(maxsize=None)
+def one_step_world(out):
+    """climbing.py's course: worlds/stairs.world cut to one step 0.8 m ahead (a 1 m tread, a 3 m top,
+    2 m wide) and a goal 2.6 m ahead, where all six wheels are on top; written to out/step.world."""
+    return derive_world(
+        os.path.join(REPO, "worlds", "stairs.world"), os.path.join(out, "step.world"), name="step",
+        edits={"stairs": {"position": "0.8 0 0", "steps": 1, "run": 1.0, "landing": 3.0, "width": 2.0}},
+        mission=[("drive_to", {"name": "top", "position": "2.6 0", "tolerance": 0.05})])
+
+
 def preset(name):
     """The parameters of presets/<name>.json."""
     import json

@@ -143,7 +143,7 @@ struct Simulation::Impl {
     actuators.apply(command, readout.joints().positions(), world.physics.dt);
     soil.locate(rover);
     contacts.collide(rover, terrain, soil.on_soil(), actuators.braking());
-    soil.apply(rover, terrain, contacts.wheels());
+    soil.apply(terrain, contacts.wheels());
     const auto t1 = Clock::now();
     dRandSetSeed(rand_seed);
     dWorldQuickStep(ode_world.get(), world.physics.dt);

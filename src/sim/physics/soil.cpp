@@ -106,23 +106,23 @@ double SoilStage::surface(const Terrain& terrain, double x, double y) const {
 void SoilStage::locate(const Rover& rover) {
   if (patches_.empty()) return;
   for (std::size_t i = 0; i < kWheelCount; ++i) {
-    const Eigen::Vector3d c = (rover.link_pose(wheel_[i].link) * wheel_[i].centre_in_link).translation;
-    patch_of_[i] = patch_at(c.x(), c.y());
+    centre_[i] = (rover.link_pose(wheel_[i].link) * wheel_[i].centre_in_link).translation;
+    patch_of_[i] = patch_at(centre_[i].x(), centre_[i].y());
     on_soil_[i] = patch_of_[i] >= 0;
   }
 }
 
-void SoilStage::apply(const Rover& rover, const Terrain& terrain, WheelContacts& contacts) {
+void SoilStage::apply(const Terrain& terrain, WheelContacts& contacts) {
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     wheels_[i] = WheelSoil{};
     wheels_[i].on_soil = on_soil_[i];
-    if (on_soil_[i]) apply_wheel(i, rover, terrain, contacts);
+    if (on_soil_[i]) apply_wheel(i, terrain, contacts);
   }
 }
 
-void SoilStage::apply_wheel(std::size_t i, const Rover& rover, const Terrain& terrain, WheelContacts& contacts) {
+void SoilStage::apply_wheel(std::size_t i, const Terrain& terrain, WheelContacts& contacts) {
   Wheel& w = wheel_[i];
-  const Eigen::Vector3d c = (rover.link_pose(w.link) * w.centre_in_link).translation;
+  const Eigen::Vector3d& c = centre_[i];  // the bodies have not moved since locate()
   dVector3 axis;
   dJointGetHingeAxis(w.joint, axis);
   Eigen::Vector3d point;

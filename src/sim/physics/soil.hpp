@@ -83,7 +83,7 @@ class SoilStage {
   const std::array<bool, kWheelCount>& on_soil() const { return on_soil_; }
   /// \brief Adds the soil's forces to the wheels over soil, presses their ruts, and marks the touching
   /// ones in `contacts` (touch, point: the rim's lowest point); no allocation.
-  void apply(const Rover& rover, const Terrain& terrain, WheelContacts& contacts);
+  void apply(const Terrain& terrain, WheelContacts& contacts);
   const std::array<WheelSoil, kWheelCount>& wheels() const { return wheels_; }
   /// The soil's surface at (x, y): the terrain's height minus the rut there (the terrain where there is no soil).
   double surface(const Terrain& terrain, double x, double y) const;
@@ -98,11 +98,12 @@ class SoilStage {
     double travel_sign = 1.0;  // +1: the wheel last moved along its rolling direction, -1: against it
   };
   int patch_at(double x, double y) const;  // the first patch containing (x, y), or -1
-  void apply_wheel(std::size_t i, const Rover& rover, const Terrain& terrain, WheelContacts& contacts);
+  void apply_wheel(std::size_t i, const Terrain& terrain, WheelContacts& contacts);
 
   std::vector<SoilPatch> patches_;
   std::array<Wheel, kWheelCount> wheel_{};
-  std::array<int, kWheelCount> patch_of_{};  // per wheel, -1: not over soil
+  std::array<int, kWheelCount> patch_of_{};            // per wheel, -1: not over soil
+  std::array<Eigen::Vector3d, kWheelCount> centre_{};  // m, world: each wheel's centre, found by locate()
   std::array<bool, kWheelCount> on_soil_{};
   std::array<WheelSoil, kWheelCount> wheels_{};
 };
