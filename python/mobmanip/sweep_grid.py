@@ -82,7 +82,8 @@ def slug(text):
 
 def flatten_summary(summary):
     """Numeric top-level keys (bools as 0/1), final_pose as final_pose_<axis>, the soil's peaks as
-    soil_<key>, goals as counts and per goal <name>_reached / <name>_error_m."""
+    soil_<key>, the loads' as loads_<key> and loads_<joint>_<key>, goals as counts and per goal
+    <name>_reached / <name>_error_m."""
     flat = {}
     for key, value in summary.items():
         if isinstance(value, bool):
@@ -93,6 +94,15 @@ def flatten_summary(summary):
             for axis, v in value.items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
                     flat[key + "_" + axis] = v
+        elif key == "loads" and isinstance(value, dict):
+            for name, v in value.items():
+                if isinstance(v, (int, float)) and not isinstance(v, bool):
+                    flat["loads_" + name] = v
+                elif name == "joints" and isinstance(v, dict):
+                    for joint, peaks in v.items():
+                        for peak, x in (peaks.items() if isinstance(peaks, dict) else ()):
+                            if isinstance(x, (int, float)) and not isinstance(x, bool):
+                                flat["loads_%s_%s" % (joint, peak)] = x
         elif key == "goals" and isinstance(value, list):
             goals = [g for g in value if isinstance(g, dict)]
             flat["goals_total"] = len(goals)

@@ -89,6 +89,7 @@ std::optional<Outcome> OutcomeMonitor::after_step(const RoverState& s, const Con
 RunMetrics::RunMetrics(const Simulation& sim)
     : min_margin_(std::numeric_limits<double>::infinity()), last_pos_(sim.state().body.translation) {
   const RoverModel& m = sim.model();
+  wheel_radius_ = m.geometry.wheel_radius;
   for (int side = 0; side < 2; ++side) {
     const int j = m.rocker_joints[static_cast<std::size_t>(side)];
     rocker_link_[side] = j >= 0 ? m.joints[static_cast<std::size_t>(j)].child_link : -1;
@@ -107,6 +108,25 @@ void RunMetrics::after_step(const Simulation& sim) {
     max_differential_error_ = std::max(max_differential_error_, std::fabs(s.pitch - 0.5 * (pl + pr)) * kRadToDeg);
   }
   if (!sim.world().soils.empty()) add_soil(s);
+  if (s.time >= kLoadSettleTime) add_loads(s);
+}
+
+void RunMetrics::add_loads(const RoverState& s) {
+  LoadPeaks& p = loads_;
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    p.motor_torque_nm = std::max(p.motor_torque_nm, std::fabs(s.wheel_motor_torque[i]));
+    p.normal_force_n = std::max(p.normal_force_n, s.wheel_normal_force[i]);
+    if (s.wheel_normal_force[i] > 0.0 && std::fabs(s.wheel_rate[i]) * wheel_radius_[i] >= kDrivenRimSpeed)
+      p.slip = std::max(p.slip, std::fabs(s.wheel_slip[i]));
+  }
+  for (std::size_t k = 0; k < s.joint_loads.size(); ++k) {
+    const JointLoad& l = s.joint_loads[k];
+    if (!l.present) continue;
+    p.present[k] = true;
+    p.force_n[k] = std::max(p.force_n[k], l.force.norm());
+    p.moment_nm[k] = std::max(p.moment_nm[k], l.moment());
+    p.torque_nm[k] = std::max(p.torque_nm[k], std::fabs(l.axial_torque()));
+  }
 }
 
 void RunMetrics::add_soil(const RoverState& s) {
@@ -133,6 +153,7 @@ void RunMetrics::fill(RunSummary& sum) const {
   sum.max_pitch_deg = max_pitch_;
   sum.max_differential_error_deg = max_differential_error_;
   sum.has_soil = has_soil_;
+  sum.loads = loads_;
   sum.soil_max_sinkage_m = max_sinkage_;
   sum.soil_max_slip = max_slip_;
   sum.soil_max_normal_force_n = max_soil_force_;

@@ -3,6 +3,7 @@
 // pacing for an operator, the progress line, the stability margin of a state.
 
 #include <Eigen/Core>
+#include <array>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -50,6 +51,10 @@ class RunMetrics {
   double max_sinkage_ = 0.0, max_slip_ = 0.0, max_soil_force_ = 0.0, slip_sum_ = 0.0;
   long slip_samples_ = 0;
   void add_soil(const RoverState& s);
+  void add_loads(const RoverState& s);
+  LoadPeaks loads_;
+  std::array<double, kWheelCount> wheel_radius_{};  // m
+  static constexpr double kDrivenRimSpeed = 0.05;   // m/s: a wheel's slip counts in the peak from this rim speed on
   double min_margin_;
   Eigen::Vector3d last_pos_;
   int rocker_link_[2] = {-1, -1};

@@ -67,6 +67,23 @@ void fill_end(const Simulation& sim, const ControlLoop& loop, const Controller& 
   sum.goals = controller.goals();
 }
 
+// "loads": the wheels' peaks, then each joint the rover has
+void write_loads(std::ostream& o, const LoadPeaks& p) {
+  o << "  \"loads\": {\"max_motor_torque_nm\": " << json_number(p.motor_torque_nm)
+    << ", \"max_normal_force_n\": " << json_number(p.normal_force_n) << ", \"max_slip\": " << json_number(p.slip)
+    << ", \"joints\": {";
+  bool first = true;
+  for (int k = 0; k < kLoadJointCount; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (!p.present[i]) continue;
+    o << (first ? "" : ", ") << json_string(load_joint_name(k)) << ": {\"max_force_n\": " << json_number(p.force_n[i])
+      << ", \"max_moment_nm\": " << json_number(p.moment_nm[i])
+      << ", \"max_torque_nm\": " << json_number(p.torque_nm[i]) << "}";
+    first = false;
+  }
+  o << "}},\n";
+}
+
 }  // namespace
 
 std::string summary_json(const RunSummary& s) {
@@ -92,6 +109,7 @@ std::string summary_json(const RunSummary& s) {
     o << "  \"soil\": {\"max_sinkage_m\": " << json_number(s.soil_max_sinkage_m)
       << ", \"max_slip\": " << json_number(s.soil_max_slip) << ", \"mean_slip\": " << json_number(s.soil_mean_slip)
       << ", \"max_normal_force_n\": " << json_number(s.soil_max_normal_force_n) << "},\n";
+  write_loads(o, s.loads);
   o << "  \"final_pose\": {\"x\": " << json_number(s.final_x) << ", \"y\": " << json_number(s.final_y)
     << ", \"z\": " << json_number(s.final_z) << ", \"roll\": " << json_number(s.final_roll)
     << ", \"pitch\": " << json_number(s.final_pitch) << ", \"yaw\": " << json_number(s.final_yaw) << "},\n";

@@ -39,6 +39,23 @@ int sensor_link(const RoverModel& model, const std::string& link, const std::str
                    ">: the rover has no link " + detail::quote(link) + " (links: " + links + ")");
 }
 
+// the LoadJoint of the force-torque sensor: its `joint` among the rover's load joints (empty: the arm's last)
+std::size_t force_torque_joint(const ForceTorqueSpec& ft, const RoverModel& model, const std::string& world_path) {
+  const int count = static_cast<int>(LoadJoint::Arm1) + model.arm_dof();
+  if (ft.joint.empty()) {
+    if (model.arm_dof() > 0) return static_cast<std::size_t>(count - 1);
+    throw InputError(world_path + ":" + std::to_string(ft.line) +
+                     ": <force_torque> without 'joint' is a wrist sensor, but the rover has no arm");
+  }
+  std::string names;
+  for (int k = 0; k < count; ++k) {
+    if (ft.joint == load_joint_name(k)) return static_cast<std::size_t>(k);
+    names += (names.empty() ? "" : ", ") + std::string(load_joint_name(k));
+  }
+  throw InputError(world_path + ":" + std::to_string(ft.line) + ": attribute 'joint' of <force_torque>: " +
+                   detail::quote(ft.joint) + " is not a load joint of the rover (" + names + ")");
+}
+
 }  // namespace
 
 SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
@@ -46,7 +63,9 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
       encoder_clock_(world.sensors.encoders.rate_hz, world.physics.dt),
       steer_clock_(world.sensors.steering.rate_hz, world.physics.dt),
       suspension_clock_(world.sensors.suspension.rate_hz, world.physics.dt),
-      arm_clock_(world.sensors.arm_encoders.rate_hz, world.physics.dt) {
+      arm_clock_(world.sensors.arm_encoders.rate_hz, world.physics.dt),
+      wheel_force_clock_(world.sensors.wheel_forces.rate_hz, world.physics.dt),
+      ft_clock_(world.sensors.force_torque.rate_hz, world.physics.dt) {
   const SensorsSpec& s = world.sensors;
   check_sensors(s, world.physics.dt, world.path);
   make_if(s.imu.enabled, imu_, readings_.imu_sample, s.imu, effective_gravity(world.physics),
@@ -55,6 +74,12 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
   make_if(s.steering.enabled, steering_, readings_.steer_sample, s.steering, stream_seed(world.seed, 2));
   make_if(s.suspension.enabled, suspension_, readings_.suspension_sample, s.suspension, stream_seed(world.seed, 3));
   make_if(s.arm_encoders.enabled, arm_, readings_.arm_sample, s.arm_encoders, stream_seed(world.seed, 4));
+  make_if(s.wheel_forces.enabled, wheel_force_noise_, readings_.wheel_force_sample, stream_seed(world.seed, 5));
+  make_if(s.force_torque.enabled, ft_noise_, readings_.force_torque_sample, stream_seed(world.seed, 6));
+  wheel_force_sigma_ = s.wheel_forces.noise;
+  ft_force_sigma_ = s.force_torque.force_noise;
+  ft_torque_sigma_ = s.force_torque.torque_noise;
+  if (s.force_torque.enabled) ft_joint_ = force_torque_joint(s.force_torque, model, world.path);
   readings_.arm_q = ArmVector::Zero(model.arm_dof());
   for (std::size_t i = 0; i < kWheelCount; ++i) steerable_[i] = model.steer_joints[i] >= 0;
   if (s.imu.enabled) imu_link_ = sensor_link(model, s.imu.link, world.path, s.imu.line, "imu");
@@ -85,7 +110,29 @@ void SensorSuite::scan_lidar(std::size_t k, double t, const Frame& link_pose, ph
   stamp(scan.sample, t);
 }
 
+// the load cells and the force-torque sensor, from the state's (low-passed) loads
+void SensorSuite::sample_forces(long step, const RoverState& state) {
+  const auto noisy = [](NormalDeviates& rng, double sigma, const Eigen::Vector3d& v) {
+    if (sigma == 0.0) return v;
+    const double x = rng.next(), y = rng.next(), z = rng.next();
+    return Eigen::Vector3d(v + sigma * Eigen::Vector3d(x, y, z));
+  };
+  if (wheel_force_noise_ && wheel_force_clock_.due(step)) {
+    const Eigen::Matrix3d to_body = state.body.rotation.transpose();
+    for (std::size_t i = 0; i < kWheelCount; ++i)
+      readings_.wheel_force[i] = noisy(*wheel_force_noise_, wheel_force_sigma_, to_body * state.wheel_contact_force[i]);
+    stamp(readings_.wheel_force_sample, state.time);
+  }
+  if (ft_noise_ && ft_clock_.due(step)) {
+    const JointLoad& l = state.joint_loads[ft_joint_];
+    readings_.ft_force = noisy(*ft_noise_, ft_force_sigma_, l.force);
+    readings_.ft_torque = noisy(*ft_noise_, ft_torque_sigma_, l.torque);
+    stamp(readings_.force_torque_sample, state.time);
+  }
+}
+
 void SensorSuite::update(long step, const RoverState& state) {
+  sample_forces(step, state);
   const double t = state.time;
   if (encoders_ && encoder_clock_.due(step)) {
     encoders_->sample(t, state.wheel_angle, readings_);

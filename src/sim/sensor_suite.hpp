@@ -20,7 +20,8 @@ class SensorSuite {
  public:
   /// The sensors of `world` on `model` (the arm encoders report one value per arm joint, the steering
   /// sensors 0 for the fixed wheels).
-  /// \throws InputError "FILE:LINE: ..." for a rate above the physics rate or an IMU link the model lacks.
+  /// \throws InputError "FILE:LINE: ..." for a rate above the physics rate, an IMU or lidar link the model
+  ///         lacks, or a force-torque joint that is not one of the rover's load joints.
   SensorSuite(const WorldDescription& world, const RoverModel& model);
   /// The model link the IMU is fixed to (-1 without an IMU).
   int imu_link() const { return imu_link_; }
@@ -52,6 +53,11 @@ class SensorSuite {
   SampleClock encoder_clock_;
   std::optional<AngleSensorModel> steering_, suspension_, arm_;
   SampleClock steer_clock_, suspension_clock_, arm_clock_;
+  std::optional<NormalDeviates> wheel_force_noise_, ft_noise_;
+  SampleClock wheel_force_clock_, ft_clock_;
+  double wheel_force_sigma_ = 0.0, ft_force_sigma_ = 0.0, ft_torque_sigma_ = 0.0;  // N, N, N m
+  std::size_t ft_joint_ = 0;  // the force-torque sensor's LoadJoint
+  void sample_forces(long step, const RoverState& state);
   std::vector<LidarModel> lidars_;
   std::vector<SampleClock> lidar_clocks_;
   std::vector<int> lidar_links_;

@@ -114,6 +114,8 @@ void check_sensors(const SensorsSpec& sensors, double dt, const std::string& wor
   check(sensors.steering.enabled, sensors.steering.line, sensors.steering.rate_hz, "steering");
   check(sensors.suspension.enabled, sensors.suspension.line, sensors.suspension.rate_hz, "suspension");
   check(sensors.arm_encoders.enabled, sensors.arm_encoders.line, sensors.arm_encoders.rate_hz, "arm_encoders");
+  check(sensors.wheel_forces.enabled, sensors.wheel_forces.line, sensors.wheel_forces.rate_hz, "wheel_forces");
+  check(sensors.force_torque.enabled, sensors.force_torque.line, sensors.force_torque.rate_hz, "force_torque");
   for (const LidarSpec& l : sensors.lidars) {
     check(true, l.line, l.rate_hz, "lidar");
     check_lidar(l, world_path);

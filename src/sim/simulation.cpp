@@ -15,6 +15,7 @@
 
 #include "physics/actuators.hpp"
 #include "physics/contacts.hpp"
+#include "physics/loads.hpp"
 #include "physics/ode_convert.hpp"
 #include "physics/ode_handles.hpp"
 #include "physics/ray_cast.hpp"
@@ -55,6 +56,13 @@ RoverModel with_overrides(RoverModel model, const RoverSpawn& spawn) {
 
 }  // namespace
 
+const char* load_joint_name(int index) {
+  static constexpr const char* kNames[kLoadJointCount] = {
+      "rocker_left", "rocker_right", "bogie_left", "bogie_right", "differential", "steer_1", "steer_3", "steer_4",
+      "steer_6",     "arm_1",        "arm_2",      "arm_3",       "arm_4",        "arm_5",   "arm_6",   "arm_7"};
+  return index >= 0 && index < kLoadJointCount ? kNames[index] : "";
+}
+
 Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& r) {
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
   return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
@@ -79,6 +87,7 @@ struct Simulation::Impl {
   physics::SoilStage soil;
   physics::Actuators actuators;
   physics::StateReadout readout;
+  physics::LoadStage loads;
   SensorSuite sensors;
   RoverCommand command;
   RoverState state;
@@ -96,12 +105,14 @@ struct Simulation::Impl {
         soil(world, model, rover),
         actuators(model, world.rover, rover),
         readout(model, rover, world.physics),
+        loads(model, rover, world.physics.dt),
         sensors(world, model) {
     if (sensors.lidar_count() > 0) rays.emplace(terrain);
     physics::add_rover_to_scene(model, scene);
     scene.rover_bodies = static_cast<int>(scene.body_names.size());
     for (const auto& d : terrain.dynamic_obstacles()) scene.body_names.push_back(d.name);
     state.has_soil = !world.soils.empty();
+    state.log_loads = world.telemetry_loads;
     read_state();
     command.steer.fill(0.0);
     command.arm_q = state.arm_q;
@@ -113,6 +124,7 @@ struct Simulation::Impl {
   void read_state() {
     readout.read(contacts.wheels(), step_count, state);
     if (!soil.empty()) read_soil();
+    loads.read(contacts, soil.empty() ? nullptr : &soil.wheels(), state);
     if (sensors.imu_due(step_count)) {
       Eigen::Matrix3d r;
       Eigen::Vector3d v, w;

@@ -6,6 +6,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
 
 namespace mobmanip::sim {
 namespace {
@@ -61,6 +64,25 @@ void add_sensor_columns(std::vector<TelemetryColumn>& c, int arm_joints, unsigne
           [](S s, int k) { return k < s.state.sensors->arm_q.size() ? s.state.sensors->arm_q[k] : std::nan(""); }, j);
 }
 
+// the force sensors' columns: the wheel load cells (N, base_link frame), the force-torque sensor
+void add_force_columns(std::vector<TelemetryColumn>& c, unsigned sensors) {
+  const char* axes[] = {"x", "y", "z"};
+  if (sensors & kTelemetryWheelForces)
+    for (int w = 0; w < kWheelCount; ++w)
+      for (int a = 0; a < 3; ++a)
+        add_column(
+            c, std::string("wheel_f") + axes[a] + "_" + std::to_string(w + 1) + "_n", 3,
+            [](S s, int k) { return s.state.sensors->wheel_force[static_cast<std::size_t>(k / 3)][k % 3]; }, 3 * w + a);
+  if (sensors & kTelemetryForceTorque) {
+    for (int a = 0; a < 3; ++a)
+      add_column(
+          c, std::string("ft_f") + axes[a] + "_n", 4, [](S s, int k) { return s.state.sensors->ft_force[k]; }, a);
+    for (int a = 0; a < 3; ++a)
+      add_column(
+          c, std::string("ft_t") + axes[a] + "_nm", 4, [](S s, int k) { return s.state.sensors->ft_torque[k]; }, a);
+  }
+}
+
 // the soil's columns: each wheel's sinkage below the undisturbed surface, slip and normal force
 void add_soil_columns(std::vector<TelemetryColumn>& c) {
   for (int w = 0; w < kWheelCount; ++w)
@@ -75,6 +97,40 @@ void add_soil_columns(std::vector<TelemetryColumn>& c) {
     add_column(
         c, "soil_force_" + std::to_string(w + 1) + "_n", 3,
         [](S s, int k) { return s.state.wheel_soil_force[static_cast<std::size_t>(k)]; }, w);
+}
+
+// load joint k's force (Q 0, N), bending moment (1, N m) or axial torque (2, N m); NaN when it is missing
+template <int Q>
+double load_value(S s, int k) {
+  const JointLoad& l = s.state.joint_loads[static_cast<std::size_t>(k)];
+  if (!l.present) return std::nan("");
+  return Q == 0 ? l.force.norm() : Q == 1 ? l.moment() : l.axial_torque();
+}
+
+// the loads' columns: each wheel's motor torque, contact normal force and (without soil, whose columns
+// have it) slip, then each load joint's reaction force, bending moment and axial torque (empty for a
+// joint the rover lacks)
+void add_load_columns(std::vector<TelemetryColumn>& c, int arm_joints, bool with_slip) {
+  for (int w = 0; w < kWheelCount; ++w)
+    add_column(
+        c, "motor_torque_" + std::to_string(w + 1) + "_nm", 4,
+        [](S s, int k) { return s.state.wheel_motor_torque[static_cast<std::size_t>(k)]; }, w);
+  for (int w = 0; w < kWheelCount; ++w)
+    add_column(
+        c, "normal_force_" + std::to_string(w + 1) + "_n", 3,
+        [](S s, int k) { return s.state.wheel_normal_force[static_cast<std::size_t>(k)]; }, w);
+  if (with_slip)
+    for (int w = 0; w < kWheelCount; ++w)
+      add_column(
+          c, "slip_" + std::to_string(w + 1), 4,
+          [](S s, int k) { return s.state.wheel_slip[static_cast<std::size_t>(k)]; }, w);
+  const int joints = static_cast<int>(LoadJoint::Arm1) + arm_joints;
+  for (int j = 0; j < joints; ++j) {
+    const std::string name = std::string("load_") + load_joint_name(j);
+    add_column(c, name + "_force_n", 3, load_value<0>, j);
+    add_column(c, name + "_moment_nm", 3, load_value<1>, j);
+    add_column(c, name + "_torque_nm", 4, load_value<2>, j);
+  }
 }
 
 std::vector<TelemetryColumn> make_columns(int arm_joints, unsigned sensors) {
@@ -121,7 +177,9 @@ std::vector<TelemetryColumn> make_columns(int arm_joints, unsigned sensors) {
   add("stability_margin_rad", 5, [](S s, int) { return s.stability_margin; });
   add("contacts", 0, [](S s, int) { return static_cast<double>(s.state.contacts); });
   add_sensor_columns(c, arm_joints, sensors);
+  add_force_columns(c, sensors);
   if (sensors & kTelemetrySoil) add_soil_columns(c);
+  if (sensors & kTelemetryLoads) add_load_columns(c, arm_joints, !(sensors & kTelemetrySoil));
   return c;
 }
 
@@ -132,23 +190,27 @@ unsigned telemetry_sensors(const SensorReadings* r) {
   return (r->imu_sample.present ? kTelemetryImu : 0u) | (r->encoder_sample.present ? kTelemetryEncoders : 0u) |
          (r->steer_sample.present ? kTelemetrySteering : 0u) |
          (r->suspension_sample.present ? kTelemetrySuspension : 0u) |
-         (r->arm_sample.present ? kTelemetryArmEncoders : 0u);
+         (r->arm_sample.present ? kTelemetryArmEncoders : 0u) |
+         (r->wheel_force_sample.present ? kTelemetryWheelForces : 0u) |
+         (r->force_torque_sample.present ? kTelemetryForceTorque : 0u);
 }
 
 unsigned telemetry_groups(const RoverState& state) {
-  return telemetry_sensors(state.sensors) | (state.has_soil ? kTelemetrySoil : 0u);
+  return telemetry_sensors(state.sensors) | (state.has_soil ? kTelemetrySoil : 0u) |
+         (state.log_loads ? kTelemetryLoads : 0u);
 }
 
 const std::vector<TelemetryColumn>& telemetry_columns(int arm_joints, unsigned sensors) {
-  constexpr std::size_t kSets = kTelemetryAllSensors + 1;
-  using Table = std::array<std::array<std::vector<TelemetryColumn>, kSets>, kMaxArmJoints + 1>;
-  static const Table columns = [] {
-    Table c;
-    for (int n = 0; n <= kMaxArmJoints; ++n)
-      for (unsigned m = 0; m < kSets; ++m) c[static_cast<std::size_t>(n)][m] = make_columns(n, m);
-    return c;
-  }();
-  return columns[static_cast<std::size_t>(std::clamp(arm_joints, 0, kMaxArmJoints))][sensors & kTelemetryAllSensors];
+  // built on first use, one table per arm size and group set; a table never moves once made
+  static std::mutex mutex;
+  static std::map<unsigned, std::unique_ptr<const std::vector<TelemetryColumn>>> tables;
+  const int n = std::clamp(arm_joints, 0, kMaxArmJoints);
+  const unsigned groups = sensors & kTelemetryAllGroups;
+  const unsigned key = groups * (kMaxArmJoints + 1) + static_cast<unsigned>(n);
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& table = tables[key];
+  if (!table) table = std::make_unique<const std::vector<TelemetryColumn>>(make_columns(n, groups));
+  return *table;
 }
 
 std::string telemetry_header(int arm_joints, unsigned sensors) {

@@ -361,7 +361,9 @@ void read_outcome(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  read_schema_attributes(Element(c, wr.path, attributes("telemetry", {})), "telemetry", wr.w);
+  const Element e(c, wr.path, attributes("telemetry", {"loads"}));
+  read_schema_attributes(e, "telemetry", wr.w);
+  e.boolean("loads", wr.w.telemetry_loads);
 }
 
 // <sensors>: each sensor at most once, none with children
@@ -411,7 +413,9 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
                         {"encoders", s.encoders.enabled, s.encoders.line},
                         {"steering", s.steering.enabled, s.steering.line},
                         {"suspension", s.suspension.enabled, s.suspension.line},
-                        {"arm_encoders", s.arm_encoders.enabled, s.arm_encoders.line}};
+                        {"arm_encoders", s.arm_encoders.enabled, s.arm_encoders.line},
+                        {"wheel_forces", s.wheel_forces.enabled, s.wheel_forces.line},
+                        {"force_torque", s.force_torque.enabled, s.force_torque.line}};
   for (const tinyxml2::XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement()) {
     check_no_children(t, wr.path);
     const std::string kind = t->Name();
@@ -425,15 +429,19 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
     const std::string where = wr.path + ":" + std::to_string(t->GetLineNum()) + ": ";
     if (!k)
       throw InputError(where + "unknown element <" + kind +
-                       "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders, lidar)");
+                       "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders, wheel_forces, "
+                       "force_torque, lidar)");
     if (k->enabled)
       throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(k->line) + ")");
-    Element e(t, wr.path, kind == "imu" ? attributes(kind, {"link"}) : attributes(kind, {}));
+    const char* text_attribute = kind == "imu" ? "link" : kind == "force_torque" ? "joint" : nullptr;
+    Element e(t, wr.path, text_attribute ? attributes(kind, {text_attribute}) : attributes(kind, {}));
     k->enabled = true;
     k->line = e.line();
-    if (kind == "imu") {
-      s.imu.link = e.text("link", s.imu.link);
-      if (e.has("link") && s.imu.link.empty()) e.fail("attribute 'link' of <imu> is empty");
+    if (text_attribute) {
+      std::string& value = kind == "imu" ? s.imu.link : s.force_torque.joint;
+      value = e.text(text_attribute, value);
+      if (e.has(text_attribute) && value.empty())
+        e.fail("attribute '" + std::string(text_attribute) + "' of <" + kind + "> is empty");
     }
     read_schema_attributes(e, kind, wr.w);
   }

@@ -254,7 +254,8 @@ std::vector<SchemaRow> rover_rows() {
                         rover("wheel_torque", &R::wheel_torque))),
       number(kNoKey, "1/s", 0.1, 1e3, "steering servo gain", rover("steer_gain", &R::steer_gain)),
       number(kNoKey, "1/s", 0.1, 1e3, "arm servo gain", rover("arm_gain", &R::arm_gain)),
-      number("rover.brake_gain", "1/s", 0.0, 1e3, "servo gain of a wheel holding its angle at a 0 rad/s command (0: off)",
+      number("rover.brake_gain", "1/s", 0.0, 1e3,
+             "servo gain of a wheel holding its angle at a 0 rad/s command (0: off)",
              rover("brake_gain", &R::brake_gain)),
       number(kNoKey, "N m", 0.0, 1e3, "Coulomb friction of the rocker and bogie hinges",
              rover("passive_friction", &R::passive_friction)),
@@ -325,6 +326,9 @@ std::vector<SchemaRow> run_rows() {
               [](W& w, double v) { w.physics.slope_dir = v * kDegToRad; }),
       number("telemetry.rate", "Hz", 0.1, 10000.0, "telemetry rows per simulated second",
              of_world("telemetry", "rate", &W::telemetry_rate)),
+      derived("telemetry.loads", T::Boolean, "", 0, 1, 0,
+              "1: the telemetry has the loads' columns (motor torques, wheel forces, joint reactions)",
+              [](W& w, double v) { w.telemetry_loads = v != 0.0; }),
       degrees("outcome.tip_angle_deg", 1.0, 180.0, "tip-over angle of roll or pitch",
               outcome("tip_angle_deg", &O::tip_angle)),
       number("outcome.stuck_time", "s", 0.1, 1e6, "time without progress that counts as stuck",
@@ -376,6 +380,21 @@ std::vector<SchemaRow> sensor_rows() {
   add_angle_sensor_rows(rows, "steering", &SensorsSpec::steering);
   add_angle_sensor_rows(rows, "suspension", &SensorsSpec::suspension);
   add_angle_sensor_rows(rows, "arm_encoders", &SensorsSpec::arm_encoders);
+  using F = WheelForceSpec;
+  using T6 = ForceTorqueSpec;
+  const auto wheel = [](const char* attribute, double F::*field) {
+    return of_sensor("wheel_forces", attribute, &SensorsSpec::wheel_forces, field);
+  };
+  const auto ft = [](const char* attribute, double T6::*field) {
+    return of_sensor("force_torque", attribute, &SensorsSpec::force_torque, field);
+  };
+  rows.push_back(number(kNoKey, "Hz", 0.1, 1.0 / kMinDt, "samples per second", wheel("rate_hz", &F::rate_hz)));
+  rows.push_back(number(kNoKey, "N", 0.0, 1e4, "white noise per axis, standard deviation", wheel("noise", &F::noise)));
+  rows.push_back(number(kNoKey, "Hz", 0.1, 1.0 / kMinDt, "samples per second", ft("rate_hz", &T6::rate_hz)));
+  rows.push_back(number(kNoKey, "N", 0.0, 1e4, "force white noise per axis, standard deviation",
+                        ft("force_noise", &T6::force_noise)));
+  rows.push_back(number(kNoKey, "N m", 0.0, 1e4, "torque white noise per axis, standard deviation",
+                        ft("torque_noise", &T6::torque_noise)));
   return rows;
 }
 

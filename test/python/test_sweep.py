@@ -15,6 +15,9 @@ def test_a_grid_runs_every_point_and_seed_and_matches_single_runs():
         single = mobmanip.run("flat", duration=1.0, seed=row["seed"], speed=float(row["speed"]))
         assert row["distance_m"] == single["distance_m"]
         assert row["final_pose_x"] == single["final_pose"]["x"]
+        # the loads' peaks flatten to loads_<key> and loads_<joint>_<key>
+        assert row["loads_max_normal_force_n"] == single["loads"]["max_normal_force_n"]
+        assert row["loads_arm_5_max_moment_nm"] == single["loads"]["joints"]["arm_5"]["max_moment_nm"]
     # a faster commanded speed goes farther in the same time (the grid value reached the run)
     assert table[2]["distance_m"] > table[0]["distance_m"] * 1.5
 

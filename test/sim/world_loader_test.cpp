@@ -489,7 +489,8 @@ std::string world_with(const ParameterInfo& p, const std::string& value) {
   if (p.element == "world") return "<world" + a + ">\n" + kRover + "<ground/>\n</world>\n";
   if (p.element == "rover") return "<world>\n  <rover urdf=\"../urdf/rover.urdf\"" + a + "/>\n<ground/>\n</world>\n";
   // a sensor sits in <sensors>; the physics step of 1e-5 s lets every rate of the rows' range through
-  for (const char* sensor : {"imu", "encoders", "steering", "suspension", "arm_encoders"})
+  for (const char* sensor :
+       {"imu", "encoders", "steering", "suspension", "arm_encoders", "wheel_forces", "force_torque"})
     if (p.element == sensor)
       return "<world>\n" + kRover + "<ground/><physics dt=\"0.00001\"/>\n<sensors><" + p.element + a +
              "/></sensors>\n</world>\n";
@@ -571,6 +572,9 @@ std::vector<double> numbers_of(const WorldDescription& w) {
             i.accel_range, i.gyro_range, w.sensors.encoders.rate_hz, w.sensors.encoders.ticks_per_rev});
   for (const AngleSensorSpec* a : {&w.sensors.steering, &w.sensors.suspension, &w.sensors.arm_encoders})
     v.insert(v.end(), {a->rate_hz, a->resolution, a->noise});
+  const ForceTorqueSpec& f = w.sensors.force_torque;
+  v.insert(v.end(),
+           {w.sensors.wheel_forces.rate_hz, w.sensors.wheel_forces.noise, f.rate_hz, f.force_noise, f.torque_noise});
   return v;
 }
 

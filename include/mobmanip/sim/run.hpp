@@ -10,6 +10,7 @@
 /// run as `timeout` with `interrupted` set. Telemetry and summary are written under temporary names and
 /// renamed when complete (OutputFile); a run that fails midway keeps the telemetry rows it wrote.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <iosfwd>
@@ -81,6 +82,18 @@ const char* outcome_name(Outcome outcome);
 /// Writes outcome_name(outcome) (test messages, logs).
 std::ostream& operator<<(std::ostream& out, Outcome outcome);
 
+/// \brief The largest loads of a run (the summary's "loads"), from RoverState's loads after every step once
+/// the rover has settled on the ground (from kLoadSettleTime on: the spawn drop is not a load of the run).
+struct LoadPeaks {
+  double motor_torque_nm = 0.0;                 ///< the largest |motor torque| of any wheel
+  double normal_force_n = 0.0;                  ///< the largest normal force on any wheel
+  double slip = 0.0;                            ///< the largest |slip| of any wheel in contact
+  std::array<bool, kLoadJointCount> present{};  ///< by LoadJoint: the rover has the joint
+  std::array<double, kLoadJointCount> force_n{}, moment_nm{}, torque_nm{};  ///< |force|, moment, |axial torque|
+};
+/// s: the loads' peaks are taken from this sim time on.
+inline constexpr double kLoadSettleTime = 0.5;
+
 /// The summary of a run (the summary JSON of docs/simulator.md).
 struct RunSummary {
   std::string world;
@@ -111,6 +124,7 @@ struct RunSummary {
   /// on soil while they were driven (|rate| > 0.01 rad/s), over the run
   bool has_soil = false;
   double soil_max_sinkage_m = 0.0, soil_max_slip = 0.0, soil_mean_slip = 0.0, soil_max_normal_force_n = 0.0;
+  LoadPeaks loads;  ///< the summary's "loads"
 };
 
 /// \brief The world a run simulates: the world file, then `rover`, the overrides in order, duration, seed

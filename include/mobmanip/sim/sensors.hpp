@@ -60,6 +60,28 @@ struct AngleSensorSpec {
   double noise = 0.0;       ///< rad, standard deviation of the white noise of one sample
 };
 
+/// \brief Load cells in the wheel legs (`<wheel_forces>`): each wheel's contact force (RoverState's
+/// wheel_contact_force: the rigid contacts' and the soil's) in base_link's frame, plus white noise per axis.
+struct WheelForceSpec {
+  bool enabled = false;
+  int line = 0;
+  double rate_hz = 100.0;  ///< Hz
+  double noise = 0.0;      ///< N, standard deviation of each axis of one sample
+};
+
+/// \brief A six-axis force-torque sensor (`<force_torque>`) in one of the rover's load joints (LoadJoint,
+/// by its load_joint_name(); the arm's last joint, a wrist sensor, by default): the wrench the joint
+/// transmits to its child (RoverState::joint_loads: at the anchor, in the child link's frame) plus white
+/// noise per axis.
+struct ForceTorqueSpec {
+  bool enabled = false;
+  int line = 0;
+  std::string joint;          ///< a load_joint_name(); empty: the arm's last joint
+  double rate_hz = 100.0;     ///< Hz
+  double force_noise = 0.0;   ///< N, standard deviation per axis
+  double torque_noise = 0.0;  ///< N m, standard deviation per axis
+};
+
 /// The most rays one lidar scan may have (channels x beams).
 inline constexpr long kMaxLidarRays = 1L << 21;
 
@@ -94,9 +116,11 @@ struct SensorsSpec {
   AngleSensorSpec steering;      ///< one per wheel (0 for the fixed wheels)
   AngleSensorSpec suspension;    ///< rocker and bogie hinges (left, right)
   AngleSensorSpec arm_encoders;  ///< one per arm joint
+  WheelForceSpec wheel_forces;
+  ForceTorqueSpec force_torque;
   bool any() const {
     return imu.enabled || encoders.enabled || steering.enabled || suspension.enabled || arm_encoders.enabled ||
-           !lidars.empty();
+           wheel_forces.enabled || force_torque.enabled || !lidars.empty();
   }
 };
 
@@ -142,6 +166,13 @@ struct SensorReadings {
 
   SampleTime arm_sample;
   ArmVector arm_q;  ///< rad, one per arm joint
+
+  SampleTime wheel_force_sample;
+  std::array<Eigen::Vector3d, kWheelCount> wheel_force{};  ///< N, base_link frame: each wheel's contact force
+
+  SampleTime force_torque_sample;
+  Eigen::Vector3d ft_force = Eigen::Vector3d::Zero();   ///< N, the joint's child link frame
+  Eigen::Vector3d ft_torque = Eigen::Vector3d::Zero();  ///< N m, about the joint's anchor, child link frame
 
   std::vector<LidarScan> lidars;  ///< one per <lidar>, in the world file's order
 };

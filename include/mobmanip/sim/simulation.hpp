@@ -37,6 +37,41 @@ struct RoverCommand {
   ArmVector arm_qd;
 };
 
+/// \brief The structural joints whose loads the state reports (RoverState::joint_loads), by role: the
+/// rocker and bogie pivots, the differential's bar hinge, the steering joints of wheels 1, 3, 4, 6 and
+/// the arm joints base to tip.
+enum class LoadJoint : int {
+  RockerLeft,
+  RockerRight,
+  BogieLeft,
+  BogieRight,
+  Differential,
+  Steer1,
+  Steer3,
+  Steer4,
+  Steer6,
+  Arm1,  ///< Arm1 + k: arm joint k + 1 (k < kMaxArmJoints)
+};
+/// How many LoadJoint slots there are (the arm's kMaxArmJoints included).
+inline constexpr int kLoadJointCount = static_cast<int>(LoadJoint::Arm1) + kMaxArmJoints;
+/// The name of load joint `index` in telemetry columns and the summary: rocker_left, rocker_right,
+/// bogie_left, bogie_right, differential, steer_1, steer_3, steer_4, steer_6, arm_1 .. arm_7.
+const char* load_joint_name(int index);
+
+/// \brief The reaction a joint transmits: the force and torque the joint applies to its child body, at the
+/// joint's anchor, in the child link's frame (URDF: the joint frame). At rest it carries the weight of
+/// everything beyond the joint: the force points up and the torque is that weight's moment about the anchor.
+struct JointLoad {
+  bool present = false;                              ///< the rover has this joint and it moves (not merged)
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N, child link frame
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< N m, about the anchor, child link frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< the joint axis, child link frame (unit)
+  /// N m, the torque about the axis: the motor's (or the limit's) torque on the child
+  double axial_torque() const { return torque.dot(axis); }
+  /// N m, |the torque perpendicular to the axis|: the bending moment the bearings carry
+  double moment() const { return (torque - axial_torque() * axis).norm(); }
+};
+
 /// \brief The simulator's own state of the rover (exact: ground truth). What a real rover could measure
 /// of it is in `sensors` (the world's <sensors>, noisy and sampled at their rates).
 struct RoverState {
@@ -55,15 +90,28 @@ struct RoverState {
   std::array<Eigen::Vector3d, kWheelCount> wheel_centre{};     ///< m, world
   std::array<bool, kWheelCount> wheel_contact{};               ///< the wheel touched something in the last 0.1 s
   std::array<Eigen::Vector3d, kWheelCount> wheel_ground{};     ///< m, world: last contact point (or below the centre)
-  // soft soil (<soil>, docs/terramechanics.md); all false / 0 in a world without soil
-  bool has_soil = false;                               ///< the world has soil (its telemetry has the soil's columns)
-  std::array<bool, kWheelCount> wheel_on_soil{};       ///< the wheel's centre is over a soil patch
-  std::array<double, kWheelCount> wheel_sinkage{};     ///< m, below the undisturbed soil surface (0: not touching it)
-  std::array<double, kWheelCount> wheel_rut{};         ///< m, the depth of the rut the wheel rolls in (pre-sinkage)
-  std::array<double, kWheelCount> wheel_slip{};        ///< longitudinal slip (r w - v) / max(|r w|, |v|), -1 .. 1
+  // soft soil (<soil>, docs/terramechanics.md); all false / 0 in a world without soil, but wheel_slip
+  bool has_soil = false;                            ///< the world has soil (its telemetry has the soil's columns)
+  std::array<bool, kWheelCount> wheel_on_soil{};    ///< the wheel's centre is over a soil patch
+  std::array<double, kWheelCount> wheel_sinkage{};  ///< m, below the undisturbed soil surface (0: not touching it)
+  std::array<double, kWheelCount> wheel_rut{};      ///< m, the depth of the rut the wheel rolls in (pre-sinkage)
+  /// longitudinal slip (r w - v) / max(|r w|, |v|), -1 .. 1, v the wheel centre's speed along its rolling
+  /// direction: the soil model's on soil; on rigid ground while the wheel touches (0 in the air or when
+  /// both speeds are below 2 cm/s)
+  std::array<double, kWheelCount> wheel_slip{};
   std::array<double, kWheelCount> wheel_soil_force{};  ///< N, the soil's normal force on the wheel
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();       ///< m, whole-rover centre of mass, world
-  int contacts = 0;                                    ///< contact points this step
+  // loads (docs/simulator.md, "Loads"): from the joints' and contacts' reaction forces of the last step
+  /// N m, the drive motor's torque on the wheel about its axle (positive drives forward)
+  std::array<double, kWheelCount> wheel_motor_torque{};
+  /// N, world: the ground's and obstacles' force on the wheel (rigid contacts, and the soil's on soil)
+  std::array<Eigen::Vector3d, kWheelCount> wheel_contact_force{};
+  /// N, the normal forces of the wheel's contacts summed (each along its own normal; the soil's normal
+  /// force on soil); 0 in the air
+  std::array<double, kWheelCount> wheel_normal_force{};
+  std::array<JointLoad, kLoadJointCount> joint_loads{};  ///< indexed by LoadJoint
+  bool log_loads = false;                         ///< the world's telemetry has the loads' columns (<telemetry loads>)
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< m, whole-rover centre of mass, world
+  int contacts = 0;                               ///< contact points this step
   /// The sensor readings after this step (Simulation::sensors(); never null once a Simulation filled the
   /// state): each group with the time of its last sample, `present` false for a sensor the world lacks.
   /// It points into the Simulation, so a copy of the state sees later readings.

@@ -12,8 +12,8 @@
 /// sensors has none of them), their last readings: the IMU's specific force and rate (imu_ax_m_s2 ..
 /// imu_gz_rad_s), the six encoders' ticks (enc_ticks_N), the steering sensors of wheels 1, 3, 4, 6
 /// (steer_meas_N_rad), the rocker and bogie sensors (rocker_meas_left_rad ..), the arm encoders
-/// (arm_meas_qN_rad). Lidar scans are not in the CSV (RunOptions::sensors_out_dir, rover_sim --sensors-out).
-/// A non-finite value is written as an empty field.
+/// (arm_meas_qN_rad), the wheel load cells (wheel_fx_N_n ..), the force-torque sensor (ft_fx_n ..). Lidar scans are not
+/// in the CSV (RunOptions::sensors_out_dir, rover_sim --sensors-out). A non-finite value is written as an empty field.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -47,12 +47,19 @@ enum TelemetrySensor : unsigned {
   kTelemetrySuspension = 8u,
   kTelemetryArmEncoders = 16u,
   kTelemetrySoil = 32u,  ///< not a sensor: the soil's per-wheel sinkage, slip and force (worlds with <soil>)
-  kTelemetryAllSensors = 63u,
+  /// not a sensor: the loads (<telemetry loads="true">): per wheel motor_torque_N_nm, normal_force_N_n and
+  /// (without soil) slip_N; per load joint (LoadJoint) load_NAME_force_n, load_NAME_moment_nm, load_NAME_torque_nm
+  kTelemetryLoads = 64u,
+  kTelemetryWheelForces = 128u,  ///< wheel_fx_N_n, wheel_fy_N_n, wheel_fz_N_n (base_link frame)
+  kTelemetryForceTorque = 256u,  ///< ft_fx_n .. ft_fz_n, ft_tx_nm .. ft_tz_nm (the joint's child frame)
+  kTelemetryAllSensors = 415u,   ///< every sensor bit (not soil, not loads)
+  kTelemetryAllGroups = 511u,
 };
 
 /// The sensor columns of readings `r`: the kinds present in it (0 for none, or for null).
 unsigned telemetry_sensors(const SensorReadings* r);
-/// The column groups of a state: telemetry_sensors(state.sensors), and kTelemetrySoil when the world has soil.
+/// The column groups of a state: telemetry_sensors(state.sensors), kTelemetrySoil when the world has soil,
+/// kTelemetryLoads when it logs loads (RoverState::log_loads).
 unsigned telemetry_groups(const RoverState& state);
 
 /// The columns, in file order, for a rover whose arm has `arm_joints` joints (0 .. kMaxArmJoints): one

@@ -250,6 +250,7 @@ struct WorldDescription {
   double duration = 30.0;        ///< s, default run length
   std::uint64_t seed = 1;        ///< base seed; each random element mixes in its own seed
   double telemetry_rate = 50.0;  ///< Hz
+  bool telemetry_loads = false;  ///< <telemetry loads>: the loads' columns (motor torques, joint reactions)
   PhysicsSettings physics;
   ContactSettings contact;
   RoverSpawn rover;

@@ -5,6 +5,7 @@ target_sources(mobmanip_sim PRIVATE
   contact_merge.cpp
   contacts.cpp
   differential.cpp
+  loads.cpp
   ray_cast.cpp
   ray_heightfield.cpp
   readout.cpp

@@ -20,6 +20,11 @@ ContactStage::ContactStage(const WorldDescription& world, const Rover& rover, dW
   buffer_.resize(static_cast<std::size_t>(std::max(1, world.contact.max_per_pair)));
   points_.resize(buffer_.size());
   merge_count_.resize(buffer_.size());
+  feedback_.resize(static_cast<std::size_t>(kMaxWheelFeedback));
+}
+
+Eigen::Vector3d WheelContactFeedback::force() const {
+  return on_first ? to_eigen(feedback.f1) : to_eigen(feedback.f2);
 }
 
 namespace {
@@ -51,6 +56,7 @@ void ContactStage::collide(const Rover& rover, Terrain& terrain, const std::arra
   update_anchors(hold);
   wheels_.contacts = 0;
   wheels_.touch.fill(false);
+  feedback_count_ = 0;
   const auto static_space = reinterpret_cast<dGeomID>(terrain.static_space());
   if (terrain.uses_grid()) {
     for (dGeomID g : rover.geoms) terrain.grid().query(g, [&](dGeomID st) { collide_pair(g, st); });
@@ -104,8 +110,25 @@ void ContactStage::collide_pair(dGeomID o1, dGeomID o2) {
     if (wheel >= 0 && anchored_[static_cast<std::size_t>(wheel)]) hold_surface(c, wheel, w1 >= 0);
     dJointID j = dJointCreateContact(ode_world_, group_.get(), &c);
     dJointAttach(j, b1, b2);
+    if (wheel >= 0) track_feedback(j, wheel, w1 >= 0, b1 != nullptr, c.geom.normal);
   }
   wheels_.contacts += n;
+}
+
+// the contact joint j of `wheel` (its geom first or second, the first geom with a body or not) reports
+// its reaction into the next pool entry. dJointAttach(j, 0, b) makes b ODE's first body: then f1 is the
+// force on the wheel even when it is the second geom. The normal points out of the second geom into the
+// first (ODE's convention: moving the first geom along it separates them).
+void ContactStage::track_feedback(dJointID j, int wheel, bool wheel_first, bool first_has_body, const dVector3 normal) {
+  if (feedback_count_ == kMaxWheelFeedback) {
+    ++feedback_overflow_;
+    return;
+  }
+  WheelContactFeedback& f = feedback_[static_cast<std::size_t>(feedback_count_++)];
+  f.wheel = wheel;
+  f.on_first = wheel_first || !first_has_body;
+  f.normal = wheel_first ? to_eigen(normal) : Eigen::Vector3d(-to_eigen(normal));
+  dJointSetFeedback(j, &f.feedback);
 }
 
 // merges buffer_[0 .. n) (one wheel against one geom) through the plain-data merge

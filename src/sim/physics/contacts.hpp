@@ -26,6 +26,20 @@ struct WheelContacts {
   int contacts = 0;                                  ///< contact points this step
 };
 
+/// \brief The reaction of one wheel contact joint of a step, read after the solver step (LoadStage).
+struct WheelContactFeedback {
+  int wheel = -1;                                     ///< Table 2 numbering - 1
+  bool on_first = true;                               ///< the force on the wheel is feedback.f1 (else f2)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< world, unit: the contact normal pointing into the wheel
+  dJointFeedback feedback{};                          ///< filled by ODE during the step
+  /// N, world: the force the contact applied to the wheel in the last step
+  Eigen::Vector3d force() const;
+};
+
+/// The most wheel contacts per step whose forces are measured (beyond it a wheel's load is undercounted,
+/// and ContactStage::feedback_overflow() counts the contacts missed).
+inline constexpr int kMaxWheelFeedback = 16 * static_cast<int>(kWheelCount);
+
 /// \brief Makes each step's contact joints, in a joint group of its own.
 /// Invariant: between collide() and clear() the group holds this step's contact joints; otherwise it is empty.
 class ContactStage {
@@ -45,6 +59,11 @@ class ContactStage {
                const std::array<bool, kWheelCount>& hold);
   /// Removes this step's contact joints (after the solver step).
   void clear() { dJointGroupEmpty(group_.get()); }
+  /// The wheel contacts of the last collide(), each with the reaction ODE wrote into it in the step.
+  const WheelContactFeedback* wheel_feedback() const { return feedback_.data(); }
+  int wheel_feedback_count() const { return feedback_count_; }
+  /// Wheel contacts so far that found the feedback pool full (their force is not measured).
+  long feedback_overflow() const { return feedback_overflow_; }
   /// What the last collide() touched.
   const WheelContacts& wheels() const { return wheels_; }
   WheelContacts& wheels() { return wheels_; }
@@ -56,6 +75,7 @@ class ContactStage {
   void set_surface(dContact& c, int wheel, const Eigen::Vector3d& axle) const;
   void update_anchors(const std::array<bool, kWheelCount>& hold);
   void hold_surface(dContact& c, int wheel, bool wheel_is_first) const;
+  void track_feedback(dJointID j, int wheel, bool wheel_first, bool first_has_body, const dVector3 normal);
 
   ContactSettings settings_;
   double erp_ = 0.2, cfm_ = 1e-5;
@@ -67,6 +87,9 @@ class ContactStage {
   std::vector<int> merge_count_;
   WheelContacts wheels_;
   std::array<bool, kWheelCount> skip_ground_{};
+  std::vector<WheelContactFeedback> feedback_;  // kMaxWheelFeedback entries, never resized (ODE points into it)
+  int feedback_count_ = 0;
+  long feedback_overflow_ = 0;
   std::array<bool, kWheelCount> anchored_{};                     // a braked wheel's place is set
   std::array<Eigen::Vector3d, kWheelCount> anchor_{}, drift_{};  // m, world: its place, and how far it moved
 };

@@ -183,6 +183,7 @@ WheelSoil soil_wheel_step(SoilPatch& patch, const Terrain& terrain, dBodyID body
   out.slip = state.slip;
   out.slip_angle = state.slip_angle;
   out.normal = normal;
+  out.force = force;
   out.drawbar_pull = soil.drawbar_pull;
   out.torque = soil.torque;
   contact = c - (shape.radius - sinkage) * n;

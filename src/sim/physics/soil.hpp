@@ -27,14 +27,15 @@ struct Rover;
 
 /// What the soil did to one wheel in the last step.
 struct WheelSoil {
-  bool on_soil = false;       ///< the wheel's centre is over a soil patch (its rigid ground contact is off)
-  double sinkage = 0.0;       ///< m, below the soil's surface (0: not touching)
-  double slip = 0.0;          ///< longitudinal slip, -1 .. 1
-  double slip_angle = 0.0;    ///< rad
-  double normal = 0.0;        ///< N, the soil's normal force (with the damper)
-  double drawbar_pull = 0.0;  ///< N, forward
-  double torque = 0.0;        ///< N m, the soil's resistance against the wheel's rotation
-  double rut = 0.0;           ///< m, the pre-sinkage the wheel met (the rut depth ahead of it)
+  bool on_soil = false;     ///< the wheel's centre is over a soil patch (its rigid ground contact is off)
+  double sinkage = 0.0;     ///< m, below the soil's surface (0: not touching)
+  double slip = 0.0;        ///< longitudinal slip, -1 .. 1
+  double slip_angle = 0.0;  ///< rad
+  double normal = 0.0;      ///< N, the soil's normal force (with the damper)
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< N, world: the soil's whole force on the wheel
+  double drawbar_pull = 0.0;                        ///< N, forward
+  double torque = 0.0;                              ///< N m, the soil's resistance against the wheel's rotation
+  double rut = 0.0;                                 ///< m, the pre-sinkage the wheel met (the rut depth ahead of it)
 };
 
 /// \brief One soil patch: its parameters and the depth of its ruts on a regular grid.
