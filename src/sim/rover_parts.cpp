@@ -107,6 +107,7 @@ class PartsReader {
       require_body_axis(model_.bogie_joints[k], y, "+y");
     }
     check_differential();
+    model_.wheel_no_load_speed = roles().no_load_speed;
   }
 
   /// The differential: one rocker joint mimics the other with multiplier -1 and no offset.

@@ -3,6 +3,8 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 
@@ -70,9 +72,11 @@ class RolesReader {
       roles_.differential = role(e, "joint");
     } else if (kind == "arm") {
       read_arm(e);
+    } else if (kind == "drive") {
+      read_drive(e);
     } else {
-      fail(e,
-           "unknown element <" + kind + "> in <" + kElement + "> (allowed: wheel, rocker, bogie, differential, arm)");
+      fail(e, "unknown element <" + kind + "> in <" + kElement +
+                  "> (allowed: wheel, rocker, bogie, differential, arm, drive)");
     }
   }
 
@@ -101,6 +105,21 @@ class RolesReader {
     if (!table2.steerable[w] && has_steer)
       fail(e, "<wheel number=\"" + std::to_string(number) + "\"> is a middle wheel: it does not steer");
     if (has_steer) roles_.steer[w] = role(e, "steer");
+  }
+
+  // <drive no_load_speed="rad/s">: the drive motors' torque-speed line
+  void read_drive(const tinyxml2::XMLElement* e) {
+    check_attributes(e, {"no_load_speed"});
+    if (roles_.drive_line != 0)
+      fail(e, "<drive> given twice (first at line " + std::to_string(roles_.drive_line) + ")");
+    roles_.drive_line = e->GetLineNum();
+    const char* text = e->Attribute("no_load_speed");
+    if (text == nullptr) fail(e, "<drive> needs a no_load_speed attribute (rad/s)");
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(v) || v <= 0.0)
+      fail(e, std::string("<drive> no_load_speed must be a positive number of rad/s, is \"") + text + "\"");
+    roles_.no_load_speed = v;
   }
 
   void read_arm(const tinyxml2::XMLElement* e) {

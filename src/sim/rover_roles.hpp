@@ -31,6 +31,10 @@ struct RoverRoles {
   bool has_arm = true;
   Role arm_base, tool;           ///< the arm's frame 0 link and its tool link
   std::vector<Role> arm_joints;  ///< base to tip, at most kMaxArmRoleJoints
+  /// rad/s, <drive no_load_speed>: the drive motors' torque falls linearly from the wheel joints' effort
+  /// (the stall torque) to 0 at this rate; 0 (no <drive>): a constant torque limit
+  double no_load_speed = 0.0;
+  int drive_line = 0;  ///< of <drive>; 0 when there is none
 };
 
 /// The most joints an arm may have.
@@ -46,7 +50,8 @@ RoverRoles conventional_roles();
 ///         or attribute, a missing or empty name, a wheel number outside 1..6 or given twice, a missing
 ///         wheel, a steer joint on a middle wheel or missing on a corner wheel, a side other than left or
 ///         right or given twice, a differential that names neither rocker joint, an arm of more than
-///         kMaxArmRoleJoints joints or without base or tool, one joint in two roles.
+///         kMaxArmRoleJoints joints or without base or tool, one joint in two roles, a second <drive> or
+///         one whose no_load_speed is not a positive finite number.
 RoverRoles read_rover_roles(const Source& src, const tinyxml2::XMLElement* robot);
 
 }  // namespace mobmanip::sim::urdf_detail

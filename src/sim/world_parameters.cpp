@@ -252,6 +252,10 @@ std::vector<SchemaRow> rover_rows() {
       from_model(number("wheel_torque", "N m", 0.0, 1e5,
                         "wheel motor torque limit (default and 0: the URDF's effort limit)",
                         rover("wheel_torque", &R::wheel_torque))),
+      from_model(number("rover.no_load_speed", "rad/s", 0.0, 1e4,
+                        "wheel motors' no-load speed: the torque limit falls linearly to 0 there (default and 0: "
+                        "the URDF's <drive>, or none)",
+                        rover("no_load_speed", &R::no_load_speed))),
       number(kNoKey, "1/s", 0.1, 1e3, "steering servo gain", rover("steer_gain", &R::steer_gain)),
       number(kNoKey, "1/s", 0.1, 1e3, "arm servo gain", rover("arm_gain", &R::arm_gain)),
       number("rover.brake_gain", "1/s", 0.0, 1e3,

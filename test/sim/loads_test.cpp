@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -152,6 +153,45 @@ TEST(Loads, AWheelInTheAirCarriesNothing) {
     EXPECT_EQ(sim.state().wheel_normal_force[i], 0.0);
     EXPECT_EQ(sim.state().wheel_slip[i], 0.0);
   }
+}
+
+// The drive motors' torque-speed line (rover.no_load_speed, wheel_torque = the stall torque): commanded
+// faster than they can go, all six wheels turn at the one rate w where the line's torque stall (1 - w / w0)
+// times six balances the slope's pull m g sin(slope) r (rigid ground: no rolling loss), so
+//   w = w0 (1 - m g sin(slope) r / (6 stall)),
+// whatever the load on each wheel; on flat ground w0 itself. Without the line the wheels reach the command.
+TEST(DriveMotorLine, WheelsSettleWhereTheLinesTorqueBalancesTheSlope) {
+  const double r = model().geometry.wheel_radius[1], stall = 5.0, w0 = 6.0;
+  for (const double slope_deg : {0.0, 15.0}) {
+    WorldDescription w = ground_world(slope_deg);
+    apply_world_override(w, "wheel_torque", std::to_string(stall));
+    apply_world_override(w, "rover.no_load_speed", std::to_string(w0));
+    Simulation sim(w, model());
+    FixedCommand drive = standing(sim);
+    drive.command.wheel_rate.fill(10.0);
+    double torque = 0.0;
+    const double rate = mean_over(sim, drive, 3.0, 1.0, [&](const RoverState& s) {
+      double sum = 0.0;
+      for (std::size_t i = 0; i < kWheelCount; ++i) {
+        sum += s.wheel_rate[i];
+        torque += s.wheel_motor_torque[i] / kWheelCount;
+      }
+      return sum / kWheelCount;
+    });
+    torque /= 1000.0;  // the mean over the 1000 steps of the second
+    const double pull = total_mass() * 9.81 * std::sin(slope_deg * kPi / 180.0) * r;
+    const double expected = w0 * (1.0 - pull / (6.0 * stall));
+    SCOPED_TRACE("slope " + std::to_string(slope_deg) + " deg");
+    EXPECT_NEAR(rate, expected, 0.03 * w0);
+    // the motors give what the line allows at that rate (on flat ground, once at w0, nothing: the rover
+    // coasts, its suspension's settling leaves the wheels up to 3 % above w0 without a torque to stop them)
+    EXPECT_NEAR(torque, stall * std::max(0.0, 1.0 - rate / w0), 0.02 * stall);
+  }
+  Simulation free(ground_world(), model());  // no line: the 10 rad/s command is reached
+  FixedCommand drive = standing(free);
+  drive.command.wheel_rate.fill(10.0);
+  const double rate = mean_over(free, drive, 3.0, 0.5, [](const RoverState& s) { return s.wheel_rate[1]; });
+  EXPECT_NEAR(rate, 10.0, 0.1);
 }
 
 // a standing rover with force sensors (the <sensors> lines given)

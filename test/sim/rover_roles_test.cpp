@@ -247,6 +247,7 @@ struct BadRoles {
 };
 
 TEST_F(RoverRoles, BadRolesNameTheirLine) {
+  const std::string kDiff = "<differential joint=\"dr\"/>";
   const std::vector<BadRoles> cases = {
       {"no version", "version=\"1\"", "", "", {"version=\"1\""}},
       {"version 2", "version=\"1\"", "version=\"2\"", "", {"version", "\"2\""}},
@@ -298,6 +299,15 @@ TEST_F(RoverRoles, BadRolesNameTheirLine) {
        "<joint name=\"axis3\"/>\n    <joint name=\"axis2\"/>",
        "<joint name=\"axis3\" type",
        {"'axis3'", "one serial chain"}},
+      {"drive speed negative", kDiff, kDiff + "\n  <drive no_load_speed=\"-1\"/>", "<drive", {"positive", "\"-1\""}},
+      {"drive speed not a number", kDiff, kDiff + "\n  <drive no_load_speed=\"6x\"/>", "<drive", {"\"6x\""}},
+      {"drive speed missing", kDiff, kDiff + "\n  <drive/>", "<drive", {"needs a no_load_speed"}},
+      {"drive attribute", kDiff, kDiff + "\n  <drive no_load_speed=\"6\" volts=\"12\"/>", "<drive", {"volts"}},
+      {"drive twice",
+       kDiff,
+       kDiff + "\n  <drive no_load_speed=\"6\"/>\n  <drive no_load_speed=\"7\"/>",
+       "<drive no_load_speed=\"7\"",
+       {"<drive> given twice"}},
   };
   const std::string urdf = renamed(absolute_);
   for (const BadRoles& b : cases) {
@@ -308,6 +318,16 @@ TEST_F(RoverRoles, BadRolesNameTheirLine) {
     const int line = line_of(text, *b.at ? b.at : "<mobmanip_rover");
     expect_error(message, line, b.mentions);
   }
+}
+
+// <drive no_load_speed> gives the drive motors' torque-speed line; without it the limit is constant (0)
+TEST_F(RoverRoles, DriveGivesTheMotorsNoLoadSpeed) {
+  const std::string urdf = renamed(absolute_);
+  ASSERT_EQ(load_error(with_roles(urdf, renamed_roles(true, "  <drive no_load_speed=\"6.5\"/>\n")), "line.urdf"), "");
+  EXPECT_EQ(load_rover_model(path_).wheel_no_load_speed, 6.5);
+  ASSERT_EQ(load_error(with_roles(urdf, renamed_roles()), "constant.urdf"), "");
+  EXPECT_EQ(load_rover_model(path_).wheel_no_load_speed, 0.0);
+  EXPECT_EQ(conventional().wheel_no_load_speed, 0.0);
 }
 
 TEST_F(RoverRoles, ASecondElementIsAnError) {

@@ -547,6 +547,7 @@ std::vector<double> numbers_of(const WorldDescription& w) {
                            r.speed,
                            r.wheel_radius,
                            r.wheel_torque,
+                           r.no_load_speed,
                            r.steer_gain,
                            r.arm_gain,
                            r.brake_gain,

@@ -95,6 +95,10 @@ struct RoverModel {
   int differential_joint = -1;                  ///< the rocker joint that mimics the other by -1
   std::vector<int> arm_joints;                  ///< the arm's joints, base to tip; empty: no arm
   int tool_link = -1;                           ///< the arm's tool link; -1 without an arm
+  /// rad/s: the drive motors' torque-speed line (<mobmanip_rover><drive no_load_speed>): the torque a
+  /// wheel motor can give falls linearly from its joint's effort (the stall torque) to 0 at this rate;
+  /// 0: a constant limit, the effort at any rate
+  double wheel_no_load_speed = 0.0;
 
   DhChain<5> arm;  ///< Table 1 chain derived from the URDF arm joint origins (when arm_dof() == 5)
   /// The arm's lengths when it is of the paper's family (PaperArm::parameters_of(arm)): it then has the

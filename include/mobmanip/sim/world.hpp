@@ -100,7 +100,8 @@ struct RoverSpawn {
   double clearance = 0.01;         ///< m, height of the wheels' bottom above the terrain below them at spawn
   double speed = 0.3;              ///< m/s, default cruise speed of drive tasks
   double wheel_radius = 0.0;       ///< m, overrides every wheel's radius when > 0
-  double wheel_torque = 0.0;       ///< N m, overrides the wheel motors' torque limit when > 0
+  double wheel_torque = 0.0;       ///< N m, overrides the wheel motors' torque limit (the stall torque) when > 0
+  double no_load_speed = 0.0;      ///< rad/s, overrides the wheel motors' no-load speed (RoverModel) when > 0
   double steer_gain = 20.0;        ///< 1/s, steering servo proportional gain
   double arm_gain = 20.0;          ///< 1/s, arm servo proportional gain
   double brake_gain = 20.0;        ///< 1/s, a wheel commanded to 0 rad/s holds its angle with this servo gain (0: off)

@@ -21,6 +21,12 @@ MotorCommand ServoLaw::update(double q, double target, double qd_ff, double dt, 
   return MotorCommand{std::clamp(v, -max_velocity, max_velocity), max_force};
 }
 
+double MotorLine::torque_limit(double rate, double target) const {
+  if (no_load <= 0.0) return stall;
+  const double pushing = target >= rate ? rate : -rate;  // the rate along the direction the motor pushes
+  return stall * std::clamp(1.0 - pushing / no_load, 0.0, 1.0);
+}
+
 ServoLaw servo_law_for(const Joint& joint, const ServoGains& gains) {
   ServoLaw law;
   law.gains = gains;
@@ -38,7 +44,7 @@ Actuators::Actuators(const RoverModel& model, const RoverSpawn& spawn, const Rov
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     wheel_joint_[i] = rover.wheel_joint[i];
     const auto wj = static_cast<std::size_t>(model.wheel_joints[i]);
-    wheel_effort_[i] = model.joints[wj].effort;
+    wheel_line_[i] = MotorLine{model.joints[wj].effort, model.wheel_no_load_speed};
     if (spawn.brake_gain > 0.0) {
       brake_[i].joint = rover.wheel_joint[i];
       brake_[i].index = wj;
@@ -67,10 +73,14 @@ void Actuators::drive(Servo& s, double q, double target, double qd_ff, double dt
 
 void Actuators::drive_wheel(std::size_t i, double rate, const std::vector<double>& joint_position, double dt) {
   Servo& b = brake_[i];
+  const auto set_motor = [&](double velocity) {
+    const double now = dJointGetHingeAngleRate(wheel_joint_[i]);
+    dJointSetHingeParam(wheel_joint_[i], dParamVel, velocity);
+    dJointSetHingeParam(wheel_joint_[i], dParamFMax, wheel_line_[i].torque_limit(now, velocity));
+  };
   if (rate != 0.0 || !b.joint) {
     braking_[i] = false;
-    dJointSetHingeParam(wheel_joint_[i], dParamVel, rate);
-    dJointSetHingeParam(wheel_joint_[i], dParamFMax, wheel_effort_[i]);
+    set_motor(rate);
     return;
   }
   const double q = joint_position[b.index];
@@ -79,9 +89,7 @@ void Actuators::drive_wheel(std::size_t i, double rate, const std::vector<double
     brake_angle_[i] = q;
     b.integral = 0.0;
   }
-  const MotorCommand m = b.law.update(q, brake_angle_[i], 0.0, dt, b.integral);
-  dJointSetHingeParam(wheel_joint_[i], dParamVel, m.velocity);
-  dJointSetHingeParam(wheel_joint_[i], dParamFMax, wheel_effort_[i]);
+  set_motor(b.law.update(q, brake_angle_[i], 0.0, dt, b.integral).velocity);
 }
 
 void Actuators::apply(const RoverCommand& command, const std::vector<double>& joint_position, double dt) {

@@ -47,14 +47,27 @@ struct ServoLaw {
   MotorCommand update(double q, double target, double qd_ff, double dt, double& integral) const;
 };
 
+/// \brief A drive motor's torque-speed line (a DC motor at full voltage, current limited at stall): at
+/// rate w the motor gives at most stall (1 - w / no_load) driving in the direction of w, and at most the
+/// stall torque braking against it (plugging: the line's other branch stall (1 + w / no_load) exceeds it).
+/// no_load <= 0: a constant limit, the stall torque at any rate.
+struct MotorLine {
+  double stall = 0.0;    ///< N m, the torque at rest
+  double no_load = 0.0;  ///< rad/s, the rate where the driving torque reaches 0; <= 0: no line
+  /// N m, the most the motor may apply at rate `rate` (rad/s) to reach `target` (rad/s): the line's
+  /// value in the direction the motor pushes (sign of target - rate), within [0, stall].
+  double torque_limit(double rate, double target) const;
+};
+
 /// The servo of a joint: its limits (revolute ones bound the target), speed (else 10 rad/s) and effort
 /// (else 50 N m) from the URDF, `gains` as given.
 ServoLaw servo_law_for(const Joint& joint, const ServoGains& gains);
 
 /// \brief The rover's actuators, applied each step before the collision: wheel motors at the commanded
-/// rates with the wheels' effort, the steering servos (steer_gain) and the arm servos (arm_gain). A wheel
-/// commanded to exactly 0 rad/s brakes: a position servo (brake_gain, critically damped) holds the angle
-/// it had when the command became 0, so that the solver's residual does not let it creep.
+/// rates with the wheels' effort as the stall torque of their MotorLine (RoverModel::wheel_no_load_speed), the steering
+/// servos (steer_gain) and the arm servos (arm_gain). A wheel commanded to exactly 0 rad/s brakes: a position servo
+/// (brake_gain, critically damped) holds the angle it had when the command became 0, so that the solver's residual does
+/// not let it creep.
 class Actuators {
  public:
   Actuators(const RoverModel& model, const RoverSpawn& spawn, const Rover& rover);
@@ -76,10 +89,10 @@ class Actuators {
   void drive_wheel(std::size_t i, double rate, const std::vector<double>& joint_position, double dt);
 
   std::array<dJointID, kWheelCount> wheel_joint_{};
-  std::array<double, kWheelCount> wheel_effort_{};  // N m
-  std::array<Servo, kWheelCount> brake_{};          // joint null: no brake
-  std::array<bool, kWheelCount> braking_{};         // the brake holds brake_angle_
-  std::array<double, kWheelCount> brake_angle_{};   // rad
+  std::array<MotorLine, kWheelCount> wheel_line_{};
+  std::array<Servo, kWheelCount> brake_{};         // joint null: no brake
+  std::array<bool, kWheelCount> braking_{};        // the brake holds brake_angle_
+  std::array<double, kWheelCount> brake_angle_{};  // rad
   std::array<Servo, kWheelCount> steer_{};
   std::array<Servo, kMaxArmJoints> arm_{};
   std::size_t arm_count_ = 0;  // the arm's joints

@@ -301,6 +301,7 @@ void apply_rover_overrides(const RoverSpawn& spawn, RoverModel& model) {
   if (spawn.wheel_torque > 0.0)
     for (int wj : model.wheel_joints)
       if (wj >= 0) model.joints[idx(wj)].effort = spawn.wheel_torque;
+  if (spawn.no_load_speed > 0.0) model.wheel_no_load_speed = spawn.no_load_speed;
 }
 
 Rover build_rover(const RoverModel& model, const RoverSpawn& spawn, const Terrain& terrain, dWorldID world,

@@ -108,5 +108,22 @@ TEST(ServoLaw, TargetsAreClampedToARevoluteJointsLimits) {
   EXPECT_DOUBLE_EQ(free.max_force, 50.0);
 }
 
+// a 6 N m motor of no-load speed 4 rad/s: at 1 rad/s it drives forward with at most 6 (1 - 1/4) = 4.5 N m
+// and brakes (pushes back) with the full 6 N m; at -3 rad/s driving backwards it has 6 (1 - 3/4) = 1.5 N m
+TEST(MotorLine, TheTorqueFallsLinearlyToZeroAtTheNoLoadSpeed) {
+  const MotorLine line{6.0, 4.0};
+  EXPECT_DOUBLE_EQ(line.torque_limit(0.0, 2.0), 6.0);
+  EXPECT_DOUBLE_EQ(line.torque_limit(1.0, 2.0), 4.5);
+  EXPECT_DOUBLE_EQ(line.torque_limit(1.0, 0.5), 6.0);
+  EXPECT_DOUBLE_EQ(line.torque_limit(-3.0, -5.0), 1.5);
+  EXPECT_DOUBLE_EQ(line.torque_limit(-3.0, 0.0), 6.0);
+  EXPECT_DOUBLE_EQ(line.torque_limit(4.0, 9.0), 0.0);  // at the no-load speed: nothing left
+  EXPECT_DOUBLE_EQ(line.torque_limit(5.0, 9.0), 0.0);  // beyond it (driven by a slope): still nothing
+  EXPECT_DOUBLE_EQ(line.torque_limit(5.0, 0.0), 6.0);  // but the brake has the stall torque
+  // without a no-load speed the limit is the stall torque at any rate
+  const MotorLine constant{6.0, 0.0};
+  for (double w : {-50.0, 0.0, 3.0, 50.0}) EXPECT_DOUBLE_EQ(constant.torque_limit(w, w + 1.0), 6.0);
+}
+
 }  // namespace
 }  // namespace mobmanip::sim::physics::test
