@@ -16,7 +16,7 @@ export ROVER_SIM="$build/apps/rover_sim/rover_sim"
 jobs=()
 if [ -n "${JOBS:-}" ]; then jobs=(--jobs "$JOBS"); fi
 cd "$repo"
-for experiment in climbing climbing_presets suspension arm_line kinematics_vs_physics stability stability_presets; do
+for experiment in climbing climbing_presets suspension arm_line kinematics_vs_physics stability stability_presets loads; do
   echo "== $experiment"
   python3 "scripts/experiments/$experiment.py" "${jobs[@]}"
 done

@@ -95,9 +95,10 @@ struct RoverState {
   std::array<bool, kWheelCount> wheel_on_soil{};    ///< the wheel's centre is over a soil patch
   std::array<double, kWheelCount> wheel_sinkage{};  ///< m, below the undisturbed soil surface (0: not touching it)
   std::array<double, kWheelCount> wheel_rut{};      ///< m, the depth of the rut the wheel rolls in (pre-sinkage)
-  /// longitudinal slip (r w - v) / max(|r w|, |v|), -1 .. 1, v the wheel centre's speed along its rolling
-  /// direction: the soil model's on soil; on rigid ground while the wheel touches (0 in the air or when
-  /// both speeds are below 2 cm/s)
+  /// longitudinal slip (r w - v) / max(|r w|, |v|), v the wheel centre's speed along its rolling
+  /// direction: the soil model's on soil (-1 .. 1); on rigid ground while the wheel touches (0 in the air or
+  /// when both speeds are below 2 cm/s), -1 .. 1 while rim and centre move the same way and up to +-2 when
+  /// they move opposite ways (a wheel driven forward while it slides back off a rock)
   std::array<double, kWheelCount> wheel_slip{};
   std::array<double, kWheelCount> wheel_soil_force{};  ///< N, the soil's normal force on the wheel
   // loads (docs/simulator.md, "Loads"): from the joints' and contacts' reaction forces of the last step
