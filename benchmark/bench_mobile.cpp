@@ -1,6 +1,7 @@
 // Benchmarks of the mobile-base models: wheel inverse and forward kinematics (rocker_bogie.hpp) and ICR
-// steering (icr.hpp). Each cycles through a precomputed set of random inputs (fixed seed). Linked into
-// mobmanip_bench with the other benchmark files; the main comes from benchmark_main.
+// steering (icr.hpp), and one sample of the pose filter (pose_filter.hpp). Each cycles through a precomputed set of
+// random inputs (fixed seed). Linked into mobmanip_bench with the other benchmark files; the main comes from
+// benchmark_main.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -9,6 +10,7 @@
 
 #include "mobmanip/detail/random.hpp"
 #include "mobmanip/icr.hpp"
+#include "mobmanip/pose_filter.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 
 namespace {
@@ -79,5 +81,29 @@ void BM_IcrSteering(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_IcrSteering);
+
+// One IMU sample of the error-state pose filter (prediction and gravity-direction update), and every second
+// iteration one odometry sample (the yaw-rate update): the experiment's 200 Hz IMU / 100 Hz encoders. Random
+// rates, specific forces within the gate and twists with slip.
+void BM_PoseFilterUpdate(benchmark::State& state) {
+  mobmanip::detail::SplitMix64 rng(0xe5cf);
+  std::vector<Eigen::Vector3d> gyro(kInputs), accel(kInputs);
+  std::vector<mobmanip::WheelOdometry> odometry(kInputs);
+  for (std::size_t i = 0; i < kInputs; ++i) {
+    gyro[i] = Eigen::Vector3d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5));
+    accel[i] = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 9.81 + rng.uniform(-0.5, 0.5));
+    odometry[i].twist = Eigen::Vector3d(rng.uniform(-0.5, 0.5), 0.0, rng.uniform(-0.3, 0.3));
+    odometry[i].slip_rms = rng.uniform(0.0, 0.03);
+  }
+  mobmanip::PoseFilter filter;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & (kInputs - 1);
+    if (i & 1) filter.update_wheels(odometry[i]);
+    benchmark::DoNotOptimize(filter.update_imu(gyro[i], accel[i], 0.005));
+  }
+  benchmark::DoNotOptimize(filter.position());
+}
+BENCHMARK(BM_PoseFilterUpdate);
 
 }  // namespace

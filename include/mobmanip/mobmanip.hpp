@@ -14,6 +14,7 @@
 #include "mobmanip/odometry.hpp"
 #include "mobmanip/paper_arm.hpp"
 #include "mobmanip/paper_arm_batch.hpp"
+#include "mobmanip/pose_filter.hpp"
 #include "mobmanip/rocker_bogie.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/rotation.hpp"
