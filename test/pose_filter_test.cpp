@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 #include "mobmanip/rotation.hpp"
 
@@ -45,9 +46,10 @@ WheelOdometry odometry_with(double vx, double vy, double omega, double slip_rms 
   return odo;
 }
 
-// Drives n IMU samples of dt from the filter's attitude: the truth turns at the body rate `omega` (rad/s),
-// the gyro reads omega + bias, the accelerometer the truth's R^T g e_z, the wheels report `odo` every
-// `per_wheel` samples. Returns the true attitude at the end.
+// Drives n IMU samples of dt from the filter's attitude: the truth turns at the body rate `omega` (rad/s)
+// with the body velocity v of `odo`, the gyro reads omega + bias, the accelerometer the specific force of
+// that motion, R^T g e_z + omega x v, the wheels report `odo` every `per_wheel` samples. Returns the true
+// attitude at the end.
 Eigen::Quaterniond drive(PoseFilter& f, const WheelOdometry& odo, const Eigen::Vector3d& omega, int n, double dt,
                          const Eigen::Vector3d& bias = Eigen::Vector3d::Zero(), int per_wheel = 2) {
   Eigen::Quaterniond truth = f.attitude();
@@ -56,7 +58,8 @@ Eigen::Quaterniond drive(PoseFilter& f, const WheelOdometry& odo, const Eigen::V
       EXPECT_EQ(f.update_wheels(odo), PoseFilterStatus::Ok);
     }
     truth = (truth * PoseFilter::exp_quaternion(omega * dt)).normalized();
-    EXPECT_EQ(f.update_imu(omega + bias, at_rest(truth.toRotationMatrix()), dt), PoseFilterStatus::Ok);
+    const Eigen::Vector3d v(odo.twist.x(), odo.twist.y(), 0.0);
+    EXPECT_EQ(f.update_imu(omega + bias, at_rest(truth.toRotationMatrix()) + omega.cross(v), dt), PoseFilterStatus::Ok);
   }
   return truth;
 }
@@ -201,25 +204,74 @@ TEST(PoseFilter, TheTransitionIsTheFiniteDifferenceOfThePrediction) {
 }
 
 // The wheels' yaw-rate update is a scalar Kalman update on b_z: a yaw rate off by y moves the bias by
-// -k y with k = P_bz / (P_bz + sigma^2 + N^2 / T), sigma = yaw_rate_noise + slip_yaw_rate_gain slip_rms.
-// Slipping wheels (slip_rms 0.1 m/s) move it (0.02 + 1)^2 / 0.02^2 ~ 2600 times less.
-TEST(PoseFilter, TheWheelYawRateIsAScalarUpdateWeightedBySlip) {
-  for (const double slip : {0.0, 0.1}) {
+// -k y with k = P_bz / (P_bz + sigma^2 + N^2 / T), sigma = yaw_rate_noise + yaw_rate_speed_gain |v| +
+// yaw_rate_relative_error |omega_w| + slip_yaw_rate_gain max(0, slip_rms - slip_noise_floor). A claimed
+// 0.05 rad/s has sigma 0.005 + 0.025 at rest; slipping wheels (slip_rms 0.1 m/s) count (0.93 / 0.03)^2 ~ 960
+// times less, wheels at 0.3 m/s (0.33 / 0.03)^2 ~ 120 times less; slip_rms within the floor (encoder
+// noise) changes nothing.
+TEST(PoseFilter, TheWheelYawRateIsAScalarUpdateWeightedBySpeedAndSlip) {
+  for (const auto& [speed, slip] :
+       {std::pair{0.0, 0.0}, std::pair{0.0, 0.1}, std::pair{0.3, 0.0}, std::pair{0.0, 0.008}}) {
+    PoseFilterSettings s;
+    PoseFilter f(s);
+    f.reset();
+    ASSERT_EQ(f.update_wheels(odometry_with(speed, 0.0, 0.0)), PoseFilterStatus::Ok);
+    const double dt = 0.01;
+    ASSERT_EQ(f.update_imu(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), dt), PoseFilterStatus::Gated);
+    const double p_bz = f.covariance()(8, 8);
+    // the wheels claim a turn the gyro did not see
+    ASSERT_EQ(f.update_wheels(odometry_with(speed, 0.0, 0.05, slip)), PoseFilterStatus::Ok);
+    const double sigma = s.yaw_rate_noise + s.yaw_rate_speed_gain * speed + s.yaw_rate_relative_error * 0.05 +
+                         s.slip_yaw_rate_gain * std::fmax(0.0, slip - 0.01);
+    const double k = p_bz / (p_bz + sigma * sigma + s.gyro_noise_density * s.gyro_noise_density / dt);
+    EXPECT_NEAR(f.gyro_bias().z(), -k * 0.05, 1e-15) << speed << " " << slip;
+    EXPECT_NEAR(f.covariance()(8, 8), (1.0 - k) * p_bz, 1e-18) << speed << " " << slip;
+  }
+}
+
+// The wheels' yaw rate is gated at yaw_rate_gate sigmas of its innovation, S = P_bz + sigma^2 + N^2 / T: the
+// wheels at rest report 0 while the gyro reads the body swaying at a rate w; at 3.9 sigma the rate is used,
+// at 4.1 it is dropped (Gated) and the bias and its covariance are kept, bit for bit.
+TEST(PoseFilter, AYawRateFarFromTheGyroIsGated) {
+  for (const double sigmas : {3.9, 4.1}) {
     PoseFilterSettings s;
     PoseFilter f(s);
     f.reset();
     ASSERT_EQ(f.update_wheels(odometry_of(0.0, 0.0, 0.0)), PoseFilterStatus::Ok);
     const double dt = 0.01;
-    ASSERT_EQ(f.update_imu(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), dt), PoseFilterStatus::Gated);
-    const double p_bz = f.covariance()(8, 8);
-    WheelOdometry odo = odometry_of(0.0, 0.0, 0.0);
-    odo.twist.z() = 0.05;  // the wheels claim a turn the gyro did not see
-    odo.slip_rms = slip;
-    ASSERT_EQ(f.update_wheels(odo), PoseFilterStatus::Ok);
-    const double sigma = s.yaw_rate_noise + s.slip_yaw_rate_gain * slip;
-    const double k = p_bz / (p_bz + sigma * sigma + s.gyro_noise_density * s.gyro_noise_density / dt);
-    EXPECT_NEAR(f.gyro_bias().z(), -k * 0.05, 1e-15) << slip;
-    EXPECT_NEAR(f.covariance()(8, 8), (1.0 - k) * p_bz, 1e-18) << slip;
+    const double S = f.covariance()(8, 8) + s.gyro_bias_random_walk * s.gyro_bias_random_walk * dt +
+                     s.yaw_rate_noise * s.yaw_rate_noise + s.gyro_noise_density * s.gyro_noise_density / dt;
+    const double w = sigmas * std::sqrt(S);
+    ASSERT_EQ(f.update_imu(Eigen::Vector3d(0.0, 0.0, w), Eigen::Vector3d::Zero(), dt), PoseFilterStatus::Gated);
+    const PoseFilter before = f;
+    const PoseFilterStatus status = f.update_wheels(odometry_of(0.0, 0.0, 0.0));
+    if (sigmas < 4.0) {
+      EXPECT_EQ(status, PoseFilterStatus::Ok);
+      // the scalar update: the bias moves by k w, k = P_bz / S
+      EXPECT_NEAR(f.gyro_bias().z(),
+                  (S - s.yaw_rate_noise * s.yaw_rate_noise - s.gyro_noise_density * s.gyro_noise_density / dt) / S * w,
+                  1e-15);
+    } else {
+      EXPECT_EQ(status, PoseFilterStatus::Gated);
+      EXPECT_EQ(f.gyro_bias(), before.gyro_bias());
+      EXPECT_EQ(f.covariance(), before.covariance());
+    }
+  }
+}
+
+// The odometry's velocity is that of the interval just past: from rest, two IMU samples of 0.01 s, then the
+// wheels report 0.4 m/s, and the position is 0.4 m/s * 0.02 s along the heading (0.5 rad), as the truth
+// moved; the following interval adds the same again.
+TEST(PoseFilter, TheOdometryVelocityCountsForTheIntervalItWasMeasuredOver) {
+  PoseFilter f;
+  f.reset({0.0, 0.0, 0.5});
+  ASSERT_EQ(f.update_wheels(odometry_of(0.0, 0.0, 0.0)), PoseFilterStatus::Ok);
+  const Eigen::Vector3d g = at_rest(f.rotation());
+  for (int interval = 1; interval <= 2; ++interval) {
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(f.update_imu(Eigen::Vector3d::Zero(), g, 0.01), PoseFilterStatus::Ok);
+    ASSERT_EQ(f.update_wheels(odometry_of(0.4, 0.0, 0.0)), PoseFilterStatus::Ok);
+    EXPECT_NEAR(f.position().x(), interval * 0.008 * std::cos(0.5), 1e-15) << interval;
+    EXPECT_NEAR(f.position().y(), interval * 0.008 * std::sin(0.5), 1e-15) << interval;
   }
 }
 
@@ -233,7 +285,8 @@ TEST(PoseFilter, TheCovarianceStaysSymmetricPositiveDefinite) {
   f.reset();
   for (int k = 0; k < 360000; ++k) {
     const WheelOdometry odo = odometry_with(0.3 * u(rng), 0.05 * u(rng), 0.3 * u(rng), std::fabs(0.05 * u(rng)));
-    ASSERT_EQ(f.update_wheels(odo), PoseFilterStatus::Ok);
+    const PoseFilterStatus wheels = f.update_wheels(odo);
+    ASSERT_TRUE(wheels == PoseFilterStatus::Ok || wheels == PoseFilterStatus::Gated);
     const Eigen::Vector3d gyro(0.2 * u(rng), 0.2 * u(rng), 0.3 * u(rng));
     const Eigen::Vector3d accel = at_rest(f.rotation()) + Eigen::Vector3d(u(rng), u(rng), 1.5 * u(rng));
     const PoseFilterStatus st = f.update_imu(gyro, accel, 0.01);
@@ -254,14 +307,18 @@ double chi_square_quantile(double n, double z) {
 
 // Noisy data drawn from the filter's own model: a truth that turns at a varying body rate and drives at
 // 0.3 m/s along its tilted x axis (with a white vertical velocity), a gyro with a random-walk bias and white
-// noise, an accelerometer reading R^T g e_z plus white noise (no body acceleration: the dynamic noise set to
-// 0), wheels with white velocity and yaw-rate noise, each at the settings' levels; the start drawn from the
-// initial covariance. The normalised estimation error squared e^T P^-1 e, averaged over 100 runs, lies at each
-// of 6 checked times within the two-sided 99 % interval of chi-square(900) / 100, [7.94, 10.13] around
-// the state dimension 9 (the runs are independent; the times are not, so this is 6 looks at one sample).
+// noise, an accelerometer reading R^T g e_z + omega x v plus white noise (no other acceleration: the dynamic
+// noise set to 0), wheels with white velocity and yaw-rate noise (no systematic terms), each at the settings' levels;
+// the start drawn from the initial covariance. The normalised estimation error squared e^T P^-1 e, averaged over 100
+// runs, lies at each of 6 checked times within the two-sided 99 % interval of chi-square(900) / 100, [7.94, 10.13]
+// around the state dimension 9 (the runs are independent; the times are not, so this is 6 looks at one sample).
 TEST(PoseFilter, TheEstimationErrorIsConsistentWithTheCovariance) {
   PoseFilterSettings s;
   s.accel_dynamic_noise = 0.0;
+  // the speed and relative terms of the wheels' yaw-rate sigma stand for systematic errors, which this
+  // model has none of: its yaw rate noise is white at yaw_rate_noise
+  s.yaw_rate_speed_gain = s.yaw_rate_relative_error = 0.0;
+  s.yaw_rate_gate = std::numeric_limits<double>::infinity();  // nor outliers: a gate would cut its tails
   s.gyro_bias_random_walk = 1e-4;  // a fast walk, so that the bias error matters within the run
   const int runs = 100, per_wheel = 2, samples = 6000, check_every = 1000;
   const double dt = 0.01;
@@ -286,8 +343,8 @@ TEST(PoseFilter, TheEstimationErrorIsConsistentWithTheCovariance) {
     double turned = 0.0;                          // rad, the true z rotation of the last interval
     for (int k = 0; k < samples; ++k) {
       if (k % per_wheel == 0) {
-        // the wheels report (0.3, 0) for the interval to come, the truth moves at that plus a white noise
-        // of the settings' density; the yaw rate is the last interval's true mean z rate plus its noise
+        // the wheels report (0.3, 0), and the truth moves over the interval to come at that plus a white
+        // noise of the settings' density; the yaw rate is the last interval's true mean z rate plus its noise
         WheelOdometry odo;
         odo.twist = Eigen::Vector3d(0.3, 0.0, turned / T + s.yaw_rate_noise * n01(rng));
         ASSERT_EQ(f.update_wheels(odo), PoseFilterStatus::Ok);
@@ -301,7 +358,8 @@ TEST(PoseFilter, TheEstimationErrorIsConsistentWithTheCovariance) {
       q = (q * PoseFilter::exp_quaternion(omega * dt)).normalized();
       b += gauss3(s.gyro_bias_random_walk * std::sqrt(dt));
       turned += omega.z() * dt;
-      const Eigen::Vector3d accel = at_rest(q.toRotationMatrix()) + gauss3(s.accel_noise_density / std::sqrt(dt));
+      const Eigen::Vector3d accel = at_rest(q.toRotationMatrix()) + omega.cross(Eigen::Vector3d(0.3, 0.0, 0.0)) +
+                                    gauss3(s.accel_noise_density / std::sqrt(dt));
       ASSERT_EQ(f.update_imu(gyro, accel, dt), PoseFilterStatus::Ok);
       if ((k + 1) % check_every != 0) continue;
       Vector9d e;

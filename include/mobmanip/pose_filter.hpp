@@ -35,12 +35,26 @@ struct PoseFilterSettings {
   double velocity_noise_density = 0.01;
   /// m/s/sqrt(Hz), the same along body z, which the planar wheel model sets to 0 (suspension motion)
   double vertical_velocity_noise_density = 0.02;
-  /// sqrt(s), the velocity noise density grows by this times slip_rms (m/s): slipping wheels count less
+  /// m/s, slip_rms up to this is the encoders' and steering sensors' own noise (quantisation), not slip: the
+  /// noise terms below grow with slip_rms beyond it
+  double slip_noise_floor = 0.01;
+  /// sqrt(s), the velocity noise density grows by this times the slip beyond the floor (m/s)
   double slip_velocity_gain = 1.0;
-  /// rad/s, 1 sigma of the wheels' yaw rate of one odometry sample without slip
-  double yaw_rate_noise = 0.02;
-  /// 1/m, the yaw rate's sigma grows by this times slip_rms (m/s): slipping wheels' yaw is not trusted
+  /// rad/s, 1 sigma of the wheels' yaw rate of one odometry sample at rest and without slip
+  double yaw_rate_noise = 0.005;
+  /// rad/m, the yaw rate's sigma grows by this times the wheels' speed |(vx, vy)| (m/s): the planar model's
+  /// yaw error on uneven ground is systematic and grows with speed (docs/validation.md section 4), so the
+  /// moving wheels must not pin the yaw bias; at rest their zero rate does
+  double yaw_rate_speed_gain = 1.0;
+  /// the yaw rate's sigma grows by this times its own magnitude |omega_w| (rad/s): turning in place, the
+  /// wheels skid and over- or under-count the turn by a systematic fraction, which must not pin the yaw bias
+  double yaw_rate_relative_error = 0.5;
+  /// 1/m, the yaw rate's sigma grows by this times the slip beyond the floor (m/s): slipping wheels' yaw is
+  /// not trusted
   double slip_yaw_rate_gain = 10.0;
+  /// the wheels' yaw rate is dropped when its innovation y exceeds this many sigmas, y^2 > gate^2 S: the body
+  /// still swaying on the suspension after the wheels stopped turns at a rate the wheels cannot see
+  double yaw_rate_gate = 4.0;
   double initial_position_sigma = 1e-3;  ///< m, reset(): 1 sigma of each position axis
   double initial_attitude_sigma = 0.01;  ///< rad, reset(): 1 sigma of each attitude error axis
   double initial_bias_sigma = 0.005;     ///< rad/s, reset(): 1 sigma of each gyro bias axis (turn-on bias)
@@ -49,7 +63,8 @@ struct PoseFilterSettings {
 /// What a filter call did with its input.
 enum class PoseFilterStatus {
   Ok,          ///< used
-  Gated,       ///< the accelerometer was not used: | |f| / g - 1 | beyond the gate (the prediction was made)
+  Gated,       ///< update_imu: the accelerometer not used, | |f| / g - 1 | beyond the gate (the prediction made);
+               ///< update_wheels: the yaw rate not used, beyond yaw_rate_gate (the velocity taken)
   NonFinite,   ///< a NaN or infinite input: nothing changed
   BadInterval  ///< dt not positive (or not finite): nothing changed
 };
@@ -64,8 +79,10 @@ enum class PoseFilterStatus {
 /// (J_l the left Jacobian of SO(3): a planar turn gives arc_displacement's arc), so that motion along a
 /// slope moves p in 3D. Then the accelerometer's direction f / |f| measures R^T e_z (gravity in the body)
 /// when it passes the gate. Per odometry sample (update_wheels): the wheels' yaw rate omega_w measures the
-/// mean gyro z rate since the last odometry sample minus b_g,z, with a variance growing with slip_rms; and
-/// its body velocity is held for the predictions that follow.
+/// mean gyro z rate since the last odometry sample minus b_g,z, with a variance growing with the wheels'
+/// speed, |omega_w| and slip_rms; and its body velocity is held for the predictions that follow. The
+/// formulation is Sola's error-state Kalman filter ("Quaternion kinematics for the error-state Kalman
+/// filter", 2017) with right (body-axis) attitude errors.
 class PoseFilter {
  public:
   using Vector9d = Eigen::Matrix<double, 9, 1>;
@@ -84,7 +101,7 @@ class PoseFilter {
     P_ = covariance;
     symmetrise();
     velocity_.setZero();
-    slip_rms_ = 0.0;
+    slip_ = 0.0;
     gyro_z_sum_ = gyro_time_ = 0.0;
   }
 
@@ -105,13 +122,18 @@ class PoseFilter {
   }
 
   /// \brief One IMU sample over `dt` (s): body rate `gyro` (rad/s) and specific force `accel` (m/s^2),
-  /// both IMU (= body) axes. Predicts, then corrects with the gravity direction unless gated.
+  /// both IMU (= body) axes. Predicts, then corrects with the gravity direction unless gated: the specific
+  /// force less the centripetal term omega x v (the wheels' velocity turning with the body) is taken as
+  /// gravity, and its correction is kept to tilt and the horizontal bias (the gain's components along the
+  /// body's vertical h, and on position, are removed: a body acceleration the gate lets through must not
+  /// turn the heading through the covariance's correlations).
   /// \return Ok, Gated (predicted only), NonFinite or BadInterval (state unchanged).
   PoseFilterStatus update_imu(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) return PoseFilterStatus::BadInterval;
     if (!gyro.allFinite() || !accel.allFinite()) return PoseFilterStatus::NonFinite;
     predict(gyro, dt);
-    const double f = accel.norm();
+    const Eigen::Vector3d gravity = accel - (gyro - bias_).cross(velocity_);
+    const double f = gravity.norm();
     if (!(std::fabs(f / settings_.gravity - 1.0) < settings_.accel_gate)) return PoseFilterStatus::Gated;
     const double white = settings_.accel_noise_density * settings_.accel_noise_density / dt;
     const double sigma2 = (white + settings_.accel_dynamic_noise * settings_.accel_dynamic_noise) /
@@ -119,31 +141,52 @@ class PoseFilter {
     const Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * sigma2;
     Eigen::Matrix<double, 3, 9> H = Eigen::Matrix<double, 3, 9>::Zero();
     H.block<3, 3>(0, kAttitude) = gravity_direction_jacobian(q_);
-    correct<3>(H, accel / f - gravity_direction(q_), R);
+    // the centripetal term was removed with the estimated bias: a bias error db leaves [v]x db / g in f / |f|
+    H.block<3, 3>(0, kBias) = skew(velocity_) / settings_.gravity;
+    const Eigen::Vector3d h = gravity_direction(q_);
+    const Eigen::Matrix3d horizontal = Eigen::Matrix3d::Identity() - h * h.transpose();
+    Matrix9d keep = Matrix9d::Zero();
+    keep.block<3, 3>(kAttitude, kAttitude) = horizontal;
+    keep.block<3, 3>(kBias, kBias) = horizontal;
+    correct<3>(H, gravity / f - h, R, keep);
     return PoseFilterStatus::Ok;
   }
 
-  /// \brief One wheel odometry sample (twist_from_wheels / DeadReckoning::odometry()): its yaw rate
-  /// (rad/s) corrects the yaw bias against the gyro's mean z rate since the last call, with sigma
-  /// yaw_rate_noise + slip_yaw_rate_gain slip_rms; its (vx, vy) becomes the body velocity of the
-  /// predictions until the next call, with noise growing with slip_rms.
-  /// \return Ok, or NonFinite (state unchanged). Before any IMU sample only the velocity is taken.
+  /// \brief One wheel odometry sample (twist_from_wheels / DeadReckoning::odometry()). Its yaw rate (rad/s)
+  /// corrects the yaw bias against the gyro's mean z rate since the last call, with sigma yaw_rate_noise +
+  /// yaw_rate_speed_gain |(vx, vy)| + yaw_rate_relative_error |omega_w| + slip_yaw_rate_gain s,
+  /// s = max(0, slip_rms - slip_noise_floor); its
+  /// (vx, vy) is the velocity of the interval just past (the encoders' rates are differences over it): the
+  /// position moves by R (v_new - v_old) T to replace the held velocity of the predictions over those T
+  /// seconds, and v_new is held for the predictions until the next call, with a noise growing with s.
+  /// Before any IMU sample only the velocity is taken.
+  /// \return Ok, Gated (the yaw rate beyond yaw_rate_gate: only the velocity taken), or NonFinite (state
+  /// unchanged).
   PoseFilterStatus update_wheels(const WheelOdometry& odometry) {
     if (!odometry.twist.allFinite() || !std::isfinite(odometry.slip_rms)) return PoseFilterStatus::NonFinite;
-    velocity_ = Eigen::Vector3d(odometry.twist.x(), odometry.twist.y(), 0.0);
-    slip_rms_ = std::fabs(odometry.slip_rms);
+    const Eigen::Vector3d velocity(odometry.twist.x(), odometry.twist.y(), 0.0);
+    p_ += rotation() * ((velocity - velocity_) * gyro_time_);
+    velocity_ = velocity;
+    slip_ = std::fmax(0.0, std::fabs(odometry.slip_rms) - settings_.slip_noise_floor);
+    PoseFilterStatus status = PoseFilterStatus::Ok;
     if (gyro_time_ > 0.0) {
-      const double sigma = settings_.yaw_rate_noise + settings_.slip_yaw_rate_gain * slip_rms_;
+      const double sigma = settings_.yaw_rate_noise + settings_.yaw_rate_speed_gain * velocity_.norm() +
+                           settings_.yaw_rate_relative_error * std::fabs(odometry.twist.z()) +
+                           settings_.slip_yaw_rate_gain * slip_;
       // the mean gyro rate over the interval carries white noise of variance N^2 / T as well
       const double gyro_white = settings_.gyro_noise_density * settings_.gyro_noise_density / gyro_time_;
       Eigen::Matrix<double, 1, 9> H = Eigen::Matrix<double, 1, 9>::Zero();
       H(0, kBias + 2) = -1.0;
-      const double predicted = gyro_z_sum_ / gyro_time_ - bias_.z();
-      correct<1>(H, Eigen::Matrix<double, 1, 1>(odometry.twist.z() - predicted),
-                 Eigen::Matrix<double, 1, 1>(sigma * sigma + gyro_white));
+      const double y = odometry.twist.z() - (gyro_z_sum_ / gyro_time_ - bias_.z());
+      const double r = sigma * sigma + gyro_white;
+      if (y * y <= settings_.yaw_rate_gate * settings_.yaw_rate_gate * (P_(kBias + 2, kBias + 2) + r)) {
+        correct<1>(H, Eigen::Matrix<double, 1, 1>(y), Eigen::Matrix<double, 1, 1>(r));
+      } else {
+        status = PoseFilterStatus::Gated;
+      }
     }
     gyro_z_sum_ = gyro_time_ = 0.0;
-    return PoseFilterStatus::Ok;
+    return status;
   }
 
   /// m, world: the body reference point.
@@ -239,8 +282,8 @@ class PoseFilter {
     q_ = (q_ * exp_quaternion(omega * dt)).normalized();
     gyro_z_sum_ += gyro.z() * dt;
     gyro_time_ += dt;
-    const double qv = settings_.velocity_noise_density + settings_.slip_velocity_gain * slip_rms_;
-    const double qz = settings_.vertical_velocity_noise_density + settings_.slip_velocity_gain * slip_rms_;
+    const double qv = settings_.velocity_noise_density + settings_.slip_velocity_gain * slip_;
+    const double qz = settings_.vertical_velocity_noise_density + settings_.slip_velocity_gain * slip_;
     const Eigen::Vector3d body_velocity_var(qv * qv, qv * qv, qz * qz);
     P_ = F * P_ * F.transpose();
     P_.block<3, 3>(kPosition, kPosition) += R * body_velocity_var.asDiagonal() * R.transpose() * dt;
@@ -251,14 +294,15 @@ class PoseFilter {
     symmetrise();
   }
 
-  // the Kalman update with innovation y = z - h(x), then the error injected into the nominal state and the
-  // covariance moved to the new tangent space (docs/estimation.md, "Updates"); Joseph form for P
+  // the Kalman update with innovation y = z - h(x) and the gain restricted to `keep` K (all of it by
+  // default), then the error injected into the nominal state and the covariance moved to the new tangent
+  // space (docs/estimation.md, "Updates"); the Joseph form gives P for any gain, the optimal one or not
   template <int M>
   void correct(const Eigen::Matrix<double, M, 9>& H, const Eigen::Matrix<double, M, 1>& y,
-               const Eigen::Matrix<double, M, M>& R) {
+               const Eigen::Matrix<double, M, M>& R, const Matrix9d& keep = Matrix9d::Identity()) {
     const Eigen::Matrix<double, 9, M> PHt = P_ * H.transpose();
     const Eigen::Matrix<double, M, M> S = H * PHt + R;
-    const Eigen::Matrix<double, 9, M> K = PHt * S.inverse();
+    const Eigen::Matrix<double, 9, M> K = keep * (PHt * S.inverse());
     const Vector9d dx = K * y;
     const Matrix9d IKH = Matrix9d::Identity() - K * H;
     P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
@@ -285,7 +329,7 @@ class PoseFilter {
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
   Matrix9d P_ = Matrix9d::Zero();
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();  // m/s, body: the last odometry's (vx, vy, 0)
-  double slip_rms_ = 0.0;                               // m/s, the last odometry's
+  double slip_ = 0.0;                                   // m/s, the last odometry's slip_rms beyond the floor
   double gyro_z_sum_ = 0.0, gyro_time_ = 0.0;           // rad, s: the gyro's z integral since the last odometry
 };
 
