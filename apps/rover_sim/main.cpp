@@ -29,6 +29,7 @@
 #include "mobmanip/render/replay_html.hpp"
 #include "mobmanip/render/replay_writer.hpp"
 #include "mobmanip/render/run_frame_sink.hpp"
+#include "mobmanip/render/sensor_camera_renderer.hpp"
 #endif
 
 #ifndef MOBMANIP_HAVE_WEB_VIEWER
@@ -67,7 +68,8 @@ const char* kUsage =
     "  --dt S                physics step (default: the world's, usually 0.001)\n"
     "  --summary FILE.json   write the run summary (default: print it on stdout)\n"
     "  --telemetry FILE.csv  write telemetry rows at the world's telemetry rate\n"
-    "  --sensors-out DIR     write each <lidar>'s scans, as taken, to DIR/NAME.scan (docs/simulator.md)\n"
+    "  --sensors-out DIR     write each <lidar>'s scans, as taken, to DIR/NAME.scan, and each sensor\n"
+    "                        <camera>'s images to DIR/NAME/NNNNNN.png and NNNNNN_depth.png (docs/simulator.md)\n"
     "  --frames DIR          write PNG frames            (needs the renderer)\n"
     "  --video FILE.mp4      write a video through ffmpeg (needs the renderer)\n"
     "  --replay FILE.glb     write the run as one glTF 2.0 binary any glTF viewer plays (needs the renderer)\n"
@@ -249,6 +251,7 @@ struct FrameSinks {
   std::unique_ptr<mobmanip::render::ReplayHtmlWriter> replay_html;
   std::unique_ptr<mobmanip::render::RunFrameSink> frames;
   mobmanip::render::FanOutFrameSink fan;
+  mobmanip::render::SensorCameraRenderer cameras;  // the world's <camera> sensors (begun by the run when it has any)
 #endif
 };
 
@@ -308,6 +311,7 @@ void make_frame_sinks(Args& a, FrameSinks& s) {
   }
   make_replays(a, s);
   if (!s.fan.empty()) a.run.frame_sink = &s.fan;
+  a.run.camera_renderer = &s.cameras;
 #else
   (void)s;
   const char* option = !a.render.frames_dir.empty()   ? "--frames"

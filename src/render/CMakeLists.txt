@@ -27,6 +27,7 @@ add_library(mobmanip_render STATIC
   replay_writer.cpp
   run_frame_sink.cpp
   scene_upload.cpp
+  sensor_camera_renderer.cpp
   video_writer.cpp)
 add_library(mobmanip::render ALIAS mobmanip_render)
 # libpng and the GL context libraries found

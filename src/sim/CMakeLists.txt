@@ -17,6 +17,7 @@ add_library(mobmanip::sim ALIAS mobmanip_sim)
 target_sources(mobmanip_sim PRIVATE
   control_loop.cpp
   lidar.cpp
+  camera_image_file.cpp
   lidar_scan_file.cpp
   link_tree.cpp
   mesh_import.cpp

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "camera_image_file.hpp"
 #include "lidar_scan_file.hpp"
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/control_loop.hpp"
@@ -163,11 +164,14 @@ namespace {
 struct RunOutputs {
   OutputFile telemetry, summary;
   detail::LidarScanFiles scans;
+  detail::CameraImageFiles images;
 
   RunOutputs(const RunOptions& opt, const Simulation& sim)
       : telemetry(opt.telemetry_path, "--telemetry"), summary(opt.summary_path, "--summary") {
     telemetry.write(telemetry_header(sim.model().arm_dof(), telemetry_groups(sim.state())) + "\n");
-    if (!opt.sensors_out_dir.empty()) scans = detail::LidarScanFiles(opt.sensors_out_dir, sim.world().sensors.lidars);
+    if (opt.sensors_out_dir.empty()) return;
+    scans = detail::LidarScanFiles(opt.sensors_out_dir, sim.world().sensors.lidars);
+    images = detail::CameraImageFiles(opt.sensors_out_dir, sim.world().sensors.cameras);
   }
   // the telemetry rows and the scans so far, after a failure
   void keep_partial() {
@@ -193,7 +197,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const WorldDescription world = load_run_world(opt);
   RoverModel model = load_rover_model(world.rover.urdf);
-  Simulation sim(world, model);
+  Simulation sim(world, model, opt.camera_renderer);
   MissionController mission;
   Controller& controller = opt.controller ? *opt.controller : static_cast<Controller&>(mission);
   controller.start(sim.model(), sim.world());
@@ -239,6 +243,7 @@ RunSummary run_simulation(const RunOptions& opt) {
       ++sum.telemetry_rows;
     }
     out.scans.write_new(sim.sensors());
+    out.images.write_new(sim.sensors());
     if (opt.frame_sink && frame_every > 0 && step % frame_every == 0) {
       sim.scene_poses(poses);
       controller.overlays(poses.overlay_lines);

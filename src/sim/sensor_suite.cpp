@@ -2,6 +2,7 @@
 
 #include "sensor_suite.hpp"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -96,6 +97,23 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
     scan.beams = l.beams;
     scan.ranges.assign(static_cast<std::size_t>(l.rays()), std::numeric_limits<double>::infinity());
   }
+  for (std::size_t k = 0; k < s.cameras.size(); ++k) add_camera(s.cameras[k], k, world, model);
+}
+
+void SensorSuite::add_camera(const CameraSensorSpec& c, std::size_t k, const WorldDescription& world,
+                             const RoverModel& model) {
+  camera_links_.push_back(sensor_link(model, c.link, world.path, c.line, "camera"));
+  camera_mounts_.push_back(Frame{rotation_from_rpy(c.rpy), c.xyz});
+  camera_clocks_.emplace_back(c.rate_hz, world.physics.dt);
+  camera_noise_.push_back(c.depth_noise);
+  camera_rngs_.emplace_back(stream_seed(world.seed, 4096 + k));
+  CameraImage& image = readings_.cameras.emplace_back();
+  image.name = c.name;
+  image.sample.present = true;
+  image.width = c.width;
+  image.height = c.height;
+  image.rgb.assign(3 * c.pixels(), 0);
+  if (c.depth) image.depth.assign(c.pixels(), std::numeric_limits<float>::infinity());
 }
 
 void SensorSuite::sample_imu(double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& velocity,
@@ -129,6 +147,17 @@ void SensorSuite::sample_forces(long step, const RoverState& state) {
     readings_.ft_torque = noisy(*ft_noise_, ft_torque_sigma_, l.torque);
     stamp(readings_.force_torque_sample, state.time);
   }
+}
+
+void SensorSuite::capture_camera(std::size_t k, double t, const Frame& link_pose, const ScenePoses& poses,
+                                 SensorImageRenderer& renderer) {
+  CameraImage& image = readings_.cameras[k];
+  image.pose = link_pose * camera_mounts_[k];
+  renderer.render(k, poses, image);
+  if (camera_noise_[k] > 0.0)
+    for (float& d : image.depth)
+      if (std::isfinite(d)) d += static_cast<float>(camera_noise_[k] * camera_rngs_[k].next());
+  stamp(image.sample, t);
 }
 
 void SensorSuite::update(long step, const RoverState& state) {

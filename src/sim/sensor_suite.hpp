@@ -9,6 +9,8 @@
 
 #include "lidar.hpp"
 #include "mobmanip/sim/rover_model.hpp"
+#include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/sensor_images.hpp"
 #include "mobmanip/sim/sensors.hpp"
 #include "mobmanip/sim/simulation.hpp"
 #include "mobmanip/sim/world.hpp"
@@ -39,11 +41,24 @@ class SensorSuite {
   int lidar_link(std::size_t k) const { return lidar_links_[k]; }
   /// Lidar `k`'s scan at sim time `t` (s), its link at world pose `link_pose`, rays cast by `caster`.
   void scan_lidar(std::size_t k, double t, const Frame& link_pose, physics::RayCaster& caster);
+  /// The cameras (the world file's order).
+  std::size_t camera_count() const { return camera_clocks_.size(); }
+  /// True when camera `k` takes an image after `step` steps (call once per step and camera, in order).
+  bool camera_due(std::size_t k, long step) { return camera_clocks_[k].due(step); }
+  /// The model link camera `k` is mounted on.
+  int camera_link(std::size_t k) const { return camera_links_[k]; }
+  /// \brief Camera `k`'s image at sim time `t` (s): its link at world pose `link_pose`, the bodies at
+  /// `poses`, drawn by `renderer`, then the depth noise.
+  void capture_camera(std::size_t k, double t, const Frame& link_pose, const ScenePoses& poses,
+                      SensorImageRenderer& renderer);
   /// Samples the joint sensors that are due after `step` steps from `state`.
   void update(long step, const RoverState& state);
   const SensorReadings& readings() const { return readings_; }
 
  private:
+  void add_camera(const CameraSensorSpec& camera, std::size_t k, const WorldDescription& world,
+                  const RoverModel& model);
+
   SensorReadings readings_;
   int imu_link_ = -1;
   std::array<bool, kWheelCount> steerable_{};
@@ -62,6 +77,11 @@ class SensorSuite {
   std::vector<SampleClock> lidar_clocks_;
   std::vector<int> lidar_links_;
   std::vector<Frame> lidar_mounts_;  // sensor -> link
+  std::vector<SampleClock> camera_clocks_;
+  std::vector<int> camera_links_;
+  std::vector<Frame> camera_mounts_;  // camera -> link
+  std::vector<double> camera_noise_;  // m, depth noise sigma
+  std::vector<NormalDeviates> camera_rngs_;
 };
 
 }  // namespace mobmanip::sim

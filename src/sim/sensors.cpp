@@ -102,6 +102,17 @@ void check_lidar(const LidarSpec& l, const std::string& world_path) {
                      " rays, more than " + std::to_string(kMaxLidarRays));
 }
 
+// a camera's intrinsics in order; one line at its <camera>
+void check_camera(const CameraSensorSpec& c, const std::string& world_path) {
+  const std::string where = world_path + ":" + std::to_string(c.line) + ": <camera> " + detail::quote(c.name) + ": ";
+  if (!(c.near_clip < c.far_clip))
+    throw InputError(where + "near " + detail::format_number(c.near_clip) + " m is not below far " +
+                     detail::format_number(c.far_clip) + " m");
+  if (!(c.fov_y > 0.0 && c.fov_y < 0.5 * kTwoPi))
+    throw InputError(where + "fov_deg " + detail::format_number(c.fov_y * 360.0 / kTwoPi) +
+                     " is not inside (0, 180) deg");
+}
+
 void check_sensors(const SensorsSpec& sensors, double dt, const std::string& world_path) {
   const auto check = [&](bool enabled, int line, double rate, const char* element) {
     if (!enabled || rate <= 1.0 / dt * (1.0 + 1e-12)) return;
@@ -119,6 +130,10 @@ void check_sensors(const SensorsSpec& sensors, double dt, const std::string& wor
   for (const LidarSpec& l : sensors.lidars) {
     check(true, l.line, l.rate_hz, "lidar");
     check_lidar(l, world_path);
+  }
+  for (const CameraSensorSpec& c : sensors.cameras) {
+    check(true, c.line, c.rate_hz, "camera");
+    check_camera(c, world_path);
   }
 }
 

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mobmanip/sim/error.hpp"
 #include "physics/actuators.hpp"
 #include "physics/contacts.hpp"
 #include "physics/loads.hpp"
@@ -24,6 +25,7 @@
 #include "physics/soil.hpp"
 #include "physics/terrain_builder.hpp"
 #include "sensor_suite.hpp"
+#include "text.hpp"
 
 namespace mobmanip::sim {
 namespace {
@@ -93,9 +95,11 @@ struct Simulation::Impl {
   RoverState state;
   StepTiming timing;
   long step_count = 0;
-  unsigned long rand_seed = 0;  // ODE's random generator state between this simulation's steps
+  unsigned long rand_seed = 0;            // ODE's random generator state between this simulation's steps
+  SensorImageRenderer* images = nullptr;  // only with cameras
+  ScenePoses image_poses;                 // the bodies the cameras see, reused
 
-  Impl(const WorldDescription& w, const RoverModel& m)
+  Impl(const WorldDescription& w, const RoverModel& m, SensorImageRenderer* image_renderer)
       : world(w),
         model(with_overrides(m, w.rover)),
         ode_world(make_world(world)),
@@ -111,6 +115,7 @@ struct Simulation::Impl {
     physics::add_rover_to_scene(model, scene);
     scene.rover_bodies = static_cast<int>(scene.body_names.size());
     for (const auto& d : terrain.dynamic_obstacles()) scene.body_names.push_back(d.name);
+    start_cameras(image_renderer);
     state.has_soil = !world.soils.empty();
     state.log_loads = world.telemetry_loads;
     read_state();
@@ -118,6 +123,45 @@ struct Simulation::Impl {
     command.arm_q = state.arm_q;
     command.arm_qd = ArmVector::Zero(state.arm_q.size());
     rand_seed = dRandGetSeed();
+  }
+
+  // the renderer of the world's cameras, given its scene (none needed without cameras)
+  void start_cameras(SensorImageRenderer* renderer) {
+    const std::vector<CameraSensorSpec>& cameras = world.sensors.cameras;
+    if (cameras.empty()) return;
+    if (!renderer)
+      throw InputError(world.path + ":" + std::to_string(cameras.front().line) + ": <camera> " +
+                       detail::quote(cameras.front().name) +
+                       " needs a renderer: cameras are drawn by the renderer library (mobmanip::render), and "
+                       "this program gave the simulation none");
+    images = renderer;
+    images->begin(scene, cameras, world.path);
+  }
+
+  // every scene body's pose now
+  void fill_poses(ScenePoses& poses) const {
+    const auto& obstacles = terrain.dynamic_obstacles();
+    poses.time = state.time;
+    poses.bodies.resize(model.links.size() + obstacles.size());
+    for (std::size_t l = 0; l < model.links.size(); ++l) poses.bodies[l] = rover.link_pose(static_cast<int>(l));
+    for (std::size_t d = 0; d < obstacles.size(); ++d) {
+      const dBodyID b = obstacles[d].body;
+      poses.bodies[model.links.size() + d] =
+          Frame{physics::to_eigen_rotation(dBodyGetRotation(b)), physics::to_eigen(dBodyGetPosition(b))};
+    }
+    poses.focus = state.body.translation;
+    poses.focus_yaw = state.yaw;
+  }
+
+  // the images of the cameras due after step_count steps, all of the same poses
+  void capture_cameras() {
+    bool posed = false;
+    for (std::size_t k = 0; k < sensors.camera_count(); ++k) {
+      if (!sensors.camera_due(k, step_count)) continue;
+      if (!posed) fill_poses(image_poses);
+      posed = true;
+      sensors.capture_camera(k, state.time, rover.link_pose(sensors.camera_link(k)), image_poses, *images);
+    }
   }
 
   // the state after step_count steps, then the sensors that are due
@@ -135,6 +179,7 @@ struct Simulation::Impl {
     for (std::size_t k = 0; k < sensors.lidar_count(); ++k)
       if (sensors.lidar_due(k, step_count))
         sensors.scan_lidar(k, state.time, rover.link_pose(sensors.lidar_link(k)), *rays);
+    capture_cameras();
     state.sensors = &sensors.readings();
   }
 
@@ -172,8 +217,10 @@ struct Simulation::Impl {
 };
 
 // -------------------------------------------------------------------------------------------------
-Simulation::Simulation(const WorldDescription& world, const RoverModel& model)
-    : impl_(std::make_unique<Impl>(world, model)) {}
+Simulation::Simulation(const WorldDescription& world, const RoverModel& model) : Simulation(world, model, nullptr) {}
+
+Simulation::Simulation(const WorldDescription& world, const RoverModel& model, SensorImageRenderer* cameras)
+    : impl_(std::make_unique<Impl>(world, model, cameras)) {}
 
 Simulation::~Simulation() = default;
 
@@ -243,18 +290,7 @@ const SceneDescription& Simulation::scene() const {
 }
 
 void Simulation::scene_poses(ScenePoses& poses) const {
-  const Impl& m = *impl_;
-  const auto& obstacles = m.terrain.dynamic_obstacles();
-  poses.time = m.state.time;
-  poses.bodies.resize(m.model.links.size() + obstacles.size());
-  for (std::size_t l = 0; l < m.model.links.size(); ++l) poses.bodies[l] = m.rover.link_pose(static_cast<int>(l));
-  for (std::size_t d = 0; d < obstacles.size(); ++d) {
-    const dBodyID b = obstacles[d].body;
-    poses.bodies[m.model.links.size() + d] =
-        Frame{physics::to_eigen_rotation(dBodyGetRotation(b)), physics::to_eigen(dBodyGetPosition(b))};
-  }
-  poses.focus = m.state.body.translation;
-  poses.focus_yaw = m.state.yaw;
+  impl_->fill_poses(poses);
 }
 
 }  // namespace mobmanip::sim

@@ -367,6 +367,24 @@ void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 // <sensors>: each sensor at most once, none with children
+// The name, link, mount and rate of a sensor element (<lidar>, <camera>): `count` of its kind so far,
+// `names` theirs; the name names a file or folder (`names_what`), so it holds only [A-Za-z0-9_-].
+template <class Spec>
+void read_mount(const Element& e, const WorldReader& wr, const std::string& kind, std::map<std::string, int>& names,
+                std::size_t count, const char* names_what, Spec& spec) {
+  spec.name = e.text("name", kind + "_" + std::to_string(count + 1));
+  unique_name(wr.path, e.line(), kind, spec.name, names);
+  const auto file_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
+  if (!std::all_of(spec.name.begin(), spec.name.end(), file_char))
+    e.fail("attribute 'name' of <" + kind + ">: " + quote(spec.name) +
+           " may hold only letters, digits, '_' and '-' (it names " + names_what + ")");
+  spec.link = e.text("link", spec.link);
+  if (e.has("link") && spec.link.empty()) e.fail("attribute 'link' of <" + kind + "> is empty");
+  e.vec3("xyz", spec.xyz, 100.0);
+  e.angles3("rpy_deg", spec.rpy);
+  e.number("rate_hz", spec.rate_hz, 0.1, 1.0 / kMinDt);
+}
+
 // a <lidar> of <sensors>: mount, rays, ranges, noise (the cross checks are check_sensors()'s)
 void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::string, int>& names) {
   Element e(t, wr.path,
@@ -374,17 +392,7 @@ void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::st
              "elevation_min_deg", "elevation_max_deg", "range_min", "range_max", "noise"});
   LidarSpec l;
   l.line = e.line();
-  l.name = e.text("name", "lidar_" + std::to_string(wr.w.sensors.lidars.size() + 1));
-  unique_name(wr.path, e.line(), "lidar", l.name, names);
-  const auto file_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
-  if (!std::all_of(l.name.begin(), l.name.end(), file_char))
-    e.fail("attribute 'name' of <lidar>: " + quote(l.name) +
-           " may hold only letters, digits, '_' and '-' (it names the scan file NAME.scan)");
-  l.link = e.text("link", l.link);
-  if (e.has("link") && l.link.empty()) e.fail("attribute 'link' of <lidar> is empty");
-  e.vec3("xyz", l.xyz, 100.0);
-  e.angles3("rpy_deg", l.rpy);
-  e.number("rate_hz", l.rate_hz, 0.1, 1.0 / kMinDt);
+  read_mount(e, wr, "lidar", names, wr.w.sensors.lidars.size(), "the scan file NAME.scan", l);
   double beams = l.beams, channels = l.channels;
   e.scalar("beams", beams, 1.0, 65536.0, true);
   e.scalar("channels", channels, 1.0, 1024.0, true);
@@ -400,9 +408,30 @@ void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::st
   wr.w.sensors.lidars.push_back(l);
 }
 
+// a <camera> of <sensors>: mount, image size, intrinsics, depth (the cross checks are check_sensors()'s)
+void read_camera(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::string, int>& names) {
+  Element e(t, wr.path,
+            {"name", "link", "xyz", "rpy_deg", "rate_hz", "width", "height", "fov_deg", "near", "far", "depth",
+             "depth_noise"});
+  CameraSensorSpec c;
+  c.line = e.line();
+  read_mount(e, wr, "camera", names, wr.w.sensors.cameras.size(), "the image folder DIR/NAME/", c);
+  double width = c.width, height = c.height;
+  e.scalar("width", width, 1.0, kMaxCameraSide, true);
+  e.scalar("height", height, 1.0, kMaxCameraSide, true);
+  c.width = static_cast<int>(width);
+  c.height = static_cast<int>(height);
+  e.angle("fov_deg", c.fov_y, -360.0, 360.0);  // (0, 180): check_sensors(), with near < far
+  e.number("near", c.near_clip, 1e-3, 1e4);
+  e.number("far", c.far_clip, 1e-3, 1e4);
+  e.boolean("depth", c.depth);
+  e.number("depth_noise", c.depth_noise, 0.0, 10.0);
+  wr.w.sensors.cameras.push_back(c);
+}
+
 void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
   Element(c, wr.path, {});
-  std::map<std::string, int> lidar_names;
+  std::map<std::string, int> lidar_names, camera_names;
   SensorsSpec& s = wr.w.sensors;
   struct Kind {
     const char* name;
@@ -423,6 +452,10 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
       read_lidar(t, wr, lidar_names);
       continue;
     }
+    if (kind == "camera") {
+      read_camera(t, wr, camera_names);
+      continue;
+    }
     const Kind* k = nullptr;
     for (const Kind& candidate : kinds)
       if (kind == candidate.name) k = &candidate;
@@ -430,7 +463,7 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
     if (!k)
       throw InputError(where + "unknown element <" + kind +
                        "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders, wheel_forces, "
-                       "force_torque, lidar)");
+                       "force_torque, lidar, camera)");
     if (k->enabled)
       throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(k->line) + ")");
     const char* text_attribute = kind == "imu" ? "link" : kind == "force_torque" ? "joint" : nullptr;

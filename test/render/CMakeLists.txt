@@ -13,6 +13,8 @@ mobmanip_add_render_test(renderer_test)
 mobmanip_add_render_test(frame_writer_test)
 mobmanip_add_render_test(replay_writer_test)
 mobmanip_add_render_test(render_no_allocation_test)
+# the simulator's cameras drawn by the renderer, in a Simulation
+mobmanip_add_test(sensor_camera_renderer_test LIBS mobmanip::render mobmanip::sim LABEL render)
 # the page of rover_sim --replay-html, and the option itself (with or without the web viewer in this build)
 mobmanip_add_render_test(replay_html_test)
 if(TARGET rover_sim)

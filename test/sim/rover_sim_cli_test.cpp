@@ -96,6 +96,64 @@ TEST(RoverSimCli, BadWorldFilesExit2WithFileAndLine) {
   }
 }
 
+// A sensor <camera>: an unknown attribute, a link the rover lacks, a rate above the physics rate, an image of
+// size 0 or above the 4096 px limit, near not below far, a field of view outside (0, 180) deg, a negative
+// noise: one line at the camera's FILE:LINE, exit 2.
+TEST(RoverSimCli, BadCamerasExit2WithFileAndLine) {
+  for (const auto& [attrs, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"eye=\"0 0 1\"", "unknown attribute 'eye' of <camera>"},
+           {"link=\"mast\"", "attribute 'link' of <camera>: the rover has no link 'mast'"},
+           {"rate_hz=\"5000\"", "attribute 'rate_hz' of <camera>: 5000 Hz is above the physics rate"},
+           {"width=\"0\"", "attribute 'width' of <camera>: 0 is out of range"},
+           {"height=\"5000\"", "attribute 'height' of <camera>: 5000 is out of range"},
+           {"near=\"3\" far=\"1\"", "<camera> 'camera_1': near 3 m is not below far 1 m"},
+           {"fov_deg=\"200\"", "fov_deg 200 is not inside (0, 180) deg"},
+           {"depth_noise=\"-1\"", "attribute 'depth_noise' of <camera>: -1 is out of range"}}) {
+    const std::string camera = bad_world("camera.world", "<ground/>\n<sensors><camera " + attrs + "/></sensors>");
+    expect_bad_input(run_cli("--quiet --world " + camera), "camera.world:4: " + needle);
+  }
+}
+
+// The first bytes of a file (a PNG's signature and IHDR: width, height, bit depth, colour type at 16..25).
+std::string head_of(const std::string& path) {
+  return read_file(path).substr(0, 26);
+}
+
+// --sensors-out: per camera DIR/NAME/NNNNNN.png (8-bit RGB) and NNNNNN_depth.png (16-bit grey), floor(T rate) + 1
+// of them after T s, numbered from 000000, nothing left half-written.
+TEST(RoverSimCli, SensorsOutWritesCameraImagesAtTheirRate) {
+  const std::string world =
+      temp_file("cams.world", "<world duration=\"1\">\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
+                                  "\"/>\n<ground/>\n<sensors>\n"
+                                  "<camera name=\"a\" rate_hz=\"10\" width=\"40\" height=\"30\"/>\n"
+                                  "<camera name=\"b\" rate_hz=\"4\" width=\"24\" height=\"16\" "
+                                  "depth=\"false\"/>\n</sensors>\n</world>\n");
+  const std::filesystem::path dir = std::filesystem::path(temp_file("cams_out_probe", "")).parent_path() / "cams_out";
+  std::filesystem::remove_all(dir);
+  const Result r =
+      run_cli("--quiet --world " + world + " --duration 0.75 --summary /dev/null --sensors-out " + dir.string());
+  if (r.status == 2 && r.err.find("the renderer cannot draw it") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto count = [](const std::filesystem::path& d) {
+    return std::distance(std::filesystem::directory_iterator(d), std::filesystem::directory_iterator());
+  };
+  EXPECT_EQ(count(dir / "a"), 2 * 8);  // floor(7.5) + 1 images, RGB and depth
+  EXPECT_EQ(count(dir / "b"), 4);      // floor(3) + 1, RGB only
+  const std::string rgb = head_of((dir / "a" / "000007.png").string());
+  const std::string depth = head_of((dir / "a" / "000007_depth.png").string());
+  ASSERT_EQ(rgb.size(), 26u);
+  ASSERT_EQ(depth.size(), 26u);
+  EXPECT_EQ(rgb.substr(1, 3), "PNG");
+  EXPECT_EQ(static_cast<unsigned char>(rgb[19]), 40);  // width (big-endian, low byte)
+  EXPECT_EQ(static_cast<unsigned char>(rgb[23]), 30);  // height
+  EXPECT_EQ(rgb[24], 8);                               // bit depth
+  EXPECT_EQ(rgb[25], 2);                               // RGB
+  EXPECT_EQ(depth[24], 16);
+  EXPECT_EQ(depth[25], 0);  // grey
+  EXPECT_TRUE(std::filesystem::exists(dir / "b" / "000003.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b" / "000000_depth.png"));
+}
+
 TEST(RoverSimCli, BadOptionsExit2NamingTheOption) {
   const std::string flat = " --world " + source_path("worlds/flat.world");
   expect_bad_input(run_cli(flat + " --duration soon"), "option --duration");

@@ -20,6 +20,7 @@
 
 #include "mobmanip/sim/controller.hpp"
 #include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/sensor_images.hpp"
 #include "mobmanip/sim/telemetry.hpp"
 #include "mobmanip/sim/world.hpp"
 
@@ -67,12 +68,17 @@ struct RunOptions {
   std::vector<std::pair<std::string, std::string>> overrides;  ///< --set KEY=VALUE, in order
   std::string telemetry_path;                                  ///< CSV; empty = none
   std::string summary_path;                                    ///< JSON; empty = none
-  std::string sensors_out_dir;  ///< folder for the lidars' scan files NAME.scan (docs/simulator.md); empty = none
-  bool progress = false;        ///< a progress line on stderr
+  /// folder for the lidars' scan files NAME.scan and the cameras' images NAME/NNNNNN.png, NAME/NNNNNN_depth.png
+  /// (docs/simulator.md, Sensors); empty = none
+  std::string sensors_out_dir;
+  bool progress = false;                         ///< a progress line on stderr
   const std::atomic<bool>* interrupt = nullptr;  ///< set asynchronously to stop the run
   Controller* controller = nullptr;              ///< null = MissionController
   FrameSink* frame_sink = nullptr;               ///< null = no frames
-  double fps = 30.0;                             ///< frame rate for frame_sink (sim time)
+  /// draws the world's cameras (sim/sensor_images.hpp; render::SensorCameraRenderer); null = none, and then
+  /// a world with a <camera> is an InputError
+  SensorImageRenderer* camera_renderer = nullptr;
+  double fps = 30.0;  ///< frame rate for frame_sink (sim time)
 };
 
 /// How a run ended: the checks above, in their order (Timeout also when no check ended it).

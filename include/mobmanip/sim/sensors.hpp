@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -108,9 +110,44 @@ struct LidarSpec {
   int rays() const { return beams * channels; }
 };
 
+/// The largest camera image side (px), width and height alike: what any GL 3.3 renderer can allocate.
+inline constexpr int kMaxCameraSide = 4096;
+
+/// \brief A camera (`<camera>` in `<sensors>`, any number, each with a name) on one link: an RGB image and
+/// optionally a metric depth image, rendered through a SensorImageRenderer (sim/sensor_images.hpp).
+/// Optical frame: the camera looks along its +x axis with +z up and +y left (the lidar's frame, the link
+/// convention of the URDF); the image's columns run along -y (left to right) and its rows along -z (top to
+/// bottom). Pixel (u, v) (0-based, top-left) sees along camera_pixel_ray(); its depth is the distance
+/// along +x to the surface it sees.
+struct CameraSensorSpec {
+  int line = 0;
+  std::string name;                                      ///< unique among the cameras (names the folder DIR/NAME/)
+  std::string link;                                      ///< the link it is mounted on; empty: base_link
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();         ///< m, optical centre in the link frame
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();         ///< rad, camera axes in the link frame (Z-Y-X)
+  double rate_hz = 10.0;                                 ///< Hz, images per simulated second
+  int width = 320, height = 240;                         ///< px, 1 .. kMaxCameraSide
+  double fov_y = 60.0 * 3.14159265358979323846 / 180.0;  ///< rad, vertical field of view, in (0, pi)
+  double near_clip = 0.05;                               ///< m, nothing nearer is seen
+  double far_clip = 50.0;                                ///< m, nothing farther is seen (no return)
+  bool depth = true;                                     ///< render the depth image too
+  double depth_noise = 0.0;  ///< m, standard deviation of the Gaussian noise of a depth return
+  std::size_t pixels() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+};
+
+/// \brief The direction pixel (u, v) of `camera` sees along, in the camera frame, scaled to x = 1 (so a
+/// point at depth d is d times it). Pixel centres at u + 0.5, v + 0.5: with t = tan(fov_y / 2) and
+/// a = width / height, y = -t a (2 (u + 0.5) / width - 1), z = t (1 - 2 (v + 0.5) / height).
+inline Eigen::Vector3d camera_pixel_ray(const CameraSensorSpec& camera, double u, double v) {
+  const double t = std::tan(0.5 * camera.fov_y);
+  const double aspect = static_cast<double>(camera.width) / camera.height;
+  return {1.0, -t * aspect * (2.0 * (u + 0.5) / camera.width - 1.0), t * (1.0 - 2.0 * (v + 0.5) / camera.height)};
+}
+
 /// The sensors of a world (<sensors>); none is enabled unless the world declares it.
 struct SensorsSpec {
-  std::vector<LidarSpec> lidars;  ///< in the order of the world file
+  std::vector<LidarSpec> lidars;          ///< in the order of the world file
+  std::vector<CameraSensorSpec> cameras;  ///< in the order of the world file
   ImuSpec imu;
   EncoderSpec encoders;
   AngleSensorSpec steering;      ///< one per wheel (0 for the fixed wheels)
@@ -120,7 +157,7 @@ struct SensorsSpec {
   ForceTorqueSpec force_torque;
   bool any() const {
     return imu.enabled || encoders.enabled || steering.enabled || suspension.enabled || arm_encoders.enabled ||
-           wheel_forces.enabled || force_torque.enabled || !lidars.empty();
+           wheel_forces.enabled || force_torque.enabled || !lidars.empty() || !cameras.empty();
   }
 };
 
@@ -140,6 +177,20 @@ struct LidarScan {
   /// m, ranges[c * beams + b] of ray (c, b) (LidarSpec): the distance to the nearest surface of the
   /// world (terrain, obstacles; never the rover) in [range_min, range_max], plus noise; +inf: no return
   std::vector<double> ranges;
+};
+
+/// \brief One camera's last image (RGB and, when the camera has depth, metric depth) at the sample time.
+struct CameraImage {
+  std::string name;  ///< the <camera>'s name
+  SampleTime sample;
+  int width = 0, height = 0;  ///< px
+  Frame pose;                 ///< camera frame -> world at the sample (CameraSensorSpec's optical frame)
+  /// width * height * 3 bytes, packed RGB8, top row first (row v, column u at 3 (v width + u))
+  std::vector<std::uint8_t> rgb;
+  /// m, width * height floats (empty without depth), as rgb: the depth along the camera's +x of the
+  /// surface the pixel sees (terrain, obstacles and the rover itself), plus noise; +inf: no return
+  /// (sky, or nothing between near_clip and far_clip)
+  std::vector<float> depth;
 };
 
 /// \brief What the sensors report: the last sample of each, held until the next.
@@ -174,7 +225,8 @@ struct SensorReadings {
   Eigen::Vector3d ft_force = Eigen::Vector3d::Zero();   ///< N, the joint's child link frame
   Eigen::Vector3d ft_torque = Eigen::Vector3d::Zero();  ///< N m, about the joint's anchor, child link frame
 
-  std::vector<LidarScan> lidars;  ///< one per <lidar>, in the world file's order
+  std::vector<LidarScan> lidars;     ///< one per <lidar>, in the world file's order
+  std::vector<CameraImage> cameras;  ///< one per <camera>, in the world file's order
 };
 
 /// \brief When a sensor of `rate_hz` samples, on a physics step of `dt`: step k is a sample step when

@@ -21,6 +21,7 @@
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/sim/rover_model.hpp"
 #include "mobmanip/sim/scene.hpp"
+#include "mobmanip/sim/sensor_images.hpp"
 #include "mobmanip/sim/sensors.hpp"
 #include "mobmanip/sim/world.hpp"
 
@@ -131,8 +132,13 @@ struct StepTiming {
 /// on the step path once the contact buffers have grown to their working size.
 class Simulation {
  public:
-  /// \throws InputError when the model and the world cannot be combined (e.g. a missing wheel joint).
+  /// \throws InputError when the model and the world cannot be combined (e.g. a missing wheel joint), or
+  /// the world has cameras (they need the constructor below).
   Simulation(const WorldDescription& world, const RoverModel& model);
+  /// \brief With the renderer of the world's cameras (`<camera>` in `<sensors>`; may be null in a world
+  /// without them): begun here, then called on each step a camera is due. It must outlive the Simulation.
+  /// \throws InputError as above, or from `cameras->begin()`.
+  Simulation(const WorldDescription& world, const RoverModel& model, SensorImageRenderer* cameras);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
