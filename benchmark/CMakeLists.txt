@@ -24,8 +24,9 @@ if(TARGET mobmanip_sim)
   target_sources(mobmanip_bench PRIVATE bench_sim.cpp)
   target_link_libraries(mobmanip_bench PRIVATE mobmanip::sim)
 endif()
-if(TARGET mobmanip_sim AND TARGET mobmanip_render)  # the replay page: a run, then its page
+if(TARGET mobmanip_sim AND TARGET mobmanip_render)  # the replay page: a run, then its page; the sim's cameras
   target_sources(mobmanip_bench PRIVATE bench_replay_html.cpp)
+  set_source_files_properties(bench_sim.cpp PROPERTIES COMPILE_DEFINITIONS MOBMANIP_BENCH_HAVE_RENDER=1)
 endif()
 
 if(MOBMANIP_BUILD_TESTS)

@@ -16,6 +16,11 @@
 #include "mobmanip/sim/sensors.hpp"
 #include "mobmanip/sim/simulation.hpp"
 #include "mobmanip/sim/world.hpp"
+#if MOBMANIP_BENCH_HAVE_RENDER
+#include <sys/resource.h>
+
+#include "mobmanip/render/sensor_camera_renderer.hpp"
+#endif
 
 namespace {
 
@@ -28,10 +33,11 @@ WorldDescription bench_world(const std::string& name, const std::string& rocks =
   return load_run_world(o);
 }
 
-// the steps of a world under its mission, from t = 0 (the world is rebuilt when a run ends)
-void step_world(benchmark::State& state, const WorldDescription& world) {
+// the steps of a world under its mission, from t = 0 (the world is rebuilt when a run ends); `cameras`
+// draws the world's <camera> sensors
+void step_world(benchmark::State& state, const WorldDescription& world, SensorImageRenderer* cameras = nullptr) {
   const RoverModel model = load_rover_model(world.rover.urdf);
-  auto sim = std::make_unique<Simulation>(world, model);
+  auto sim = std::make_unique<Simulation>(world, model, cameras);
   auto mission = std::make_unique<MissionController>();
   mission->start(sim->model(), sim->world());
   auto loop = std::make_unique<ControlLoop>(*sim, *mission);
@@ -42,7 +48,7 @@ void step_world(benchmark::State& state, const WorldDescription& world) {
       state.PauseTiming();
       state_s += sim->timing().state_s;
       loop.reset();
-      sim = std::make_unique<Simulation>(world, model);
+      sim = std::make_unique<Simulation>(world, model, cameras);
       mission = std::make_unique<MissionController>();
       mission->start(sim->model(), sim->world());
       loop = std::make_unique<ControlLoop>(*sim, *mission);
@@ -143,6 +149,47 @@ BENCHMARK_CAPTURE(BM_SimStepLidar, terrain, "terrain.world", 32, 1024)
     ->Name("BM_SimStepLidar3D/terrain")
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0);
+
+#if MOBMANIP_BENCH_HAVE_RENDER
+// CPU seconds of the whole process (this thread and llvmpipe's rasteriser threads)
+double process_cpu_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// rocks.world with one RGB-D camera (320 x 240, 60 deg, 10 Hz) on a mast 0.6 m above base_link looking
+// 20 deg down, drawn by the off-screen renderer (OSMesa / llvmpipe, its default threads): against
+// BM_SimStep/rocks the cost of a camera. Wall time (llvmpipe rasterises on threads of its own), so
+// real_time_factor is sim time over wall time; the requirement is >= 5 on 2 cores.
+void BM_SimStepCamera(benchmark::State& state, bool depth) {
+  WorldDescription world = bench_world("rocks.world");
+  CameraSensorSpec& c = world.sensors.cameras.emplace_back();
+  c.name = "bench";
+  c.xyz = Eigen::Vector3d(0.3, 0.0, 0.6);
+  c.rpy = Eigen::Vector3d(0.0, 20.0 * 3.14159265358979323846 / 180.0, 0.0);
+  c.depth = depth;
+  c.depth_noise = depth ? 0.005 : 0.0;
+  mobmanip::render::SensorCameraRenderer cameras;
+  const double cpu_start = process_cpu_s();
+  step_world(state, world, &cameras);
+  // sim time over the CPU time of every thread (the step and llvmpipe's): the real-time factor of the
+  // whole work done on one core, a bound below what 2 idle cores give, whatever else loads the machine
+  state.counters["cpu_real_time_factor"] =
+      world.physics.dt * static_cast<double>(state.iterations()) / (process_cpu_s() - cpu_start);
+}
+BENCHMARK_CAPTURE(BM_SimStepCamera, rgbd, true)
+    ->Name("BM_SimStepCamera/rocks_rgbd_320x240_10hz")
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_SimStepCamera, rgb, false)
+    ->Name("BM_SimStepCamera/rocks_rgb_320x240_10hz")
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+#endif
 
 // what the Python package's step loop is compared with: one step with wheels commanded and the state read
 // (copied, as the binding does) on flat ground, no controller

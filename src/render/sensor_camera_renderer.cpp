@@ -12,6 +12,7 @@ namespace mobmanip::render {
 RenderOptions sensor_camera_options() {
   RenderOptions o;
   o.ground_grid = false;
+  o.shadow_map_size = 512;  // 4 cm texels over the 20 m shadowed square: finer than a 320 x 240 camera sees
   return o;
 }
 

@@ -1,4 +1,5 @@
-// The per-frame path allocates nothing once warmed up: Renderer::render + read_rgb, FrameWriter::frame.
+// The per-frame path allocates nothing once warmed up: Renderer::render + read_rgb, FrameWriter::frame,
+// SensorCameraRenderer::render.
 // Counts C++ allocations (operator new) in this process; Mesa and libpng use malloc internally and are
 // not counted. Each test also makes one allocation on purpose in its counted region, which must be counted.
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <new>
 
 #include "mobmanip/render/frame_writer.hpp"
+#include "mobmanip/render/sensor_camera_renderer.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -86,6 +88,38 @@ TEST(NoAllocation, RendererFrame) {
                 renderer->render(frames[i], camera.update(frames[i]));
                 if (i == 2) allocate_on_purpose();
                 renderer->read_rgb(rgb.data());
+              }
+            }),
+            1);
+}
+
+// A sensor camera's image (render, RGB and depth read back) allocates nothing after its first.
+TEST(NoAllocation, SensorCameraImage) {
+  std::string error;
+  if (!mr::create_offscreen_context(mr::GlContextOptions{}, &error)) GTEST_SKIP() << error;
+  ms::CameraSensorSpec spec;
+  spec.name = "cam";
+  spec.width = 80;
+  spec.height = 60;
+  mr::SensorCameraRenderer cameras;
+  cameras.begin(scene_with_everything(), {spec}, "test.world");
+  ms::CameraImage image;
+  image.width = spec.width;
+  image.height = spec.height;
+  image.rgb.resize(3 * spec.pixels());
+  image.depth.resize(spec.pixels());
+  image.pose.translation = Eigen::Vector3d(-3.0, 0.0, 1.0);
+  std::vector<ms::ScenePoses> frames;
+  for (int i = 0; i < 5; ++i) frames.push_back(poses_at(0.1 * i));
+  cameras.render(0, frames[0], image);  // warm-up
+  EXPECT_EQ(allocations_of([&] {
+              for (const auto& p : frames) cameras.render(0, p, image);
+            }),
+            0);
+  EXPECT_EQ(allocations_of([&] {
+              for (std::size_t i = 0; i < frames.size(); ++i) {
+                cameras.render(0, frames[i], image);
+                if (i == 2) allocate_on_purpose();
               }
             }),
             1);

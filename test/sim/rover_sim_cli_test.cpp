@@ -107,7 +107,7 @@ TEST(RoverSimCli, BadCamerasExit2WithFileAndLine) {
            {"width=\"0\"", "attribute 'width' of <camera>: 0 is out of range"},
            {"height=\"5000\"", "attribute 'height' of <camera>: 5000 is out of range"},
            {"near=\"3\" far=\"1\"", "<camera> 'camera_1': near 3 m is not below far 1 m"},
-           {"fov_deg=\"200\"", "fov_deg 200 is not inside (0, 180) deg"},
+           {"fov_deg=\"200\"", "<camera> 'camera_1': fov_deg 200 is not inside (0, 180) deg"},
            {"depth_noise=\"-1\"", "attribute 'depth_noise' of <camera>: -1 is out of range"}}) {
     const std::string camera = bad_world("camera.world", "<ground/>\n<sensors><camera " + attrs + "/></sensors>");
     expect_bad_input(run_cli("--quiet --world " + camera), "camera.world:4: " + needle);
@@ -124,7 +124,7 @@ std::string head_of(const std::string& path) {
 TEST(RoverSimCli, SensorsOutWritesCameraImagesAtTheirRate) {
   const std::string world =
       temp_file("cams.world", "<world duration=\"1\">\n<rover urdf=\"" + source_path("urdf/rover.urdf") +
-                                  "\"/>\n<ground/>\n<sensors>\n"
+                                  "\"/>\n<ground/>\n<mission><wait duration=\"5\"/></mission>\n<sensors>\n"
                                   "<camera name=\"a\" rate_hz=\"10\" width=\"40\" height=\"30\"/>\n"
                                   "<camera name=\"b\" rate_hz=\"4\" width=\"24\" height=\"16\" "
                                   "depth=\"false\"/>\n</sensors>\n</world>\n");

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 
+#include "mobmanip/sim/sensor_images.hpp"
 #include "sim_test_util.hpp"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
@@ -36,7 +38,7 @@ extern "C" void* malloc(std::size_t n) {
 namespace mobmanip::sim::test {
 namespace {
 
-// every sensor of <sensors> at the physics rate, with noise
+// every sensor of <sensors> at the physics rate, with noise (a camera at 100 Hz)
 void add_every_sensor(WorldDescription& world) {
   SensorsSpec& s = world.sensors;
   for (AngleSensorSpec* a : {&s.steering, &s.suspension, &s.arm_encoders}) {
@@ -56,7 +58,23 @@ void add_every_sensor(WorldDescription& world) {
   l.beams = 64;
   l.elevation_min = -0.5;
   l.noise = 0.01;
+  CameraSensorSpec& c = s.cameras.emplace_back();  // a camera at 100 Hz drawn by FlatImages
+  c.name = "camera";
+  c.rate_hz = 100.0;
+  c.width = 32;
+  c.height = 24;
+  c.depth_noise = 0.01;
 }
+
+// A renderer that draws a grey image 2 m deep, allocating nothing.
+class FlatImages : public SensorImageRenderer {
+ public:
+  void begin(const SceneDescription&, const std::vector<CameraSensorSpec>&, const std::string&) override {}
+  void render(std::size_t, const ScenePoses&, CameraImage& image) override {
+    std::fill(image.rgb.begin(), image.rgb.end(), std::uint8_t{128});
+    std::fill(image.depth.begin(), image.depth.end(), 2.0f);
+  }
+};
 
 // mallocs counted while stepping `counted_steps` after `warm_steps`; with `allocate_on_purpose` the counted
 // region also makes one malloc and one operator new of its own, in the middle of the stepping; with
@@ -65,7 +83,8 @@ long mallocs_while_stepping(const std::string& world_file, int warm_steps, int c
                             bool allocate_on_purpose = false, bool sensors = false) {
   WorldDescription world = load_world(source_path("worlds/" + world_file));
   if (sensors) add_every_sensor(world);
-  Simulation sim(world, load_rover_model(world.rover.urdf));
+  FlatImages images;
+  Simulation sim(world, load_rover_model(world.rover.urdf), &images);
   MissionController ctl;
   ctl.start(sim.model(), sim.world());
   RoverCommand c;

@@ -21,7 +21,8 @@
 namespace mobmanip::render {
 
 /// \brief The render options of a sensor camera: the renderer's defaults without the ground grid (a
-/// drawing aid, not something a camera on the rover would see); width and height are the camera's.
+/// drawing aid, not something a camera on the rover would see) and with a 512-texel shadow map; width and
+/// height are the camera's.
 RenderOptions sensor_camera_options();
 
 /// \brief The renderer's view of a camera of `spec` at world pose `pose` (camera -> world).
