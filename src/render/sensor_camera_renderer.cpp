@@ -12,7 +12,8 @@ namespace mobmanip::render {
 RenderOptions sensor_camera_options() {
   RenderOptions o;
   o.ground_grid = false;
-  o.shadow_map_size = 512;  // 4 cm texels over the 20 m shadowed square: finer than a 320 x 240 camera sees
+  o.edge_antialiasing = false;  // each RGB pixel the surface at its centre, as its depth pixel is
+  o.shadow_map_size = 512;      // 4 cm texels over the 20 m shadowed square: finer than a 320 x 240 camera sees
   return o;
 }
 

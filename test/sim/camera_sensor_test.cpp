@@ -157,6 +157,32 @@ TEST(CameraSensor, DepthNoiseRepeatsWithTheSeedAndHasItsSigma) {
   EXPECT_LT(std::fabs(sigma - 0.01), 4.0 * 0.01 / std::sqrt(2.0 * n)) << sigma;
 }
 
+// Noise off: every image's depth is the renderer's, bit for bit (2.5 m on the left half, +inf on the right),
+// on each image of a drive.
+TEST(CameraSensor, NoiseOffGivesTheRenderersDepthExactly) {
+  const WorldDescription w = camera_world("<camera depth_noise=\"0\" rate_hz=\"50\" width=\"10\" height=\"4\"/>");
+  RecordingRenderer renderer;
+  renderer.depth = 1.2345678f;
+  Simulation sim(w, load_rover_model(w.rover.urdf), &renderer);
+  RoverCommand cmd;
+  cmd.wheel_rate.fill(2.0);
+  cmd.arm_q = sim.state().arm_q;
+  cmd.arm_qd = ArmVector::Zero(cmd.arm_q.size());
+  sim.set_command(cmd);
+  const CameraImage& image = sim.sensors().cameras[0];
+  ASSERT_EQ(image.depth.size(), 40u);
+  for (int step = 0; step <= 100; ++step) {  // the readings hold between images: each image is checked
+    for (std::size_t i = 0; i < image.depth.size(); ++i)
+      if (i % 10 < 5)
+        EXPECT_EQ(image.depth[i], 1.2345678f) << step << " " << i;
+      else
+        EXPECT_TRUE(std::isinf(image.depth[i])) << step << " " << i;
+    if (step < 100) sim.step();
+  }
+  EXPECT_EQ(image.sample.samples, 6);  // t = 0, 0.02, ..., 0.1 s
+  EXPECT_EQ(renderer.calls.size(), 6u);
+}
+
 // the InputError of a world with `sensors` in <sensors> (the first sensor on line 4), with or without a renderer
 std::string camera_error(const std::string& sensors, bool with_renderer = true, const std::string& physics = "") {
   try {

@@ -21,8 +21,10 @@
 namespace mobmanip::render {
 
 /// \brief The render options of a sensor camera: the renderer's defaults without the ground grid (a
-/// drawing aid, not something a camera on the rover would see) and with a 512-texel shadow map; width and
-/// height are the camera's.
+/// drawing aid, not something a camera on the rover would see), without the edge anti-aliasing filter (it
+/// blends colours across an edge, where the depth image has one surface per pixel: without it both images
+/// show the surface at each pixel's centre) and with a 512-texel shadow map; width and height are the
+/// camera's.
 RenderOptions sensor_camera_options();
 
 /// \brief The renderer's view of a camera of `spec` at world pose `pose` (camera -> world).
