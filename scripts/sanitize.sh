@@ -24,9 +24,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:abort_on_error=1 \
   ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1800 -L render
 # and rover_sim itself on every shipped world that runs without an operator
+# (a world with sensor cameras draws them inside Mesa: checked as the renderer's tests are)
 for world in "$root"/worlds/*.world; do
   [ "$(basename "$world")" = teleop.world ] && continue
+  options=detect_leaks=1:abort_on_error=1
+  sed -n '/<sensors>/,/<\/sensors>/p' "$world" | grep -q '<camera' &&
+    options=detect_leaks=0:alloc_dealloc_mismatch=0:abort_on_error=1
   echo "sanitize: rover_sim --world $(basename "$world") --duration 8"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-    "$build/apps/rover_sim/rover_sim" --world "$world" --duration 8 --quiet --summary /dev/null
+  ASAN_OPTIONS=$options "$build/apps/rover_sim/rover_sim" --world "$world" --duration 8 --quiet --summary /dev/null
 done
