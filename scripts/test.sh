@@ -5,7 +5,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build/test}"
 mkdir -p "$build" && build="$(cd "$build" && pwd)"  # absolute: ctest runs the venv from elsewhere
-"$root/scripts/install_deps.sh" --with-kdl --with-python --with-web
+"$root/scripts/install_deps.sh" --with-kdl --with-python --with-web --with-xvfb
 jobs="$(nproc 2>/dev/null || echo 2)"
 # the Python package, built from this tree into a virtual environment of the build folder (docs/python.md)
 python="$("$root/scripts/python_env.sh" "$build/venv" "$build/python-build" | tail -n 1)"

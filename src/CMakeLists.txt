@@ -1,3 +1,4 @@
-# Compiled parts: the simulator library and the renderer (each in its own folder).
+# Compiled parts: the simulator library, the renderer and the live viewer (each in its own folder).
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(viewer)

@@ -32,6 +32,14 @@
 #include "mobmanip/render/sensor_camera_renderer.hpp"
 #endif
 
+#if MOBMANIP_HAVE_VIEWER
+#include "mobmanip/viewer/live_viewer.hpp"
+#endif
+
+#ifndef MOBMANIP_HAVE_VIEWER
+#define MOBMANIP_HAVE_VIEWER 0
+#endif
+
 #ifndef MOBMANIP_HAVE_WEB_VIEWER
 #define MOBMANIP_HAVE_WEB_VIEWER 0
 #endif
@@ -78,6 +86,13 @@ const char* kUsage =
     "  --fps N               frames (and replay keys) per simulated second (default 30)\n"
     "  --width W --height H  frame size in pixels (default 640x480, which renders in real time on one core)\n"
     "  --camera NAME         chase (default), side, top, or a <camera name> of the world file\n"
+    "  --view                show the run live in a window (1280x720 unless --width / --height; keys and\n"
+    "                        mouse: docs/viewer.md, Live viewer); without a display: exit 2\n"
+    "  --view-speed X        simulated seconds per wall second in the window (default 1: real time;\n"
+    "                        0: as fast as possible)\n"
+    "  --view-paused         start the window paused (p resumes, n steps one frame)\n"
+    "  --view-frames N       close the window, ending the run, after N frames\n"
+    "  --screenshots DIR     where the window's screenshot key (F12) writes view-NNNN.png (default .)\n"
     "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
     "                        with units, defaults and ranges (--set help --json: the same as JSON)\n"
     "  --rover PATH|PRESET   the rover instead of the world's: a URDF (with its <mobmanip_rover> roles) or\n"
@@ -101,6 +116,12 @@ struct Args {
   std::string replay_html_path;  // --replay-html FILE.html
   std::string world;
   bool quiet = false;
+  bool size_given = false;  // --width or --height
+  // --view and its options
+  bool view = false, view_paused = false;
+  double view_speed = 1.0;
+  long view_frames = 0;
+  std::string screenshots = ".";
 };
 
 double parse_number(const std::string& option, const std::string& v, double lo, double hi) {
@@ -170,10 +191,29 @@ const ValueOption kValueOptions[] = {
      }},
     {"--fps",
      [](Args& a, const std::string& o, const std::string& v) { a.render.fps = to_int(parse_integer(o, v, 1, 1000)); }},
-    {"--width", [](Args& a, const std::string& o,
-                   const std::string& v) { a.render.width = to_int(parse_integer(o, v, 16, 8192)); }},
-    {"--height", [](Args& a, const std::string& o,
-                    const std::string& v) { a.render.height = to_int(parse_integer(o, v, 16, 8192)); }},
+    {"--width",
+     [](Args& a, const std::string& o, const std::string& v) {
+       a.render.width = to_int(parse_integer(o, v, 16, 8192));
+       a.size_given = true;
+     }},
+    {"--height",
+     [](Args& a, const std::string& o, const std::string& v) {
+       a.render.height = to_int(parse_integer(o, v, 16, 8192));
+       a.size_given = true;
+     }},
+    {"--view-speed",
+     [](Args& a, const std::string& o, const std::string& v) {
+       a.view_speed = parse_number(o, v, 0.0, 8.0);
+       if (a.view_speed > 0.0 && a.view_speed < 1.0 / 16.0)
+         throw InputError("option " + o + ": " + v + " is below 1/16 (0 means as fast as possible)");
+     }},
+    {"--view-frames",
+     [](Args& a, const std::string& o, const std::string& v) { a.view_frames = parse_integer(o, v, 1, 1000000000); }},
+    {"--screenshots",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v.empty()) throw InputError("option " + o + ": needs a folder");
+       a.screenshots = v;
+     }},
     {"--camera",
      [](Args& a, const std::string& o, const std::string& v) {
        if (v.empty()) throw InputError("option " + o + ": needs a camera name");
@@ -216,6 +256,11 @@ bool parse_args(int argc, char** argv, Args& a) {
       a.quiet = true;
       continue;
     }
+    if (opt == "--view" || opt == "--view-paused") {
+      a.view = true;
+      a.view_paused = a.view_paused || opt == "--view-paused";
+      continue;
+    }
     const ValueOption* spec = nullptr;
     for (const auto& o : kValueOptions)
       if (opt == o.name) spec = &o;
@@ -252,6 +297,9 @@ struct FrameSinks {
   std::unique_ptr<mobmanip::render::RunFrameSink> frames;
   mobmanip::render::FanOutFrameSink fan;
   mobmanip::render::SensorCameraRenderer cameras;  // the world's <camera> sensors (begun by the run when it has any)
+#endif
+#if MOBMANIP_HAVE_VIEWER
+  std::unique_ptr<mobmanip::viewer::LiveViewer> viewer;
 #endif
 };
 
@@ -303,7 +351,37 @@ void make_replays(Args& a, FrameSinks& s) {
 }
 #endif
 
+// --view: the window opens now (no display: exit 2 before the run); it paces the run and feeds teleop keys
+void make_viewer(Args& a, FrameSinks& s) {
+  if (!a.view) return;
+#if MOBMANIP_HAVE_VIEWER
+  mobmanip::viewer::LiveViewerOptions o;
+  if (a.size_given) {
+    o.render.width = a.render.width;
+    o.render.height = a.render.height;
+  }
+  o.camera = a.render.camera;
+  o.world_cameras = mobmanip::sim::load_world(a.run.world_path).cameras;
+  o.title = "rover_sim " + a.run.world_path.substr(a.run.world_path.find_last_of('/') + 1);
+  o.screenshot_dir = a.screenshots;
+  o.stop = &g_interrupt;
+  o.max_frames = a.view_frames;
+  o.paused = a.view_paused;
+  o.real_time = a.view_speed > 0.0;
+  o.time_scale = a.view_speed > 0.0 ? a.view_speed : 1.0;
+  std::string error;
+  s.viewer = mobmanip::viewer::LiveViewer::open(o, &error);
+  if (!s.viewer) throw InputError("--view: " + error);
+  s.fan.add(s.viewer.get(), false);
+  a.run.teleop_device = &s.viewer->teleop_device();
+#else
+  (void)s;
+  throw InputError("--view: this rover_sim was built without the viewer (Xlib, libx11-dev, was not found)");
+#endif
+}
+
 void make_frame_sinks(Args& a, FrameSinks& s) {
+  make_viewer(a, s);
 #if MOBMANIP_HAVE_RENDER
   if (a.render.enabled()) {
     s.frames = std::make_unique<mobmanip::render::RunFrameSink>(a.render, "rover_sim");
@@ -350,6 +428,9 @@ int main(int argc, char** argv) {
     for (int sig : kStopSignals) std::signal(sig, on_stop_signal);
     const mobmanip::sim::RunSummary s = mobmanip::sim::run_simulation(a.run);
     if (a.run.summary_path.empty()) print_summary(mobmanip::sim::summary_json(s));
+#if MOBMANIP_HAVE_VIEWER
+    if (sinks.viewer && !a.quiet) std::fprintf(stderr, "rover_sim: --view: %s\n", sinks.viewer->stats_line().c_str());
+#endif
     if (!a.quiet)
       std::fprintf(stderr,
                    "rover_sim: %s: %s after %.2f s simulated, %.2f m driven%s%s\n"

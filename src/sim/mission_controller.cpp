@@ -29,6 +29,7 @@ struct MissionController::Impl {
   std::vector<GoalReport> reports;
   RoverState last_state;  // for overlays()
   bool have_state = false;
+  TeleopDevice* teleop_device = nullptr;  // the teleop tasks' input, not owned; null = TeleopDevice::open
 
   bool finished() const { return current >= mission.size(); }
   tasks::Task& task() const { return *mission[current]; }
@@ -76,6 +77,9 @@ struct MissionController::Impl {
 };
 
 MissionController::MissionController() : impl_(std::make_unique<Impl>()) {}
+MissionController::MissionController(TeleopDevice* teleop_device) : MissionController() {
+  impl_->teleop_device = teleop_device;
+}
 MissionController::~MissionController() = default;
 
 void MissionController::start(const RoverModel& model, const WorldDescription& world) {
@@ -88,7 +92,7 @@ void MissionController::start(const RoverModel& model, const WorldDescription& w
     if (!model.has_arm() && tasks::needs_arm(t.type))
       throw InputError(world.path + ":" + std::to_string(t.line) + ": <" + tasks::element_name(t.type) +
                        "> moves the arm, and the rover (" + model.urdf_path + ") has none");
-    impl_->mission.push_back(tasks::make_task(t, world));
+    impl_->mission.push_back(tasks::make_task(t, world, impl_->teleop_device));
   }
   impl_->reports.reserve(world.mission.size());
 }

@@ -198,7 +198,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   const WorldDescription world = load_run_world(opt);
   RoverModel model = load_rover_model(world.rover.urdf);
   Simulation sim(world, model, opt.camera_renderer);
-  MissionController mission;
+  MissionController mission(opt.teleop_device);
   Controller& controller = opt.controller ? *opt.controller : static_cast<Controller&>(mission);
   controller.start(sim.model(), sim.world());
 

@@ -45,3 +45,16 @@ if(MOBMANIP_GLTF_VALIDATOR AND TARGET rover_sim)
     set_tests_properties(replay_gltf_validator_${world} PROPERTIES LABELS render TIMEOUT 300)
   endforeach()
 endif()
+
+# the live viewer (rover_sim --view), built when Xlib is found: its controls without a window, then the
+# viewer itself and rover_sim --view under a virtual X server that the tests start (skipped without Xvfb)
+if(TARGET mobmanip_viewer)
+  find_package(X11 REQUIRED)  # the tests send input from a connection of their own
+  mobmanip_add_test(viewer_input_test LIBS mobmanip::viewer LABEL render)
+  mobmanip_add_test(live_viewer_test LIBS mobmanip::viewer X11::X11 LABEL render)
+  if(TARGET rover_sim)
+    mobmanip_add_test(rover_sim_view_test LIBS X11::X11 LABEL render)
+    target_compile_definitions(rover_sim_view_test PRIVATE ROVER_SIM_EXE="$<TARGET_FILE:rover_sim>")
+    add_dependencies(rover_sim_view_test rover_sim)
+  endif()
+endif()

@@ -16,6 +16,7 @@
 
 #include "mobmanip/sim/rover_model.hpp"
 #include "mobmanip/sim/simulation.hpp"
+#include "mobmanip/sim/teleop.hpp"
 #include "mobmanip/sim/world.hpp"
 
 namespace mobmanip::sim {
@@ -76,6 +77,9 @@ class Controller {
 class MissionController : public Controller {
  public:
   MissionController();
+  /// `teleop_device`: what <teleop> tasks read instead of opening a joystick or the terminal (it must
+  /// outlive the controller); null = TeleopDevice::open.
+  explicit MissionController(TeleopDevice* teleop_device);
   ~MissionController() override;
   void start(const RoverModel& model, const WorldDescription& world) override;
   void update(const RoverState& state, RoverCommand& command) override;

@@ -22,6 +22,7 @@
 #include "mobmanip/sim/scene.hpp"
 #include "mobmanip/sim/sensor_images.hpp"
 #include "mobmanip/sim/telemetry.hpp"
+#include "mobmanip/sim/teleop.hpp"
 #include "mobmanip/sim/world.hpp"
 
 namespace mobmanip::sim {
@@ -78,6 +79,9 @@ struct RunOptions {
   /// draws the world's cameras (sim/sensor_images.hpp; render::SensorCameraRenderer); null = none, and then
   /// a world with a <camera> is an InputError
   SensorImageRenderer* camera_renderer = nullptr;
+  /// The input of the mission's <teleop> tasks instead of a joystick or the terminal (the live viewer's
+  /// keys); null = TeleopDevice::open. Not read when `controller` is set.
+  TeleopDevice* teleop_device = nullptr;
   double fps = 30.0;  ///< frame rate for frame_sink (sim time)
 };
 

@@ -39,6 +39,18 @@ class TeleopDevice {
   static std::unique_ptr<TeleopDevice> open(const std::string& kind);
 };
 
+/// \brief A device that reads another one it does not own (which must outlive it): how a run hands the
+/// teleop task an input source the caller keeps, such as the live viewer's keyboard (RunOptions::teleop_device).
+class BorrowedTeleopDevice : public TeleopDevice {
+ public:
+  explicit BorrowedTeleopDevice(TeleopDevice& device) : device_(device) {}
+  void poll(TeleopInput& input) override { device_.poll(input); }
+  std::string name() const override { return device_.name(); }
+
+ private:
+  TeleopDevice& device_;
+};
+
 /// Why open(kind) finds no device, in words for a message ("no joystick at /dev/input/js0..3 and stdin
 /// is not a terminal").
 std::string teleop_unavailable_reason(const std::string& kind);

@@ -20,7 +20,7 @@ constexpr double kMaxArmLineLength = 2.0;  // m, longer than any line the arm ca
 
 }  // namespace
 
-std::unique_ptr<Task> make_task(const MissionTask& t, const WorldDescription& world) {
+std::unique_ptr<Task> make_task(const MissionTask& t, const WorldDescription& world, TeleopDevice* teleop_device) {
   switch (t.type) {
     case MissionTask::Type::DriveTo: {
       const double cruise = t.speed > 0.0 ? t.speed : world.rover.speed;
@@ -31,7 +31,11 @@ std::unique_ptr<Task> make_task(const MissionTask& t, const WorldDescription& wo
     case MissionTask::Type::ArmJoints: return std::make_unique<ArmJointsTask>(t.q);
     case MissionTask::Type::Reach: return std::make_unique<ReachTask>(t.point, t.tolerance, t.speed, world.rover.speed);
     case MissionTask::Type::Wait: return std::make_unique<WaitTask>(t.duration);
-    case MissionTask::Type::Teleop: return std::make_unique<TeleopTask>(t, world.path);
+    case MissionTask::Type::Teleop:
+      if (!teleop_device) return std::make_unique<TeleopTask>(t, world.path);
+      return std::make_unique<TeleopTask>(t, world.path, [teleop_device](const std::string& kind) {
+        return kind == "none" ? nullptr : std::make_unique<BorrowedTeleopDevice>(*teleop_device);
+      });
   }
   return std::make_unique<WaitTask>(0.0);
 }

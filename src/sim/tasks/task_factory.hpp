@@ -3,13 +3,17 @@
 
 #include <memory>
 
+#include "mobmanip/sim/teleop.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "task.hpp"
 
 namespace mobmanip::sim::tasks {
 
 /// The task a <mission> element describes, its defaults resolved from the world (the rover's speed).
-std::unique_ptr<Task> make_task(const MissionTask& task, const WorldDescription& world);
+/// `teleop_device`: the input of <teleop> tasks instead of a joystick or the terminal (device="none" still
+/// skips the task); null = TeleopDevice::open.
+std::unique_ptr<Task> make_task(const MissionTask& task, const WorldDescription& world,
+                                TeleopDevice* teleop_device = nullptr);
 
 /// The task's element name in a world file's <mission> ("drive_to", ...).
 const char* element_name(MissionTask::Type type);

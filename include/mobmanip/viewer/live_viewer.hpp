@@ -1,0 +1,146 @@
+#pragma once
+/// \file
+/// \brief `rover_sim --view`: the run shown live in a window, drawn by the off-screen renderer
+/// (render::Renderer) and put on screen as an image (X11, XPutImage), with the controls of viewer_input.hpp.
+///
+/// The viewer is the run's FrameSink: each frame() draws the poses and shows them, then holds the run
+/// (the physics waits in frame()) to pace it: real time times the time scale, or no wait as fast as
+/// possible; paused, it keeps drawing as the camera moves until resumed or stepped. Keys for a <teleop>
+/// task reach it through teleop_device() (RunOptions::teleop_device). One thread: the run's.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mobmanip/render/camera.hpp"
+#include "mobmanip/render/gl_context.hpp"
+#include "mobmanip/render/renderer.hpp"
+#include "mobmanip/sim/run.hpp"
+#include "mobmanip/sim/teleop.hpp"
+#include "mobmanip/sim/world.hpp"
+#include "mobmanip/viewer/viewer_input.hpp"
+
+namespace mobmanip::viewer {
+
+namespace detail {
+class X11Window;
+}
+
+class LiveViewer;
+
+/// What the viewer opens with.
+struct LiveViewerOptions {
+  render::RenderOptions render;  ///< the image: its width and height are the window's (default 1280 x 720)
+  /// The first camera: follow, free, chase, side, top, or the name of one of world_cameras.
+  std::string camera = "chase";
+  std::vector<sim::CameraSpec> world_cameras;  ///< the world's <camera> elements
+  std::string title = "rover_sim";             ///< the window title's first word
+  std::string screenshot_dir = ".";            ///< where the screenshot key writes view-NNNN.png
+  std::atomic<bool>* stop = nullptr;  ///< set when the window closes (Escape, the close button) or after max_frames
+  long max_frames = 0;                ///< > 0: close after this many frames
+  bool paused = false;                ///< start paused
+  bool real_time = true;              ///< false: as fast as possible
+  double time_scale = 1.0;            ///< simulated seconds per wall second
+  /// Called after each frame is shown (tests: send input, look at the viewer).
+  std::function<void(LiveViewer&)> on_frame;
+  /// One line per screenshot or renderer failure; null = stderr ("rover_sim: --view: ...").
+  std::function<void(const std::string&)> log;
+
+  LiveViewerOptions() {
+    render.width = 1280;
+    render.height = 720;
+  }
+};
+
+/// \brief The live viewer (a FrameSink).
+class LiveViewer : public sim::FrameSink {
+ public:
+  /// \brief Opens the window and the renderer.
+  /// \param[out] error "cannot open a window: WHY" (no DISPLAY, the display does not open, no TrueColor
+  /// visual) or "cannot start the renderer: WHY"; null is returned then.
+  static std::unique_ptr<LiveViewer> open(const LiveViewerOptions& options, std::string* error);
+  ~LiveViewer() override;
+  LiveViewer(const LiveViewer&) = delete;
+  LiveViewer& operator=(const LiveViewer&) = delete;
+
+  void begin(const sim::SceneDescription& scene) override;
+  void frame(const sim::ScenePoses& poses) override;
+  /// Closes the window; returns the frames shown.
+  int end() override;
+
+  /// The keys of a <teleop> task (pass it as RunOptions::teleop_device).
+  sim::TeleopDevice& teleop_device();
+  /// Queues an event as if the window had reported it (handled before the window's own).
+  void inject(const InputEvent& event);
+  /// The X window id (0 once closed).
+  unsigned long window_id() const;
+
+  const ViewerControls& controls() const { return controls_; }
+  const render::CameraView& view() const { return view_; }
+  const sim::ScenePoses& poses() const { return poses_; }
+  /// The image last shown: width * height * 3 bytes, RGB, top row first.
+  const std::vector<std::uint8_t>& image() const { return rgb_; }
+  const render::RenderOptions& render_options() const { return options_.render; }
+  /// The path of the last screenshot written (empty before the first).
+  const std::string& last_screenshot() const { return last_screenshot_; }
+  /// The heads-up line (also the window title): time, real-time factor, speed, clock, camera, margin.
+  std::string hud() const;
+  /// Frames shown and their timing: "N frames, F fps (median frame interval), draw D ms, present P ms".
+  std::string stats_line() const;
+  long frames() const { return frames_; }
+
+ private:
+  class Teleop;
+  using Clock = std::chrono::steady_clock;
+  LiveViewer(const LiveViewerOptions& options, std::unique_ptr<detail::X11Window> window,
+             std::unique_ptr<render::GlContext> context, std::unique_ptr<render::Renderer> renderer);
+
+  InputContext context() const;
+  void pump_events();
+  void anchor(double sim_time);
+  void wait_until_due(double sim_time);
+  void hold_while_paused();
+  void update_view();
+  void draw();
+  void screenshot();
+  void update_rates();
+  void log(const std::string& line) const;
+  void quit();
+
+  LiveViewerOptions options_;
+  std::unique_ptr<detail::X11Window> window_;
+  std::unique_ptr<render::GlContext> context_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<Teleop> teleop_;
+  ViewerControls controls_;
+  std::deque<InputEvent> injected_;
+  std::vector<render::CameraRig> rigs_;  // chase, side, top
+  render::CameraView view_;
+  sim::ScenePoses poses_;
+  std::vector<std::vector<Eigen::Vector3d>> hidden_lines_;  // the overlay lines while they are toggled off
+  std::vector<std::uint8_t> rgb_;
+  bool uploaded_ = false, quit_ = false;
+  long frames_ = 0;
+  int screenshots_ = 0;
+  std::string last_screenshot_;
+  // the clock: simulated time anchor_sim_ is due at anchor_wall_
+  Clock::time_point anchor_wall_;
+  double anchor_sim_ = 0.0;
+  bool anchored_ = false;
+  // the heads-up numbers
+  double speed_ = 0.0, rtf_ = 0.0;
+  double rate_sim_ = 0.0;
+  Clock::time_point rate_wall_, last_title_, last_shown_;
+  Eigen::Vector3d last_focus_ = Eigen::Vector3d::Zero();
+  double last_time_ = -1.0;
+  // timing, ms: draw (render + read back), present (convert + XPutImage), interval between shown frames
+  std::vector<double> draw_ms_, present_ms_, interval_ms_;
+  bool held_ = false;  // the last frame was held (paused): its interval does not count
+};
+
+}  // namespace mobmanip::viewer

@@ -1,0 +1,319 @@
+// The live viewer: the run's frames drawn by the off-screen renderer and shown in an X11 window, paced,
+// paused and stepped from the window's input (viewer_input.cpp decides what an event means).
+
+#include "mobmanip/viewer/live_viewer.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <utility>
+
+#include "mobmanip/render/png_io.hpp"
+#include "x11_window.hpp"
+
+namespace mobmanip::viewer {
+namespace {
+
+using Ms = std::chrono::duration<double, std::milli>;
+
+constexpr double kMaxLag = 0.25;  // s of wall time behind the clock before it re-anchors (no catch-up burst)
+constexpr auto kIdleSleep = std::chrono::milliseconds(5);
+constexpr double kTitleInterval = 0.25;  // s between title updates
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+double seconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+int start_camera(const LiveViewerOptions& o) {
+  const char* builtin[] = {"follow", "free", "chase", "side", "top"};
+  for (int i = 0; i < kCameraWorld; ++i)
+    if (o.camera == builtin[i]) return i;
+  for (std::size_t i = 0; i < o.world_cameras.size(); ++i)
+    if (o.world_cameras[i].name == o.camera) return kCameraWorld + static_cast<int>(i);
+  return kCameraChase;
+}
+
+}  // namespace
+
+/// The keys of a <teleop> task: what the window queued, applied as the terminal keyboard's are.
+class LiveViewer::Teleop : public sim::TeleopDevice {
+ public:
+  explicit Teleop(ViewerControls& controls) : controls_(controls) {}
+  void poll(sim::TeleopInput& input) override {
+    for (char key : controls_.teleop_keys) sim::apply_teleop_key(key, input);
+    controls_.teleop_keys.clear();
+    polled_ = true;
+  }
+  std::string name() const override { return "viewer keyboard"; }
+  // true when a task polled since the last call: keys go to it
+  bool take_polled() { return std::exchange(polled_, false); }
+  bool active = false;
+
+ private:
+  ViewerControls& controls_;
+  bool polled_ = false;
+};
+
+std::unique_ptr<LiveViewer> LiveViewer::open(const LiveViewerOptions& options, std::string* error) {
+  std::string why;
+  auto window = detail::X11Window::open(options.render.width, options.render.height, options.title, &why);
+  if (!window) {
+    *error = "cannot open a window: " + why;
+    return nullptr;
+  }
+  render::GlContextOptions gl;
+  gl.width = options.render.width;
+  gl.height = options.render.height;
+  auto context = render::create_offscreen_context(gl, &why);
+  std::unique_ptr<render::Renderer> renderer;
+  if (context) renderer = render::Renderer::create(*context, options.render, &why);
+  if (!renderer) {
+    *error = "cannot start the renderer: " + why;
+    return nullptr;
+  }
+  return std::unique_ptr<LiveViewer>(
+      new LiveViewer(options, std::move(window), std::move(context), std::move(renderer)));
+}
+
+LiveViewer::LiveViewer(const LiveViewerOptions& options, std::unique_ptr<detail::X11Window> window,
+                       std::unique_ptr<render::GlContext> context, std::unique_ptr<render::Renderer> renderer)
+    : options_(options),
+      window_(std::move(window)),
+      context_(std::move(context)),
+      renderer_(std::move(renderer)),
+      teleop_(std::make_unique<Teleop>(controls_)),
+      rgb_(static_cast<std::size_t>(options.render.width) * options.render.height * 3, 0) {
+  controls_.camera = start_camera(options);
+  controls_.paused = options.paused;
+  controls_.real_time = options.real_time;
+  controls_.time_scale = options.time_scale;
+  for (render::CameraMode mode : {render::CameraMode::kChase, render::CameraMode::kSide, render::CameraMode::kTop}) {
+    render::CameraOptions c;
+    c.mode = mode;
+    rigs_.emplace_back(c);
+  }
+}
+
+LiveViewer::~LiveViewer() = default;
+
+sim::TeleopDevice& LiveViewer::teleop_device() {
+  return *teleop_;
+}
+
+void LiveViewer::inject(const InputEvent& event) {
+  injected_.push_back(event);
+}
+
+unsigned long LiveViewer::window_id() const {
+  return window_ ? window_->id() : 0ul;
+}
+
+void LiveViewer::log(const std::string& line) const {
+  if (options_.log)
+    options_.log(line);
+  else
+    std::fprintf(stderr, "rover_sim: --view: %s\n", line.c_str());
+}
+
+void LiveViewer::begin(const sim::SceneDescription& scene) {
+  const render::RenderStatus status = renderer_->upload(scene);
+  uploaded_ = status == render::RenderStatus::kOk;
+  if (!uploaded_) log("the scene does not upload: " + renderer_->message());
+}
+
+InputContext LiveViewer::context() const {
+  InputContext c;
+  c.world_cameras = static_cast<int>(options_.world_cameras.size());
+  c.teleop = teleop_->active;
+  c.focus = poses_.focus;
+  c.view = view_;
+  return c;
+}
+
+void LiveViewer::quit() {
+  quit_ = true;
+  if (options_.stop) options_.stop->store(true);
+}
+
+void LiveViewer::pump_events() {
+  InputEvent e;
+  for (;;) {
+    if (!injected_.empty()) {
+      e = injected_.front();
+      injected_.pop_front();
+    } else if (!window_ || !window_->next_event(&e)) {
+      break;
+    }
+    handle_event(e, context(), controls_);
+  }
+  if (controls_.screenshot) screenshot();
+  if (controls_.quit && !quit_) quit();
+  if (controls_.clock_changed) anchor(poses_.time);
+}
+
+void LiveViewer::anchor(double sim_time) {
+  anchor_wall_ = Clock::now();
+  anchor_sim_ = sim_time;
+  anchored_ = true;
+  controls_.clock_changed = false;
+}
+
+void LiveViewer::wait_until_due(double sim_time) {
+  if (!anchored_ || sim_time < anchor_sim_) anchor(sim_time);
+  for (;;) {
+    pump_events();
+    if (quit_ || !controls_.real_time || controls_.paused) return;
+    const auto due = anchor_wall_ + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>((sim_time - anchor_sim_) / controls_.time_scale));
+    const auto now = Clock::now();
+    if (now >= due) {
+      if (seconds(now - due) > kMaxLag) anchor(sim_time);  // behind: keep going from here, no burst
+      return;
+    }
+    if (controls_.view_changed) draw();  // the camera moves between slow-motion frames
+    std::this_thread::sleep_for(std::min<Clock::duration>(due - now, kIdleSleep));
+  }
+}
+
+void LiveViewer::hold_while_paused() {
+  pump_events();  // a pause asked for while this frame was drawn holds it
+  while (controls_.paused && !quit_) {
+    held_ = true;
+    if (controls_.steps > 0) {
+      --controls_.steps;
+      return;
+    }
+    if (controls_.view_changed) draw();
+    std::this_thread::sleep_for(kIdleSleep);
+    pump_events();
+  }
+}
+
+void LiveViewer::update_view() {
+  const int cam = controls_.camera;
+  if (cam == kCameraFollow) {
+    view_ = controls_.orbit.view(poses_.focus);
+  } else if (cam == kCameraFree) {
+    view_ = controls_.orbit.view(Eigen::Vector3d::Zero());
+  } else if (cam < kCameraWorld) {  // smoothed in simulated time: a redraw at the same time does not move it
+    view_ = rigs_[static_cast<std::size_t>(cam - kCameraChase)].update(poses_);
+  } else {
+    const sim::CameraSpec& c = options_.world_cameras[static_cast<std::size_t>(cam - kCameraWorld)];
+    view_ = render::CameraView{};
+    view_.eye = c.eye;
+    view_.target = c.target;
+    view_.fov_y = c.fov_deg * kDegToRad;
+  }
+}
+
+void LiveViewer::draw() {
+  controls_.view_changed = false;
+  if (!uploaded_ || !window_) return;
+  update_view();
+  const auto t0 = Clock::now();
+  if (!controls_.overlays) std::swap(poses_.overlay_lines, hidden_lines_);
+  renderer_->render(poses_, view_);
+  if (!controls_.overlays) std::swap(poses_.overlay_lines, hidden_lines_);
+  renderer_->read_rgb(rgb_.data());
+  const auto t1 = Clock::now();
+  window_->present(rgb_.data());
+  draw_ms_.push_back(Ms(t1 - t0).count());
+  present_ms_.push_back(Ms(Clock::now() - t1).count());
+}
+
+void LiveViewer::update_rates() {
+  const auto now = Clock::now();
+  if (last_time_ >= 0.0 && poses_.time > last_time_)
+    speed_ = (poses_.focus - last_focus_).head<2>().norm() / (poses_.time - last_time_);
+  last_focus_ = poses_.focus;
+  last_time_ = poses_.time;
+  if (frames_ == 0) {
+    rate_wall_ = last_title_ = now;
+    rate_sim_ = poses_.time;
+  }
+  if (seconds(now - last_title_) < kTitleInterval) return;
+  rtf_ = (poses_.time - rate_sim_) / seconds(now - rate_wall_);
+  rate_wall_ = last_title_ = now;
+  rate_sim_ = poses_.time;
+  window_->set_title(hud());
+}
+
+void LiveViewer::frame(const sim::ScenePoses& poses) {
+  if (quit_) return;
+  teleop_->active = teleop_->take_polled();
+  poses_ = poses;
+  wait_until_due(poses.time);
+  if (quit_) return;
+  const auto now = Clock::now();
+  if (frames_ > 0 && !held_) interval_ms_.push_back(Ms(now - last_shown_).count());
+  last_shown_ = now;
+  held_ = false;
+  draw();
+  update_rates();
+  ++frames_;
+  if (options_.on_frame) options_.on_frame(*this);
+  if (options_.max_frames > 0 && frames_ >= options_.max_frames) {
+    quit();
+    return;
+  }
+  hold_while_paused();
+}
+
+int LiveViewer::end() {
+  window_.reset();
+  return 0;  // frames shown are not frames written
+}
+
+void LiveViewer::screenshot() {
+  controls_.screenshot = false;
+  if (frames_ == 0) return;
+  mkdir(options_.screenshot_dir.c_str(), 0755);  // an existing folder is fine; a failure shows below
+  std::string path;
+  struct stat st {};
+  do {
+    char name[32];
+    std::snprintf(name, sizeof name, "/view-%04d.png", ++screenshots_);
+    path = options_.screenshot_dir + name;
+  } while (stat(path.c_str(), &st) == 0);
+  std::string error;
+  if (render::write_png(path, options_.render.width, options_.render.height, rgb_.data(), 6, &error) !=
+      render::RenderStatus::kOk) {
+    log("screenshot: " + error);
+    return;
+  }
+  last_screenshot_ = path;
+  log("screenshot " + path);
+}
+
+std::string LiveViewer::hud() const {
+  char text[256];
+  const char* clock = controls_.paused ? "paused" : !controls_.real_time ? "fast" : "real time";
+  char margin[32] = "-";
+  if (!std::isnan(poses_.stability_margin))
+    std::snprintf(margin, sizeof margin, "%.0f deg", poses_.stability_margin / kDegToRad);
+  std::snprintf(text, sizeof text, "%s | t %.1f s | %s x%g | rtf %.2f | %.2f m/s | %s camera | margin %s",
+                options_.title.c_str(), poses_.time, clock, controls_.time_scale, rtf_, speed_,
+                camera_slot_name(controls_.camera), margin);
+  return text;
+}
+
+std::string LiveViewer::stats_line() const {
+  char text[192];
+  const double interval = median(interval_ms_);
+  std::snprintf(text, sizeof text,
+                "%ld frames, %.1f fps (median frame interval %.1f ms), draw %.1f ms, present %.1f ms", frames_,
+                interval > 0.0 ? 1000.0 / interval : 0.0, interval, median(draw_ms_), median(present_ms_));
+  return text;
+}
+
+}  // namespace mobmanip::viewer
