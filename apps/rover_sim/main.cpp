@@ -91,6 +91,8 @@ const char* kUsage =
     "  --view-speed X        simulated seconds per wall second in the window (default 1: real time;\n"
     "                        0: as fast as possible)\n"
     "  --view-paused         start the window paused (p resumes, n steps one frame)\n"
+    "  --view-scale S        draw S times the window's size, shown enlarged (0.25 .. 1, default 1): for a\n"
+    "                        software rasteriser that cannot fill the window at 30 frames per second\n"
     "  --view-frames N       close the window, ending the run, after N frames\n"
     "  --screenshots DIR     where the window's screenshot key (F12) writes view-NNNN.png (default .)\n"
     "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
@@ -119,7 +121,7 @@ struct Args {
   bool size_given = false;  // --width or --height
   // --view and its options
   bool view = false, view_paused = false;
-  double view_speed = 1.0;
+  double view_speed = 1.0, view_scale = 1.0;
   long view_frames = 0;
   std::string screenshots = ".";
 };
@@ -207,6 +209,8 @@ const ValueOption kValueOptions[] = {
        if (a.view_speed > 0.0 && a.view_speed < 1.0 / 16.0)
          throw InputError("option " + o + ": " + v + " is below 1/16 (0 means as fast as possible)");
      }},
+    {"--view-scale",
+     [](Args& a, const std::string& o, const std::string& v) { a.view_scale = parse_number(o, v, 0.25, 1.0); }},
     {"--view-frames",
      [](Args& a, const std::string& o, const std::string& v) { a.view_frames = parse_integer(o, v, 1, 1000000000); }},
     {"--screenshots",
@@ -369,6 +373,7 @@ void make_viewer(Args& a, FrameSinks& s) {
   o.paused = a.view_paused;
   o.real_time = a.view_speed > 0.0;
   o.time_scale = a.view_speed > 0.0 ? a.view_speed : 1.0;
+  o.render_scale = a.view_scale;
   std::string error;
   s.viewer = mobmanip::viewer::LiveViewer::open(o, &error);
   if (!s.viewer) throw InputError("--view: " + error);

@@ -66,17 +66,21 @@ class LiveViewer::Teleop : public sim::TeleopDevice {
 
 std::unique_ptr<LiveViewer> LiveViewer::open(const LiveViewerOptions& options, std::string* error) {
   std::string why;
+  render::RenderOptions drawn = options.render;
+  const double scale = std::clamp(options.render_scale, 0.25, 1.0);
+  drawn.width = std::max(16, static_cast<int>(std::lround(scale * options.render.width)));
+  drawn.height = std::max(16, static_cast<int>(std::lround(scale * options.render.height)));
   auto window = detail::X11Window::open(options.render.width, options.render.height, options.title, &why);
   if (!window) {
     *error = "cannot open a window: " + why;
     return nullptr;
   }
   render::GlContextOptions gl;
-  gl.width = options.render.width;
-  gl.height = options.render.height;
+  gl.width = drawn.width;
+  gl.height = drawn.height;
   auto context = render::create_offscreen_context(gl, &why);
   std::unique_ptr<render::Renderer> renderer;
-  if (context) renderer = render::Renderer::create(*context, options.render, &why);
+  if (context) renderer = render::Renderer::create(*context, drawn, &why);
   if (!renderer) {
     *error = "cannot start the renderer: " + why;
     return nullptr;
@@ -92,7 +96,7 @@ LiveViewer::LiveViewer(const LiveViewerOptions& options, std::unique_ptr<detail:
       context_(std::move(context)),
       renderer_(std::move(renderer)),
       teleop_(std::make_unique<Teleop>(controls_)),
-      rgb_(static_cast<std::size_t>(options.render.width) * options.render.height * 3, 0) {
+      rgb_(static_cast<std::size_t>(renderer_->options().width) * renderer_->options().height * 3, 0) {
   controls_.camera = start_camera(options);
   controls_.paused = options.paused;
   controls_.real_time = options.real_time;
@@ -168,17 +172,20 @@ void LiveViewer::anchor(double sim_time) {
   controls_.clock_changed = false;
 }
 
-void LiveViewer::wait_until_due(double sim_time) {
+bool LiveViewer::wait_until_due(double sim_time) {
   if (!anchored_ || sim_time < anchor_sim_) anchor(sim_time);
+  const double period = last_received_ >= 0.0 ? (sim_time - last_received_) / controls_.time_scale : 0.0;
+  last_received_ = sim_time;
   for (;;) {
     pump_events();
-    if (quit_ || !controls_.real_time || controls_.paused) return;
+    if (quit_ || !controls_.real_time || controls_.paused) return true;
     const auto due = anchor_wall_ + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>((sim_time - anchor_sim_) / controls_.time_scale));
     const auto now = Clock::now();
     if (now >= due) {
-      if (seconds(now - due) > kMaxLag) anchor(sim_time);  // behind: keep going from here, no burst
-      return;
+      const double late = seconds(now - due);
+      if (late > kMaxLag) anchor(sim_time);  // far behind: keep going from here, no burst
+      return late <= period;
     }
     if (controls_.view_changed) draw();  // the camera moves between slow-motion frames
     std::this_thread::sleep_for(std::min<Clock::duration>(due - now, kIdleSleep));
@@ -226,7 +233,7 @@ void LiveViewer::draw() {
   if (!controls_.overlays) std::swap(poses_.overlay_lines, hidden_lines_);
   renderer_->read_rgb(rgb_.data());
   const auto t1 = Clock::now();
-  window_->present(rgb_.data());
+  window_->present(rgb_.data(), render_options().width, render_options().height);
   draw_ms_.push_back(Ms(t1 - t0).count());
   present_ms_.push_back(Ms(Clock::now() - t1).count());
 }
@@ -252,7 +259,10 @@ void LiveViewer::frame(const sim::ScenePoses& poses) {
   if (quit_) return;
   teleop_->active = teleop_->take_polled();
   poses_ = poses;
-  wait_until_due(poses.time);
+  if (!wait_until_due(poses.time)) {
+    ++dropped_;
+    return;
+  }
   if (quit_) return;
   const auto now = Clock::now();
   if (frames_ > 0 && !held_) interval_ms_.push_back(Ms(now - last_shown_).count());
@@ -286,7 +296,7 @@ void LiveViewer::screenshot() {
     path = options_.screenshot_dir + name;
   } while (stat(path.c_str(), &st) == 0);
   std::string error;
-  if (render::write_png(path, options_.render.width, options_.render.height, rgb_.data(), 6, &error) !=
+  if (render::write_png(path, render_options().width, render_options().height, rgb_.data(), 6, &error) !=
       render::RenderStatus::kOk) {
     log("screenshot: " + error);
     return;
@@ -311,8 +321,9 @@ std::string LiveViewer::stats_line() const {
   char text[192];
   const double interval = median(interval_ms_);
   std::snprintf(text, sizeof text,
-                "%ld frames, %.1f fps (median frame interval %.1f ms), draw %.1f ms, present %.1f ms", frames_,
-                interval > 0.0 ? 1000.0 / interval : 0.0, interval, median(draw_ms_), median(present_ms_));
+                "%ld frames (%ld dropped), %.1f fps (median frame interval %.1f ms), draw %.1f ms, present %.1f ms",
+                frames_, dropped_, interval > 0.0 ? 1000.0 / interval : 0.0, interval, median(draw_ms_),
+                median(present_ms_));
   return text;
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 namespace mobmanip::viewer::detail {
 namespace {
@@ -57,6 +58,7 @@ struct X11Window::Impl {
   Atom delete_atom = 0;
   int width = 0, height = 0;
   int shift[3] = {}, bits[3] = {};
+  std::vector<int> column;  // the source column of each window column
 
   ~Impl() {
     if (image) XDestroyImage(image);  // frees its pixels (malloc'd below)
@@ -123,16 +125,23 @@ struct X11Window::Impl {
 
   void put() {
     XPutImage(display, window, gc, image, 0, 0, 0, 0, static_cast<unsigned>(width), static_cast<unsigned>(height));
-    XFlush(display);
+    XSync(display, False);  // on screen before the run goes on (and before another client reads the window)
   }
 
-  void fill(const std::uint8_t* rgb) {
+  // the image into the window's pixels: each window pixel takes the source pixel under its centre
+  void fill(const std::uint8_t* rgb, int src_width, int src_height) {
     auto* out = reinterpret_cast<std::uint32_t*>(image->data);
-    const std::size_t n = static_cast<std::size_t>(width) * height;
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t pixel = 0;
-      for (int c = 0; c < 3; ++c) pixel |= (static_cast<std::uint32_t>(rgb[3 * i + c]) >> (8 - bits[c])) << shift[c];
-      out[i] = pixel;
+    column.resize(static_cast<std::size_t>(width));
+    for (int x = 0; x < width; ++x) column[static_cast<std::size_t>(x)] = (2 * x + 1) * src_width / (2 * width);
+    for (int y = 0; y < height; ++y) {
+      const std::uint8_t* row = rgb + static_cast<std::size_t>((2 * y + 1) * src_height / (2 * height)) * src_width * 3;
+      std::uint32_t* line = out + static_cast<std::size_t>(y) * width;
+      for (int x = 0; x < width; ++x) {
+        const std::uint8_t* p = row + 3 * column[static_cast<std::size_t>(x)];
+        std::uint32_t pixel = 0;
+        for (int c = 0; c < 3; ++c) pixel |= (static_cast<std::uint32_t>(p[c]) >> (8 - bits[c])) << shift[c];
+        line[x] = pixel;
+      }
     }
   }
 };
@@ -158,8 +167,8 @@ std::unique_ptr<X11Window> X11Window::open(int width, int height, const std::str
   return std::unique_ptr<X11Window>(new X11Window(std::move(impl)));
 }
 
-void X11Window::present(const std::uint8_t* rgb) {
-  impl_->fill(rgb);
+void X11Window::present(const std::uint8_t* rgb, int width, int height) {
+  impl_->fill(rgb, width, height);
   impl_->put();
 }
 

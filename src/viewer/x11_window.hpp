@@ -20,8 +20,8 @@ class X11Window {
   X11Window(const X11Window&) = delete;
   X11Window& operator=(const X11Window&) = delete;
 
-  /// Shows width x height packed RGB8 pixels, top row first.
-  void present(const std::uint8_t* rgb);
+  /// Shows a width x height image of packed RGB8 pixels, top row first, scaled to the window (nearest pixel).
+  void present(const std::uint8_t* rgb, int width, int height);
   /// The next pending event, false when there is none (never blocks).
   bool next_event(InputEvent* event);
   void set_title(const std::string& title);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 // Xlib after gtest: its macros (None, Bool) would clash with gtest's names
 #include <X11/Xlib.h>
+#include <X11/Xutil.h>
 #include <X11/keysym.h>
 
 #include <chrono>
@@ -168,7 +169,53 @@ TEST_F(LiveViewerTest, DrawsTheRunAndClosesAfterItsFrames) {
   auto at = [&](int x, int y, int c) { return rgb[(static_cast<std::size_t>(y) * w + x) * 3 + c]; };
   EXPECT_GT(at(w / 2, 2, 2), at(w / 2, 2, 0));  // sky: blue over red
   EXPECT_NE(at(w / 2, 2, 2), at(w / 2, h - 3, 2));
-  EXPECT_NE(viewer->stats_line().find("6 frames"), std::string::npos) << viewer->stats_line();
+  EXPECT_EQ(viewer->stats_line().find("6 frames (0 dropped), "), 0u) << viewer->stats_line();
+}
+
+// what another client reads from the window: 0xRRGGBB per pixel (the display's TrueColor masks)
+std::vector<unsigned long> window_pixels(unsigned long window, int width, int height) {
+  Display* d = XOpenDisplay(nullptr);
+  std::vector<unsigned long> out;
+  XImage* image =
+      XGetImage(d, window, 0, 0, static_cast<unsigned>(width), static_cast<unsigned>(height), AllPlanes, ZPixmap);
+  if (image) {
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) out.push_back(XGetPixel(image, x, y) & 0xffffffu);
+    XDestroyImage(image);
+  }
+  XCloseDisplay(d);
+  return out;
+}
+
+TEST_F(LiveViewerTest, WindowShowsTheImageEnlargedByTheRenderScale) {
+  for (const double scale : {1.0, 0.5}) {
+    options_.render_scale = scale;
+    options_.max_frames = 3;
+    std::vector<unsigned long> shown;
+    std::vector<std::uint8_t> drawn;
+    options_.on_frame = [&](LiveViewer& v) {
+      shown = window_pixels(v.window_id(), options_.render.width, options_.render.height);
+      drawn = v.image();
+    };
+    auto viewer = open();
+    ASSERT_TRUE(viewer);
+    run("flat.world", 10.0, *viewer);
+    const int w = viewer->render_options().width, h = viewer->render_options().height;
+    ASSERT_EQ(w, static_cast<int>(scale * options_.render.width));
+    ASSERT_EQ(h, static_cast<int>(scale * options_.render.height));
+    ASSERT_EQ(shown.size(), static_cast<std::size_t>(options_.render.width) * options_.render.height);
+    ASSERT_EQ(drawn.size(), static_cast<std::size_t>(w) * h * 3);
+    long differ = 0;
+    for (int y = 0; y < options_.render.height; ++y)
+      for (int x = 0; x < options_.render.width; ++x) {
+        const std::size_t s = (static_cast<std::size_t>(y * h / options_.render.height) * w +
+                               static_cast<std::size_t>(x * w / options_.render.width)) *
+                              3;
+        const unsigned long rgb = (drawn[s] << 16) | (drawn[s + 1] << 8) | drawn[s + 2];
+        differ += shown[static_cast<std::size_t>(y) * options_.render.width + x] != rgb;
+      }
+    EXPECT_EQ(differ, 0) << "scale " << scale;
+  }
 }
 
 TEST_F(LiveViewerTest, MouseDragSentThroughXOrbitsTheCamera) {
@@ -222,8 +269,8 @@ TEST_F(LiveViewerTest, PauseStopsTheClockAndStepAdvancesOneFrame) {
   };
   const double frame = shown[1].sim_time - shown[0].sim_time;
   EXPECT_NEAR(frame, 0.033, 1e-9);  // a frame every round(1 / (30 fps * 1 ms)) = 33 steps
-  EXPECT_GE(wall(4, 5), 0.35);                                      // frame 6 waited for the step key
-  EXPECT_GE(wall(5, 6), 0.3);                                       // frame 7 for the resume key
+  EXPECT_GE(wall(4, 5), 0.35);      // frame 6 waited for the step key
+  EXPECT_GE(wall(5, 6), 0.3);       // frame 7 for the resume key
   EXPECT_NEAR(shown[5].sim_time - shown[4].sim_time, frame, 1e-9);  // the clock stood still meanwhile
   EXPECT_NEAR(shown[6].sim_time - shown[5].sim_time, frame, 1e-9);
   EXPECT_FALSE(viewer->controls().paused);  // running again to the last frame

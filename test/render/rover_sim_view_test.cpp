@@ -44,8 +44,8 @@ TEST(RoverSimView, WithoutADisplayOneLineAndExit2) {
 }
 
 TEST(RoverSimView, BadViewOptionsAreExit2) {
-  for (const char* bad :
-       {"--view-speed 9", "--view-speed 0.01", "--view-speed x", "--view-frames 0", "--screenshots ''"}) {
+  for (const char* bad : {"--view-speed 9", "--view-speed 0.01", "--view-speed x", "--view-frames 0",
+                          "--view-scale 0.1", "--screenshots ''"}) {
     const Result r = rover_sim("env -u DISPLAY", kWorld + " --view " + bad);
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_EQ(r.err.find("rover_sim: option --"), 0u) << bad << ": " << r.err;
@@ -62,7 +62,7 @@ TEST(RoverSimView, ShowsTheRunAndEndsWithItsFrameTimes) {
                 kWorld + " --view --view-speed 0 --width 320 --height 240 --duration 1 --summary " + summary);
   EXPECT_EQ(r.status, 0) << r.err;
   // 1 s at 30 frames per second: frames at t = 0 .. 1 s
-  EXPECT_NE(r.err.find("rover_sim: --view: 31 frames,"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rover_sim: --view: 31 frames (0 dropped),"), std::string::npos) << r.err;
   std::ifstream in(summary);
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("\"interrupted\": false"), std::string::npos) << json;
@@ -78,7 +78,7 @@ TEST(RoverSimView, ViewFramesClosesTheWindowAndEndsTheRun) {
                                  " --summary " +
                                  summary);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("rover_sim: --view: 4 frames,"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rover_sim: --view: 4 frames (0 dropped),"), std::string::npos) << r.err;
   std::ifstream in(summary);
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;

@@ -36,6 +36,9 @@ class LiveViewer;
 /// What the viewer opens with.
 struct LiveViewerOptions {
   render::RenderOptions render;  ///< the image: its width and height are the window's (default 1280 x 720)
+  /// The renderer draws render_scale times the window's size, shown enlarged (0.25 .. 1): a quarter of the
+  /// pixels at 0.5, for a software rasteriser that cannot fill the whole window at the frame rate.
+  double render_scale = 1.0;
   /// The first camera: follow, free, chase, side, top, or the name of one of world_cameras.
   std::string camera = "chase";
   std::vector<sim::CameraSpec> world_cameras;  ///< the world's <camera> elements
@@ -57,7 +60,8 @@ struct LiveViewerOptions {
   }
 };
 
-/// \brief The live viewer (a FrameSink).
+/// \brief The live viewer (a FrameSink). Paced in real time, a frame that comes later than one frame
+/// period after its time is not drawn (counted as dropped): the physics keeps its pace when drawing cannot.
 class LiveViewer : public sim::FrameSink {
  public:
   /// \brief Opens the window and the renderer.
@@ -83,14 +87,15 @@ class LiveViewer : public sim::FrameSink {
   const ViewerControls& controls() const { return controls_; }
   const render::CameraView& view() const { return view_; }
   const sim::ScenePoses& poses() const { return poses_; }
-  /// The image last shown: width * height * 3 bytes, RGB, top row first.
+  /// The image last drawn: render_options() width * height * 3 bytes, RGB, top row first.
   const std::vector<std::uint8_t>& image() const { return rgb_; }
-  const render::RenderOptions& render_options() const { return options_.render; }
+  /// The renderer's options: its width and height are the window's times render_scale.
+  const render::RenderOptions& render_options() const { return renderer_->options(); }
   /// The path of the last screenshot written (empty before the first).
   const std::string& last_screenshot() const { return last_screenshot_; }
   /// The heads-up line (also the window title): time, real-time factor, speed, clock, camera, margin.
   std::string hud() const;
-  /// Frames shown and their timing: "N frames, F fps (median frame interval), draw D ms, present P ms".
+  /// Frames shown and their timing: "N frames (K dropped), F fps (median frame interval), draw D ms, present P ms".
   std::string stats_line() const;
   long frames() const { return frames_; }
 
@@ -103,7 +108,8 @@ class LiveViewer : public sim::FrameSink {
   InputContext context() const;
   void pump_events();
   void anchor(double sim_time);
-  void wait_until_due(double sim_time);
+  /// Waits for the frame's time (pumping events); false when it is over a frame period late (drop it).
+  bool wait_until_due(double sim_time);
   void hold_while_paused();
   void update_view();
   void draw();
@@ -125,7 +131,8 @@ class LiveViewer : public sim::FrameSink {
   std::vector<std::vector<Eigen::Vector3d>> hidden_lines_;  // the overlay lines while they are toggled off
   std::vector<std::uint8_t> rgb_;
   bool uploaded_ = false, quit_ = false;
-  long frames_ = 0;
+  long frames_ = 0, dropped_ = 0;
+  double last_received_ = -1.0;  // s, the time of the previous frame the run sent
   int screenshots_ = 0;
   std::string last_screenshot_;
   // the clock: simulated time anchor_sim_ is due at anchor_wall_
