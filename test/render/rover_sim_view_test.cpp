@@ -17,18 +17,24 @@ namespace {
 
 struct Result {
   int status = -1;
-  std::string err;
+  std::string out, err;
 };
 
-// runs rover_sim with `args` (shell words) under `env` (e.g. "env -u DISPLAY"), stderr captured
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// runs rover_sim with `args` (shell words) under `env` (e.g. "env -u DISPLAY"), stdout and stderr captured
 Result rover_sim(const std::string& env, const std::string& args) {
+  const std::string out_path = ::testing::TempDir() + "rover_sim_view_out.txt";
   const std::string err_path = ::testing::TempDir() + "rover_sim_view_err.txt";
-  const std::string command = env + " " + ROVER_SIM_EXE + " " + args + " >/dev/null 2>" + err_path;
+  const std::string command = env + " " + ROVER_SIM_EXE + " " + args + " >" + out_path + " 2>" + err_path;
   Result r;
   const int raw = std::system(command.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
   return r;
 }
 
@@ -41,6 +47,15 @@ TEST(RoverSimView, WithoutADisplayOneLineAndExit2) {
   r = rover_sim("env DISPLAY=:987", kWorld + " --view --duration 1");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "rover_sim: --view: cannot open a window: cannot open display ':987'\n");
+}
+
+TEST(RoverSimView, HelpListsTheViewOptions) {
+  const Result r = rover_sim("env -u DISPLAY", "--help");
+  EXPECT_EQ(r.status, 0);
+  const std::string& help = r.out;
+  for (const char* option :
+       {"--view ", "--view-speed X", "--view-paused", "--view-frames N", "--view-scale S", "--screenshots DIR"})
+    EXPECT_NE(help.find(option), std::string::npos) << option;
 }
 
 TEST(RoverSimView, BadViewOptionsAreExit2) {
@@ -63,8 +78,7 @@ TEST(RoverSimView, ShowsTheRunAndEndsWithItsFrameTimes) {
   EXPECT_EQ(r.status, 0) << r.err;
   // 1 s at 30 frames per second: frames at t = 0 .. 1 s
   EXPECT_NE(r.err.find("rover_sim: --view: 31 frames (0 dropped),"), std::string::npos) << r.err;
-  std::ifstream in(summary);
-  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string json = read_file(summary);
   EXPECT_NE(json.find("\"interrupted\": false"), std::string::npos) << json;
 }
 
@@ -79,8 +93,7 @@ TEST(RoverSimView, ViewFramesClosesTheWindowAndEndsTheRun) {
                                  summary);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("rover_sim: --view: 4 frames (0 dropped),"), std::string::npos) << r.err;
-  std::ifstream in(summary);
-  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string json = read_file(summary);
   EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
 }
 
