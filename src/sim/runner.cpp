@@ -159,6 +159,18 @@ void select_world_camera(const std::string& world_path, FrameOutputOptions& r) {
 
 namespace {
 
+// the wheels in contact, their contact points and forces, and the centre of mass (for the viewer's overlays)
+void fill_support(const RoverState& s, ScenePoses& poses) {
+  poses.contact_points.clear();
+  poses.contact_forces.clear();
+  for (std::size_t i = 0; i < s.wheel_contact.size(); ++i) {
+    if (!s.wheel_contact[i]) continue;
+    poses.contact_points.push_back(s.wheel_ground[i]);
+    poses.contact_forces.push_back(s.wheel_contact_force[i]);
+  }
+  poses.centre_of_mass = s.com;
+}
+
 // A run's files, all opened before it starts under temporary names: a bad path fails before the run, a
 // killed run leaves no torn file.
 struct RunOutputs {
@@ -250,6 +262,7 @@ RunSummary run_simulation(const RunOptions& opt) {
       poses.roll = s.roll;
       poses.pitch = s.pitch;
       poses.stability_margin = margin;
+      fill_support(s, poses);
       opt.frame_sink->frame(poses);
     }
   };

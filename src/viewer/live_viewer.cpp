@@ -228,9 +228,14 @@ void LiveViewer::draw() {
   if (!uploaded_ || !window_) return;
   update_view();
   const auto t0 = Clock::now();
-  if (!controls_.overlays) std::swap(poses_.overlay_lines, hidden_lines_);
-  renderer_->render(poses_, view_);
-  if (!controls_.overlays) std::swap(poses_.overlay_lines, hidden_lines_);
+  drawn_ = poses_;
+  if (!controls_.overlays) {
+    drawn_.overlay_lines.clear();
+    drawn_.overlay_rgb.clear();
+  }
+  add_support_overlays(poses_, controls_.support, renderer_->options().overlay_rgb, drawn_.overlay_lines,
+                       drawn_.overlay_rgb);
+  renderer_->render(drawn_, view_);
   renderer_->read_rgb(rgb_.data());
   const auto t1 = Clock::now();
   window_->present(rgb_.data(), render_options().width, render_options().height);

@@ -76,6 +76,12 @@ void next_camera(const InputContext& ctx, ViewerControls& c) {
   c.view_changed = true;
 }
 
+bool toggle(bool& overlay, ViewerControls& c) {
+  overlay = !overlay;
+  c.view_changed = true;
+  return true;
+}
+
 void set_clock(ViewerControls& c) {
   c.clock_changed = true;
 }
@@ -112,10 +118,10 @@ bool viewer_key(int key, const InputContext& ctx, ViewerControls& c) {
       c.orbit = OrbitCamera{};
       c.view_changed = true;
       return true;
-    case '1':
-      c.overlays = !c.overlays;
-      c.view_changed = true;
-      return true;
+    case '1': return toggle(c.overlays, c);
+    case '2': return toggle(c.support.contacts, c);
+    case '3': return toggle(c.support.support, c);
+    case '4': return toggle(c.support.com, c);
     case kKeyF12:
     case kKeyPrint: c.screenshot = true; return true;
     case kKeyEscape: c.quit = true; return true;

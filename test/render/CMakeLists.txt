@@ -51,6 +51,7 @@ endif()
 if(TARGET mobmanip_viewer)
   find_package(X11 REQUIRED)  # the tests send input from a connection of their own
   mobmanip_add_test(viewer_input_test LIBS mobmanip::viewer LABEL render)
+  mobmanip_add_test(support_overlays_test LIBS mobmanip::viewer LABEL render)
   mobmanip_add_test(live_viewer_test LIBS mobmanip::viewer X11::X11 LABEL render)
   if(TARGET rover_sim)
     mobmanip_add_test(rover_sim_view_test LIBS X11::X11 LABEL render)

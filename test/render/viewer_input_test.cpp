@@ -189,6 +189,16 @@ TEST(ViewerInput, TogglesScreenshotAndQuit) {
   EXPECT_FALSE(c.overlays);
   handle_event(Ev::key_press('1'), ctx, c);
   EXPECT_TRUE(c.overlays);
+  EXPECT_FALSE(c.support.contacts || c.support.support || c.support.com);  // off at first
+  handle_event(Ev::key_press('2'), ctx, c);
+  EXPECT_TRUE(c.support.contacts);
+  handle_event(Ev::key_press('3'), ctx, c);
+  EXPECT_TRUE(c.support.support);
+  handle_event(Ev::key_press('4'), ctx, c);
+  EXPECT_TRUE(c.support.com);
+  handle_event(Ev::key_press('3'), ctx, c);
+  EXPECT_FALSE(c.support.support);
+  EXPECT_TRUE(c.support.contacts && c.support.com);
   handle_event(Ev::key_press(kKeyF12), ctx, c);
   EXPECT_TRUE(c.screenshot);
   EXPECT_FALSE(c.quit);

@@ -80,6 +80,11 @@ struct ScenePoses {
   /// value); NaN when whoever filled these poses does not know them
   double roll = std::numeric_limits<double>::quiet_NaN(), pitch = std::numeric_limits<double>::quiet_NaN();
   double stability_margin = std::numeric_limits<double>::quiet_NaN();
+  /// The rover's support (the live viewer's overlays), empty / NaN when whoever filled these poses does not
+  /// know it: each wheel in contact, its last contact point (m, world) and the ground's force on it (N,
+  /// world), in the same order; the whole rover's centre of mass (m, world).
+  std::vector<Eigen::Vector3d> contact_points, contact_forces;
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 }  // namespace mobmanip::sim

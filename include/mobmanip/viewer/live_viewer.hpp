@@ -128,7 +128,7 @@ class LiveViewer : public sim::FrameSink {
   std::vector<render::CameraRig> rigs_;  // chase, side, top
   render::CameraView view_;
   sim::ScenePoses poses_;
-  std::vector<std::vector<Eigen::Vector3d>> hidden_lines_;  // the overlay lines while they are toggled off
+  sim::ScenePoses drawn_;  // poses_ with the overlays the controls ask for
   std::vector<std::uint8_t> rgb_;
   bool uploaded_ = false, quit_ = false;
   long frames_ = 0, dropped_ = 0;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "mobmanip/render/camera.hpp"
+#include "mobmanip/viewer/support_overlays.hpp"
 
 namespace mobmanip::viewer {
 
@@ -79,6 +80,7 @@ struct ViewerControls {
 
   // the rest
   bool overlays = true;     ///< the mission's overlay lines (the planned ICR arc, the arm's target line)
+  SupportOverlays support;  ///< contacts and forces, the support polygon, the centre of mass
   bool screenshot = false;  ///< a screenshot was asked for (the viewer clears it)
   bool quit = false;        ///< the window closed or Escape
   std::string teleop_keys;  ///< bytes for the teleop task (TeleopDevice key codes: arrows are 'A'..'D')
@@ -100,8 +102,9 @@ struct InputContext {
 /// \brief Applies one event to the controls.
 ///
 /// Keys: p pause / resume, n one frame (pauses first), - / = slower / faster (halve / double the time
-/// scale), f real time / as fast as possible, c the next camera, r the follow camera reset, 1 the overlay
-/// lines, F12 or Print a screenshot, Escape quit. With a teleop task: w s a d, the arrows, space, i k j l
+/// scale), f real time / as fast as possible, c the next camera, r the follow camera reset, 1 the mission's
+/// overlay lines, 2 the contacts and their forces, 3 the support polygon, 4 the centre of mass, F12 or
+/// Print a screenshot, Escape quit. With a teleop task: w s a d, the arrows, space, i k j l
 /// u o and q go to it (docs/simulator.md, Teleoperation). Mouse: left drag orbits, middle drag or shift +
 /// left drag pans, right drag or the wheel zooms; a drag in the chase, side or top camera turns it into the
 /// follow camera at the same view, in a world camera into the free camera.
