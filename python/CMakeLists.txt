@@ -19,6 +19,7 @@ nanobind_add_module(_mobmanip NB_STATIC NOMINSIZE
   src/bind_kinematics_ik.cpp
   src/bind_kinematics_batch.cpp
   src/bind_mobile.cpp
+  src/bind_sensors.cpp
   src/bind_sim.cpp
   src/simulator.cpp
   src/bind_render.cpp

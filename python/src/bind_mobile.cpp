@@ -27,16 +27,6 @@ using Wheels2 = Eigen::Matrix<double, kWheelCount, 2, Eigen::RowMajor>;
 using Bools6 = Eigen::Matrix<bool, kWheelCount, 1>;
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-Vector6 vec6(const std::array<double, kWheelCount>& a) {
-  return Eigen::Map<const Vector6>(a.data());
-}
-
-std::array<double, kWheelCount> array6(const Vector6& v) {
-  std::array<double, kWheelCount> a{};
-  for (int i = 0; i < kWheelCount; ++i) a[static_cast<std::size_t>(i)] = v[i];
-  return a;
-}
-
 /// The wheels whose bit is set in `mask`, as booleans (6,).
 Bools6 mask_bools(std::uint8_t mask) {
   Bools6 b;
@@ -62,8 +52,9 @@ void bind_geometry(nb::module_& m) {
       .def_rw("c", &G::c, "m, reference point to the rear axle along x.")
       .def_rw("b", &G::b, "m, track: distance between the left and right wheel centres.")
       .def_prop_rw(
-          "wheel_radius", [](const G& g) -> Vector6 { return vec6(g.wheel_radius); },
-          [](G& g, nb::handle v) { g.wheel_radius = array6(array_arg<Vector6>(v, "wheel_radius")); }, "m, shape (6,).")
+          "wheel_radius", [](const G& g) -> Vector6 { return column(g.wheel_radius); },
+          [](G& g, nb::handle v) { g.wheel_radius = array_of(array_arg<Vector6>(v, "wheel_radius")); },
+          "m, shape (6,).")
       .def_prop_rw(
           "steerable",
           [](const G& g) -> Bools6 {
@@ -130,10 +121,10 @@ void bind_wheels(nb::module_& m) {
   nb::class_<WheelCommand>(m, "WheelCommand", "Steering angles and wheel rates of the six wheels (Table 2 order).")
       .def_ro("status", &WheelCommand::status, "WheelStatus.")
       .def_prop_ro(
-          "steering", [](const WheelCommand& c) -> Vector6 { return vec6(c.steering); },
+          "steering", [](const WheelCommand& c) -> Vector6 { return column(c.steering); },
           "rad, gamma_i from body x to the rolling direction (counter-clockwise), shape (6,); 0 for fixed wheels.")
       .def_prop_ro(
-          "rate", [](const WheelCommand& c) -> Vector6 { return vec6(c.rate); },
+          "rate", [](const WheelCommand& c) -> Vector6 { return column(c.rate); },
           "rad/s, phi_dot_i (positive rolls the contact along (cos gamma_i, sin gamma_i)), shape (6,).")
       .def_prop_ro(
           "saturated", [](const WheelCommand& c) -> Bools6 { return mask_bools(c.saturated_mask); },
@@ -177,8 +168,8 @@ void bind_wheels(nb::module_& m) {
   m.def(
       "twist_from_wheels",
       [](const RockerBogieModel& model, nb::handle steering, nb::handle rate) {
-        return twist_from_wheels(model, array6(array_arg<Vector6>(steering, "steering")),
-                                 array6(array_arg<Vector6>(rate, "rate")));
+        return twist_from_wheels(model, array_of(array_arg<Vector6>(steering, "steering")),
+                                 array_of(array_arg<Vector6>(rate, "rate")));
       },
       nb::arg("model"), nb::arg("steering"), nb::arg("rate"),
       "Forward wheel kinematics (odometry, eq. 10 corrected): the body twist that best explains (least squares over "

@@ -28,27 +28,6 @@ namespace mobmanip::python {
 namespace {
 
 using Vector6 = Eigen::Matrix<double, kWheelCount, 1>;
-using Points6 = Eigen::Matrix<double, kWheelCount, 3, Eigen::RowMajor>;
-
-Vector6 vec6(const std::array<double, kWheelCount>& a) {
-  return Eigen::Map<const Vector6>(a.data());
-}
-
-Eigen::Vector2d vec2(const std::array<double, 2>& a) {
-  return Eigen::Vector2d(a[0], a[1]);
-}
-
-Points6 points6(const std::array<Eigen::Vector3d, kWheelCount>& a) {
-  Points6 p;
-  for (int i = 0; i < kWheelCount; ++i) p.row(i) = a[static_cast<std::size_t>(i)].transpose();
-  return p;
-}
-
-std::array<double, kWheelCount> array6(const Vector6& v) {
-  std::array<double, kWheelCount> a{};
-  for (int i = 0; i < kWheelCount; ++i) a[static_cast<std::size_t>(i)] = v[i];
-  return a;
-}
 
 sim::ArmVector arm_vector(const Eigen::VectorXd& v, const char* name) {
   if (v.size() > sim::kMaxArmJoints)
@@ -61,8 +40,8 @@ sim::ArmVector arm_vector(const Eigen::VectorXd& v, const char* name) {
 // the fields given (not None, not null) of a command, checked
 void set_fields(sim::RoverCommand& c, nb::handle wheel_rate, nb::handle steer, nb::handle arm_q, nb::handle arm_qd) {
   if (wheel_rate.is_valid() && !wheel_rate.is_none())
-    c.wheel_rate = array6(array_arg<Vector6>(wheel_rate, "wheel_rate"));
-  if (steer.is_valid() && !steer.is_none()) c.steer = array6(array_arg<Vector6>(steer, "steer"));
+    c.wheel_rate = array_of(array_arg<Vector6>(wheel_rate, "wheel_rate"));
+  if (steer.is_valid() && !steer.is_none()) c.steer = array_of(array_arg<Vector6>(steer, "steer"));
   if (arm_q.is_valid() && !arm_q.is_none()) c.arm_q = arm_vector(array_arg<Eigen::VectorXd>(arm_q, "arm_q"), "arm_q");
   if (arm_qd.is_valid() && !arm_qd.is_none())
     c.arm_qd = arm_vector(array_arg<Eigen::VectorXd>(arm_qd, "arm_qd"), "arm_qd");
@@ -70,11 +49,12 @@ void set_fields(sim::RoverCommand& c, nb::handle wheel_rate, nb::handle steer, n
 
 void bind_state(nb::module_& m) {
   using S = sim::RoverState;
-  nb::class_<S>(m, "RoverState",
-                "What the rover's sensors report (exact: the simulator's own state). World frame: x forward at "
-                "spawn, y left, z up; m, s, rad. Arrays are copies. Wheels are numbered as Table 2, index = "
-                "number - 1.")
-      .def_ro("time", &S::time, "s since the start.")
+  nb::class_<S> state(m, "RoverState",
+                      "The simulator's own state of the rover (exact: ground truth; what its sensors measure is "
+                      "Simulator.sensors). World frame: x forward at "
+                      "spawn, y left, z up; m, s, rad. Arrays are copies. Wheels are numbered as Table 2, index = "
+                      "number - 1.");
+  state.def_ro("time", &S::time, "s since the start.")
       .def_prop_ro(
           "position", [](const S& s) -> Eigen::Vector3d { return s.body.translation; },
           "Body (base_link) origin, m, world (3,).")
@@ -92,20 +72,20 @@ void bind_state(nb::module_& m) {
       .def_ro("linear_velocity", &S::linear_velocity, "m/s, body origin, world (3,).")
       .def_ro("angular_velocity", &S::angular_velocity, "rad/s, world (3,).")
       .def_prop_ro(
-          "wheel_rate", [](const S& s) { return vec6(s.wheel_rate); }, "rad/s, measured (6,).")
+          "wheel_rate", [](const S& s) { return column(s.wheel_rate); }, "rad/s, measured (6,).")
       .def_prop_ro(
-          "wheel_angle", [](const S& s) { return vec6(s.wheel_angle); }, "rad, accumulated spin (6,).")
+          "wheel_angle", [](const S& s) { return column(s.wheel_angle); }, "rad, accumulated spin (6,).")
       .def_prop_ro(
-          "steer", [](const S& s) { return vec6(s.steer); }, "rad, steering angles, 0 for fixed wheels (6,).")
+          "steer", [](const S& s) { return column(s.steer); }, "rad, steering angles, 0 for fixed wheels (6,).")
       .def_prop_ro(
-          "rocker", [](const S& s) { return vec2(s.rocker); }, "rad, rocker joint angles (left, right).")
+          "rocker", [](const S& s) { return column(s.rocker); }, "rad, rocker joint angles (left, right).")
       .def_prop_ro(
-          "bogie", [](const S& s) { return vec2(s.bogie); }, "rad, bogie joint angles (left, right).")
+          "bogie", [](const S& s) { return column(s.bogie); }, "rad, bogie joint angles (left, right).")
       .def_prop_ro(
           "arm_q", [](const S& s) -> Eigen::VectorXd { return s.arm_q; }, "rad, one per arm joint.")
       .def_ro("tool", &S::tool, "m, tool point, world (3,).")
       .def_prop_ro(
-          "wheel_centre", [](const S& s) { return points6(s.wheel_centre); }, "m, world (6x3).")
+          "wheel_centre", [](const S& s) { return rows(s.wheel_centre); }, "m, world (6x3).")
       .def_prop_ro(
           "wheel_contact",
           [](const S& s) {
@@ -115,20 +95,21 @@ void bind_state(nb::module_& m) {
           },
           "Whether each wheel touched something in the last 0.1 s (6,).")
       .def_prop_ro(
-          "wheel_ground", [](const S& s) { return points6(s.wheel_ground); },
+          "wheel_ground", [](const S& s) { return rows(s.wheel_ground); },
           "m, world: each wheel's last contact point, or the point below its centre (6x3).")
       .def_ro("com", &S::com, "m, whole-rover centre of mass, world (3,).")
       .def_ro("contacts", &S::contacts, "Contact points this step.")
       .def_ro("has_soil", &S::has_soil, "The world has soft soil (<soil>, docs/terramechanics.md).")
       .def_prop_ro(
-          "wheel_sinkage", [](const S& s) { return vec6(s.wheel_sinkage); },
+          "wheel_sinkage", [](const S& s) { return column(s.wheel_sinkage); },
           "m, each wheel's sinkage below the undisturbed soil surface, 0 off soil or not touching (6,).")
       .def_prop_ro(
-          "wheel_slip", [](const S& s) { return vec6(s.wheel_slip); },
+          "wheel_slip", [](const S& s) { return column(s.wheel_slip); },
           "Each wheel's longitudinal slip on soil, (r w - v) / max(|r w|, |v|), 0 off soil (6,).")
       .def_prop_ro(
-          "wheel_soil_force", [](const S& s) { return vec6(s.wheel_soil_force); },
+          "wheel_soil_force", [](const S& s) { return column(s.wheel_soil_force); },
           "N, the soil's normal force on each wheel, 0 off soil (6,).");
+  def_state_loads(state);
 }
 
 void bind_command(nb::module_& m) {
@@ -147,10 +128,10 @@ void bind_command(nb::module_& m) {
           nb::arg("wheel_rate").none() = nb::none(), nb::arg("steer").none() = nb::none(),
           nb::arg("arm_q").none() = nb::none(), nb::arg("arm_qd").none() = nb::none())
       .def_prop_rw(
-          "wheel_rate", [](const C& c) { return vec6(c.wheel_rate); },
+          "wheel_rate", [](const C& c) { return column(c.wheel_rate); },
           [](C& c, nb::handle v) { set_fields(c, v, {}, {}, {}); }, "rad/s (6,).")
       .def_prop_rw(
-          "steer", [](const C& c) { return vec6(c.steer); }, [](C& c, nb::handle v) { set_fields(c, {}, v, {}, {}); },
+          "steer", [](const C& c) { return column(c.steer); }, [](C& c, nb::handle v) { set_fields(c, {}, v, {}, {}); },
           "rad (6,).")
       .def_prop_rw(
           "arm_q", [](const C& c) -> Eigen::VectorXd { return c.arm_q; },
@@ -276,6 +257,9 @@ void bind_simulator(nb::module_& m) {
           "controller finishes). Ctrl-C raises KeyboardInterrupt between chunks of 2000 steps.")
       .def_prop_ro("state", &Simulator::state, nb::rv_policy::copy, "The RoverState now (a copy).")
       .def_prop_ro("command", &Simulator::command, nb::rv_policy::copy, "The command held now (a copy).")
+      .def_prop_ro(
+          "sensors", [](const Simulator& s) { return s.simulation().sensors(); }, nb::rv_policy::copy,
+          "The SensorReadings now (a copy): the world's <sensors>, noisy and sampled at their rates.")
       .def(
           "set_command",
           [](Simulator& s, std::optional<sim::RoverCommand> command, nb::handle wheel_rate, nb::handle steer,

@@ -5,8 +5,14 @@
 #include <nanobind/nanobind.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
+
+namespace mobmanip::sim {
+struct RoverState;
+}
 
 namespace mobmanip::python {
 
@@ -16,8 +22,35 @@ void bind_errors(nb::module_& m);      // errors.cpp: the package's exception ty
 void bind_frame(nb::module_& m);       // mobmanip.Frame, used by every part below
 void bind_kinematics(nb::module_& m);  // the arm: DH and general chains, FK, Jacobians, IK, lines
 void bind_mobile(nb::module_& m);      // the 6-wheel model, ICR and Ackermann, stability
+void bind_sensors(nb::module_& m);     // bind_sensors.cpp: SensorReadings, lidar scans, camera images
 void bind_sim(nb::module_& m);         // worlds, rovers, the simulator, runs
-void bind_render(nb::module_& m);      // off-screen frames as arrays
+/// The loads of RoverState (bind_sensors.cpp): motor torques, contact forces, joint reactions.
+void def_state_loads(nb::class_<sim::RoverState>& state);
+void bind_render(nb::module_& m);  // off-screen frames as arrays
+
+/// `a` as a column vector of doubles (N,): the per-wheel and per-side arrays of the library.
+template <typename T, std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), 1> column(const std::array<T, N>& a) {
+  Eigen::Matrix<double, static_cast<int>(N), 1> v;
+  for (std::size_t i = 0; i < N; ++i) v[static_cast<Eigen::Index>(i)] = static_cast<double>(a[i]);
+  return v;
+}
+
+/// `v` as a std::array: the inverse of column().
+template <int N>
+std::array<double, static_cast<std::size_t>(N)> array_of(const Eigen::Matrix<double, N, 1>& v) {
+  std::array<double, static_cast<std::size_t>(N)> a{};
+  for (int i = 0; i < N; ++i) a[static_cast<std::size_t>(i)] = v[i];
+  return a;
+}
+
+/// `a` as an (N, 3) row-major matrix, one point or vector a row: the per-wheel points and forces.
+template <std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), 3, Eigen::RowMajor> rows(const std::array<Eigen::Vector3d, N>& a) {
+  Eigen::Matrix<double, static_cast<int>(N), 3, Eigen::RowMajor> p;
+  for (std::size_t i = 0; i < N; ++i) p.row(static_cast<Eigen::Index>(i)) = a[i].transpose();
+  return p;
+}
 
 /// Raises ValueError "NAME: not finite (VALUE at index I)" unless every entry of `x` is finite.
 template <typename Derived>

@@ -11,6 +11,7 @@ NB_MODULE(_mobmanip, m) {
   mobmanip::python::bind_frame(m);
   mobmanip::python::bind_kinematics(m);
   mobmanip::python::bind_mobile(m);
+  mobmanip::python::bind_sensors(m);
   mobmanip::python::bind_sim(m);
   mobmanip::python::bind_render(m);
 }

@@ -88,7 +88,8 @@ Simulator::Simulator(SimulatorSpec spec, nb::object controller) : spec_(std::mov
 void Simulator::build() {
   loop_.reset();
   sim_.reset();
-  sim_ = std::make_unique<sim::Simulation>(world_, model_);
+  if (!world_.sensors.cameras.empty() && !cameras_) cameras_ = std::make_unique<render::SensorCameraRenderer>();
+  sim_ = std::make_unique<sim::Simulation>(world_, model_, cameras_.get());
   static long built = 0;  // under the GIL: unique over every Simulator of the process
   generation_ = ++built;
   command_ = sim::RoverCommand{};

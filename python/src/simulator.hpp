@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "mobmanip/render/sensor_camera_renderer.hpp"
 #include "mobmanip/sim/control_loop.hpp"
 #include "mobmanip/sim/controller.hpp"
 #include "mobmanip/sim/run.hpp"
@@ -84,6 +85,8 @@ class Simulator {
   std::string world_path_;
   sim::WorldDescription world_;
   sim::RoverModel model_;
+  /// draws the world's <camera> sensors (made for a world that has any; outlives sim_)
+  std::unique_ptr<render::SensorCameraRenderer> cameras_;
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<sim::Controller> owned_controller_;
   std::unique_ptr<PythonController> python_controller_;
