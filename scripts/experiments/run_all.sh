@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds rover_sim and the line_experiment example, then runs every experiment of docs/validation.md:
+# Builds rover_sim and the line_experiment and dead_reckoning examples, then runs every experiment of docs/validation.md:
 # sweeps under out/experiments/, plots into docs/img/. The plots need matplotlib and numpy
 # (scripts/install_deps.sh --with-plots, or pip install -r scripts/requirements.txt).
 #   scripts/experiments/run_all.sh [BUILD_DIR]   (default: build/release, the build of scripts/demo.sh;
@@ -11,7 +11,7 @@ python3 "$repo/scripts/experiments/common.py"  # fails now, with how to install 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMOBMANIP_BUILD_SIM=ON -DMOBMANIP_BUILD_EXAMPLES=ON
 fi
-cmake --build "$build" -j "${JOBS:-$(nproc)}" --target rover_sim line_experiment
+cmake --build "$build" -j "${JOBS:-$(nproc)}" --target rover_sim line_experiment dead_reckoning
 export ROVER_SIM="$build/apps/rover_sim/rover_sim"
 jobs=()
 if [ -n "${JOBS:-}" ]; then jobs=(--jobs "$JOBS"); fi
@@ -20,5 +20,7 @@ for experiment in climbing climbing_presets suspension arm_line kinematics_vs_ph
   echo "== $experiment"
   python3 "scripts/experiments/$experiment.py" "${jobs[@]}"
 done
+echo "== dead_reckoning"
+python3 scripts/experiments/dead_reckoning.py "$build/examples/dead_reckoning"
 echo "== sweep benchmark"
 python3 scripts/experiments/sweep_benchmark.py
