@@ -308,14 +308,6 @@ struct FrameSinks {
 };
 
 #if MOBMANIP_HAVE_RENDER
-// The whole file, written and committed at once (at the end of the run, also one that failed midway)
-mobmanip::render::ReplayWriter::Write commit_to(mobmanip::sim::OutputFile& file) {
-  return [&file](const std::string& bytes) {
-    file.write(bytes);
-    file.commit();
-  };
-}
-
 // The replay page's viewer script: web/mobmanip-replay.js in the data folders, else in the build tree
 std::string load_web_viewer() {
 #if MOBMANIP_HAVE_WEB_VIEWER
@@ -344,12 +336,12 @@ void make_replays(Args& a, FrameSinks& s) {
     if (!a.replay_path.empty()) s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
     std::string title = a.run.world_path.substr(a.run.world_path.find_last_of('/') + 1);
     s.replay_html = std::make_unique<mobmanip::render::ReplayHtmlWriter>(
-        std::move(viewer), std::move(title), a.render.fps, commit_to(*s.replay_html_file),
-        s.replay_file ? commit_to(*s.replay_file) : mobmanip::render::ReplayWriter::Write{});
+        std::move(viewer), std::move(title), a.render.fps, mobmanip::sim::commit_whole(*s.replay_html_file),
+        s.replay_file ? mobmanip::sim::commit_whole(*s.replay_file) : mobmanip::render::ReplayWriter::Write{});
     s.fan.add(s.replay_html.get(), false);
   } else if (!a.replay_path.empty()) {
     s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
-    s.replay = std::make_unique<mobmanip::render::ReplayWriter>(commit_to(*s.replay_file));
+    s.replay = std::make_unique<mobmanip::render::ReplayWriter>(mobmanip::sim::commit_whole(*s.replay_file));
     s.fan.add(s.replay.get(), false);
   }
 }

@@ -16,7 +16,9 @@
 #include "bindings.hpp"
 #include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/render/replay_writer.hpp"
 #include "mobmanip/render/run_frame_sink.hpp"
+#include "mobmanip/render/sensor_camera_renderer.hpp"
 #include "mobmanip/sim/output_file.hpp"
 #include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/run.hpp"
@@ -323,7 +325,7 @@ void def_simulator_queries(nb::class_<Simulator>& simulator) {
 }
 
 struct RunArgs {
-  std::string world, rover, telemetry, summary, frames, video, camera = "chase";
+  std::string world, rover, telemetry, summary, frames, video, replay, sensors_out, camera = "chase";
   long long seed = -1;
   double dt = -1.0, duration = -1.0, fps = 30.0;
   int width = 640, height = 480;
@@ -366,6 +368,7 @@ std::string run(const RunArgs& a, const nb::dict& overrides, nb::object controll
   opt.duration = a.duration;
   opt.telemetry_path = a.telemetry;
   opt.summary_path = a.summary;
+  opt.sensors_out_dir = a.sensors_out;
   opt.progress = a.progress;
   opt.fps = a.fps;
   sim::FrameOutputOptions frames;
@@ -377,12 +380,25 @@ std::string run(const RunArgs& a, const nb::dict& overrides, nb::object controll
   frames.camera = a.camera;
   sim::select_world_camera(opt.world_path, frames);
   std::unique_ptr<render::RunFrameSink> sink;
+  render::FanOutFrameSink fan;
   if (frames.enabled()) {
     sim::prepare_output_folder(frames.frames_dir, "frames");
     if (!frames.video_path.empty()) sim::prepare_output_parent(frames.video_path, "video");
     sink = std::make_unique<render::RunFrameSink>(frames, "mobmanip");
-    opt.frame_sink = sink.get();
+    fan.add(sink.get(), true);
   }
+  // the replay file is opened now (a bad path fails before the run) and written at its end, also after a
+  // failure midway
+  std::unique_ptr<sim::OutputFile> replay_file;
+  std::unique_ptr<render::ReplayWriter> replay;
+  if (!a.replay.empty()) {
+    replay_file = std::make_unique<sim::OutputFile>(a.replay, "replay");
+    replay = std::make_unique<render::ReplayWriter>(sim::commit_whole(*replay_file));
+    fan.add(replay.get(), false);
+  }
+  if (!fan.empty()) opt.frame_sink = &fan;
+  render::SensorCameraRenderer cameras;  // the world's <camera> sensors (begun only when it has any)
+  opt.camera_renderer = &cameras;
   std::unique_ptr<PythonController> python;
   if (!controller.is_none()) {  // Python code runs in the loop: its own signal handling applies
     python = std::make_unique<PythonController>(controller);
@@ -456,8 +472,8 @@ void bind_sim(nb::module_& m) {
       [](const std::string& world, std::optional<std::string> rover, std::optional<long long> seed,
          std::optional<double> dt, std::optional<double> duration, const nb::dict& overrides, nb::object controller,
          std::optional<std::string> telemetry, std::optional<std::string> summary, std::optional<std::string> frames,
-         std::optional<std::string> video, double fps, int width, int height, const std::string& camera,
-         bool progress) {
+         std::optional<std::string> video, std::optional<std::string> replay, std::optional<std::string> sensors_out,
+         double fps, int width, int height, const std::string& camera, bool progress) {
         RunArgs a;
         a.world = world;
         a.rover = rover.value_or("");
@@ -471,6 +487,8 @@ void bind_sim(nb::module_& m) {
         a.summary = summary.value_or("");
         a.frames = frames.value_or("");
         a.video = video.value_or("");
+        a.replay = replay.value_or("");
+        a.sensors_out = sensors_out.value_or("");
         require_finite(fps, "fps");
         if (fps <= 0.0 || fps > 1000.0) throw nb::value_error("fps: must be in (0, 1000]");
         if (width < 16 || height < 16 || width > 8192 || height > 8192)
@@ -485,8 +503,9 @@ void bind_sim(nb::module_& m) {
       nb::arg("world"), nb::arg("rover") = nb::none(), nb::arg("seed") = nb::none(), nb::arg("dt") = nb::none(),
       nb::arg("duration") = nb::none(), nb::arg("overrides") = nb::dict(), nb::arg("controller").none() = nb::none(),
       nb::arg("telemetry") = nb::none(), nb::arg("summary") = nb::none(), nb::arg("frames") = nb::none(),
-      nb::arg("video") = nb::none(), nb::arg("fps") = 30.0, nb::arg("width") = 640, nb::arg("height") = 480,
-      nb::arg("camera") = "chase", nb::arg("progress") = false,
+      nb::arg("video") = nb::none(), nb::arg("replay") = nb::none(), nb::arg("sensors_out") = nb::none(),
+      nb::arg("fps") = 30.0, nb::arg("width") = 640, nb::arg("height") = 480, nb::arg("camera") = "chase",
+      nb::arg("progress") = false,
       "One whole run as rover_sim does it; returns the summary JSON text (mobmanip.run parses it).");
   m.def(
       "find_world", [](const std::string& name) { return find_world_or_raise(name); }, nb::arg("name"),

@@ -108,4 +108,11 @@ void prepare_output_parent(const std::string& path, const std::string& option) {
   prepare_output_folder(parent.empty() ? std::string(".") : parent.string(), option);
 }
 
+std::function<void(const std::string& bytes)> commit_whole(OutputFile& file) {
+  return [&file](const std::string& bytes) {
+    file.write(bytes);
+    file.commit();
+  };
+}
+
 }  // namespace mobmanip::sim

@@ -127,6 +127,29 @@ def test_run_writes_the_same_telemetry_as_rover_sim(rover_sim, tmp_path):
     assert json.loads((tmp_path / "py.json").read_text())["distance_m"] == summary["distance_m"]
 
 
+def test_run_writes_the_same_replay_and_sensor_files_as_rover_sim(rover_sim, tmp_path):
+    # cameras.world: two RGB-D cameras, which run() draws as rover_sim does; the .glb of the same run
+    # is the same bytes, and so are the camera images
+    summary = mobmanip.run("cameras", duration=0.3, replay=tmp_path / "py.glb", sensors_out=tmp_path / "py", fps=10)
+    subprocess.run([rover_sim, "--world", "cameras", "--duration", "0.3", "--fps", "10", "--quiet", "--replay",
+                    str(tmp_path / "cli.glb"), "--sensors-out", str(tmp_path / "cli"), "--summary", "/dev/null"],
+                   check=True, cwd=tmp_path)
+    glb = (tmp_path / "py.glb").read_bytes()
+    assert glb[:4] == b"glTF" and int.from_bytes(glb[4:8], "little") == 2
+    assert glb == (tmp_path / "cli.glb").read_bytes()
+    images = sorted(p.relative_to(tmp_path / "cli") for p in (tmp_path / "cli").rglob("*.png"))
+    assert images and images == sorted(p.relative_to(tmp_path / "py") for p in (tmp_path / "py").rglob("*.png"))
+    for image in images:
+        assert (tmp_path / "py" / image).read_bytes() == (tmp_path / "cli" / image).read_bytes(), image
+    assert summary["outcome"] in ("completed", "timeout")
+
+
+def test_run_refuses_a_replay_path_it_cannot_write_before_the_run(tmp_path):
+    (tmp_path / "file").write_text("")
+    with pytest.raises(mobmanip.InputError, match="replay"):
+        mobmanip.run("flat", duration=0.1, replay=tmp_path / "file" / "r.glb")
+
+
 def test_run_keeps_the_telemetry_when_the_controller_fails(tmp_path):
     def failing(state):
         if state.time > 0.5:

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 namespace mobmanip::sim {
@@ -51,6 +52,10 @@ class OutputFile {
   std::string path_, writing_, option_;
   bool in_place_ = false;
 };
+
+/// \brief A writer of one whole file at once (a replay, written at the end of a run, also one that failed
+/// midway): it writes `bytes` into `file` and commits it. `file` must outlive the writer.
+std::function<void(const std::string& bytes)> commit_whole(OutputFile& file);
 
 /// \brief Makes sure `dir` is a folder files can be written in: creates it (and its parents) when missing,
 /// then creates and removes a probe file in it.
