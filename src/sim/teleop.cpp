@@ -140,6 +140,19 @@ std::unique_ptr<TeleopDevice> TeleopDevice::open(const std::string& kind) {
   return nullptr;
 }
 
+CombinedTeleopDevice::CombinedTeleopDevice(std::vector<std::unique_ptr<TeleopDevice>> devices)
+    : devices_(std::move(devices)) {}
+
+void CombinedTeleopDevice::poll(TeleopInput& input) {
+  for (const std::unique_ptr<TeleopDevice>& d : devices_) d->poll(input);
+}
+
+std::string CombinedTeleopDevice::name() const {
+  std::string names;
+  for (const std::unique_ptr<TeleopDevice>& d : devices_) names += (names.empty() ? "" : " + ") + d->name();
+  return names;
+}
+
 std::string teleop_unavailable_reason(const std::string& kind) {
   if (kind == "none") return "the device is none";
   const std::string joystick = "no joystick at /dev/input/js0..3";

@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 #include <linux/joystick.h>
 
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "sim_test_util.hpp"
 
 namespace mobmanip::sim::test {
@@ -49,6 +54,55 @@ TEST(Teleop, JoystickAxesAndButtons) {
   EXPECT_FALSE(in.quit);
   apply_teleop_joystick_event(JS_EVENT_BUTTON, 1, 1, in);
   EXPECT_TRUE(in.quit);
+}
+
+// a device that replays a fixed list of events on its first poll, and nothing after
+class ScriptedDevice : public TeleopDevice {
+ public:
+  ScriptedDevice(std::string name, std::vector<char> keys, std::vector<std::array<int, 3>> joystick)
+      : name_(std::move(name)), keys_(std::move(keys)), joystick_(std::move(joystick)) {}
+  void poll(TeleopInput& input) override {
+    ++polls;
+    for (char k : keys_) apply_teleop_key(k, input);
+    for (const auto& e : joystick_) apply_teleop_joystick_event(e[0], e[1], e[2], input);
+    keys_.clear();
+    joystick_.clear();
+  }
+  std::string name() const override { return name_; }
+  int polls = 0;
+
+ private:
+  std::string name_;
+  std::vector<char> keys_;
+  std::vector<std::array<int, 3>> joystick_;
+};
+
+TEST(Teleop, CombinedDevicePollsEachInOrderIntoOneInput) {
+  auto keys = std::make_unique<ScriptedDevice>("viewer keyboard", std::vector<char>{'a', 'i'},
+                                               std::vector<std::array<int, 3>>{});
+  // the stick fully up, then the tool up on the right trigger
+  auto stick = std::make_unique<ScriptedDevice>(
+      "joystick /dev/input/js0", std::vector<char>{},
+      std::vector<std::array<int, 3>>{{JS_EVENT_AXIS, 1, -32767}, {JS_EVENT_AXIS, 5, 32767}});
+  ScriptedDevice *k = keys.get(), *j = stick.get();
+  std::vector<std::unique_ptr<TeleopDevice>> devices;
+  devices.push_back(std::move(keys));
+  devices.push_back(std::move(stick));
+  CombinedTeleopDevice both(std::move(devices));
+  EXPECT_EQ(both.name(), "viewer keyboard + joystick /dev/input/js0");
+  TeleopInput in;
+  both.poll(in);
+  EXPECT_EQ(k->polls, 1);
+  EXPECT_EQ(j->polls, 1);
+  EXPECT_DOUBLE_EQ(in.forward, 1.0);                                // the stick's
+  EXPECT_NEAR(in.turn, 0.1, 1e-12);                                 // the key's
+  EXPECT_TRUE(in.tool_step.isApprox(Eigen::Vector3d(0.01, 0, 0)));  // the key's jog
+  EXPECT_DOUBLE_EQ(in.tool_rate.z(), 1.0);                          // the trigger's
+  apply_teleop_key('s', in);  // a key after the stick changes the speed the stick set
+  EXPECT_NEAR(in.forward, 0.9, 1e-12);
+  both.poll(in);  // nothing new from either
+  EXPECT_EQ(k->polls, 2);
+  EXPECT_NEAR(in.forward, 0.9, 1e-12);
 }
 
 TEST(Teleop, TaskWithoutADeviceEndsAtOnceNotReached) {

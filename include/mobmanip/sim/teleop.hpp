@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// \brief Teleoperation input, as in the paper's gamepad: a Linux joystick (/dev/input/js*) when one is
-/// present, else the keyboard of the terminal on stdin. Used by the mission's `<teleop>` task.
+/// present, else the keyboard of the terminal on stdin (under the live viewer: the window's keys, with a
+/// joystick beside them when one is present). Used by the mission's `<teleop>` task.
 ///
 /// Joystick (the Linux joystick API): axis 1 (left stick up/down) drives forward and back, axis 0 (left
 /// stick left/right) turns, axes 3 and 4 (right stick) jog the tool in the arm frame's x and y, axes 2 and 5
@@ -13,6 +14,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace mobmanip::sim {
 
@@ -49,6 +51,20 @@ class BorrowedTeleopDevice : public TeleopDevice {
 
  private:
   TeleopDevice& device_;
+};
+
+/// \brief Several devices read as one: each is polled in turn into the same input, so that the live
+/// viewer's keys and a gamepad drive together (a stick sets the speed it points at, a key then changes it).
+class CombinedTeleopDevice : public TeleopDevice {
+ public:
+  /// `devices`: polled in this order (none null).
+  explicit CombinedTeleopDevice(std::vector<std::unique_ptr<TeleopDevice>> devices);
+  void poll(TeleopInput& input) override;
+  /// The devices' names joined by " + " ("viewer keys + joystick /dev/input/js0").
+  std::string name() const override;
+
+ private:
+  std::vector<std::unique_ptr<TeleopDevice>> devices_;
 };
 
 /// Why open(kind) finds no device, in words for a message ("no joystick at /dev/input/js0..3 and stdin

@@ -3,6 +3,9 @@
 #include "task_factory.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "arm_joints_task.hpp"
 #include "arm_line_task.hpp"
@@ -17,6 +20,19 @@ namespace mobmanip::sim::tasks {
 namespace {
 
 constexpr double kMaxArmLineLength = 2.0;  // m, longer than any line the arm can follow (twice its reach)
+
+// A <teleop> task's input when the run gives one (the live viewer's keys): that device, together with a
+// joystick when the task's device is auto or joystick and one opens; nothing for device="none"
+std::unique_ptr<TeleopDevice> given_device_and_joystick(TeleopDevice& given, const std::string& kind) {
+  if (kind == "none") return nullptr;
+  std::unique_ptr<TeleopDevice> joystick = kind == "keyboard" ? nullptr : TeleopDevice::open("joystick");
+  auto borrowed = std::make_unique<BorrowedTeleopDevice>(given);
+  if (!joystick) return borrowed;
+  std::vector<std::unique_ptr<TeleopDevice>> both;
+  both.push_back(std::move(borrowed));
+  both.push_back(std::move(joystick));
+  return std::make_unique<CombinedTeleopDevice>(std::move(both));
+}
 
 }  // namespace
 
@@ -34,7 +50,7 @@ std::unique_ptr<Task> make_task(const MissionTask& t, const WorldDescription& wo
     case MissionTask::Type::Teleop:
       if (!teleop_device) return std::make_unique<TeleopTask>(t, world.path);
       return std::make_unique<TeleopTask>(t, world.path, [teleop_device](const std::string& kind) {
-        return kind == "none" ? nullptr : std::make_unique<BorrowedTeleopDevice>(*teleop_device);
+        return given_device_and_joystick(*teleop_device, kind);
       });
   }
   return std::make_unique<WaitTask>(0.0);
