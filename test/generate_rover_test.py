@@ -9,6 +9,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import subprocess
 import sys
 import tempfile
@@ -268,6 +269,23 @@ def test_no_arm(tmp):
     _, links, joints = parse(urdf)
     check(not any(n.startswith("arm") or n == "tool" for n in list(links) + list(joints)) and len(links) == 15,
           "arm=null: no arm links or joints, 15 links")
+
+
+def without_comments_and_sensors(text):
+    """`text` without its XML comments and its <sensors> element (a URDF's rover part, compared as lines)."""
+    text = re.sub(r"<!--.*?-->\n?", "", text, flags=re.S)
+    text = re.sub(r"[ \t]*<sensors>.*?</sensors>\n", "", text, flags=re.S)
+    return text
+
+
+def test_the_sensor_carrier_is_the_paper_rover(tmp):
+    """urdf/rover_sensors.urdf is urdf/rover.urdf with a <sensors> element (kept in step by hand)."""
+    carrier = (ROOT / "urdf" / "rover_sensors.urdf").read_text()
+    paper = (ROOT / "urdf" / "rover.urdf").read_text()
+    check("<sensors>" in carrier and "<sensors>" not in paper, "rover_sensors.urdf declares sensors, rover.urdf none")
+    check(without_comments_and_sensors(carrier) == without_comments_and_sensors(paper),
+          "rover_sensors.urdf is rover.urdf but for its <sensors> and comments (copy rover.urdf again after "
+          "regenerating it)")
 
 
 def main():

@@ -41,7 +41,7 @@ void SensorCameraRenderer::begin(const sim::SceneDescription& scene, const std::
   cameras_ = cameras;
   if (cameras.empty()) return;
   const auto fail = [&](const sim::CameraSensorSpec& c, const std::string& why) {
-    throw sim::InputError(world_path + ":" + std::to_string(c.line) + ": <camera> '" + c.name +
+    throw sim::InputError(sim::sensor_where(c.file, c.line, world_path) + "<camera> '" + c.name +
                           "': the renderer cannot draw it: " + why);
   };
   std::string error;

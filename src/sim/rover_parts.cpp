@@ -47,6 +47,7 @@ class PartsReader {
     read_wheels(centre);
     derive_layout(centre);
     derive_steering_range();
+    model_.sensors = roles().sensors;
   }
 
  private:

@@ -7,12 +7,25 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <string>
+
+#include "mobmanip/sim/world.hpp"
+#include "sensors_reader.hpp"
 
 namespace mobmanip::sim::urdf_detail {
 namespace {
 
 constexpr const char* kElement = "mobmanip_rover";
 const char* const kSides[2] = {"left", "right"};
+
+/// Every spec of `s` marked as declared in `file` (its messages then name the URDF, not the world).
+void declared_in(SensorsSpec& s, const std::string& file) {
+  for (std::string* f : {&s.imu.file, &s.encoders.file, &s.steering.file, &s.suspension.file, &s.arm_encoders.file,
+                         &s.wheel_forces.file, &s.force_torque.file})
+    *f = file;
+  for (LidarSpec& l : s.lidars) l.file = file;
+  for (CameraSensorSpec& c : s.cameras) c.file = file;
+}
 
 /// Reads one <mobmanip_rover>; one object so that every step reaches the source and what was read.
 class RolesReader {
@@ -74,9 +87,11 @@ class RolesReader {
       read_arm(e);
     } else if (kind == "drive") {
       read_drive(e);
+    } else if (kind == "sensors") {
+      read_sensors(e);
     } else {
       fail(e, "unknown element <" + kind + "> in <" + kElement +
-                  "> (allowed: wheel, rocker, bogie, differential, arm, drive)");
+                  "> (allowed: wheel, rocker, bogie, differential, arm, drive, sensors)");
     }
   }
 
@@ -120,6 +135,16 @@ class RolesReader {
     if (end == text || *end != '\0' || !std::isfinite(v) || v <= 0.0)
       fail(e, std::string("<drive> no_load_speed must be a positive number of rad/s, is \"") + text + "\"");
     roles_.no_load_speed = v;
+  }
+
+  // <sensors>: the world file's element (one reader for both); the rates wait for the world's physics dt
+  void read_sensors(const tinyxml2::XMLElement* e) {
+    if (roles_.sensors_line != 0)
+      fail(e, "<sensors> given twice (first at line " + std::to_string(roles_.sensors_line) + ")");
+    roles_.sensors_line = e->GetLineNum();
+    roles_.sensors = detail::read_sensors_element(e, src_.file);
+    declared_in(roles_.sensors, src_.file);
+    check_sensors(roles_.sensors, kMinDt, src_.file);
   }
 
   void read_arm(const tinyxml2::XMLElement* e) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mobmanip/rocker_bogie_geometry.hpp"
+#include "mobmanip/sim/sensors.hpp"
 #include "urdf_source.hpp"
 
 namespace tinyxml2 {
@@ -35,6 +36,9 @@ struct RoverRoles {
   /// (the stall torque) to 0 at this rate; 0 (no <drive>): a constant torque limit
   double no_load_speed = 0.0;
   int drive_line = 0;  ///< of <drive>; 0 when there is none
+  /// <sensors>: the sensors the rover carries, each spec's `file` the URDF's; none without it
+  SensorsSpec sensors;
+  int sensors_line = 0;  ///< of <sensors>; 0 when there is none
 };
 
 /// The most joints an arm may have.
@@ -51,7 +55,9 @@ RoverRoles conventional_roles();
 ///         wheel, a steer joint on a middle wheel or missing on a corner wheel, a side other than left or
 ///         right or given twice, a differential that names neither rocker joint, an arm of more than
 ///         kMaxArmRoleJoints joints or without base or tool, one joint in two roles, a second <drive> or
-///         one whose no_load_speed is not a positive finite number.
+///         one whose no_load_speed is not a positive finite number, a second <sensors> or one the world
+///         file's <sensors> would reject (docs/world-format.md; its rates are checked against the world's
+///         physics rate when a simulation is built).
 RoverRoles read_rover_roles(const Source& src, const tinyxml2::XMLElement* robot);
 
 }  // namespace mobmanip::sim::urdf_detail

@@ -29,15 +29,15 @@ void stamp(SampleTime& sample, double t) {
   ++sample.samples;
 }
 
-// the model link `link` names (empty: base_link, link 0)
-int sensor_link(const RoverModel& model, const std::string& link, const std::string& world_path, int line,
-                const char* element) {
-  const int index = link.empty() ? 0 : model.link_index(link);
+// the model link the sensor `spec` is mounted on (its `link`; empty: base_link, link 0)
+template <class Spec>
+int sensor_link(const RoverModel& model, const Spec& spec, const std::string& world_path, const char* element) {
+  const int index = spec.link.empty() ? 0 : model.link_index(spec.link);
   if (index >= 0) return index;
   std::string links;
   for (const auto& l : model.links) links += (links.empty() ? "" : ", ") + l.name;
-  throw InputError(world_path + ":" + std::to_string(line) + ": attribute 'link' of <" + element +
-                   ">: the rover has no link " + detail::quote(link) + " (links: " + links + ")");
+  throw InputError(sensor_where(spec.file, spec.line, world_path) + "attribute 'link' of <" + element +
+                   ">: the rover has no link " + detail::quote(spec.link) + " (links: " + links + ")");
 }
 
 // the LoadJoint of the force-torque sensor: its `joint` among the rover's load joints (empty: the arm's last)
@@ -45,15 +45,15 @@ std::size_t force_torque_joint(const ForceTorqueSpec& ft, const RoverModel& mode
   const int count = static_cast<int>(LoadJoint::Arm1) + model.arm_dof();
   if (ft.joint.empty()) {
     if (model.arm_dof() > 0) return static_cast<std::size_t>(count - 1);
-    throw InputError(world_path + ":" + std::to_string(ft.line) +
-                     ": <force_torque> without 'joint' is a wrist sensor, but the rover has no arm");
+    throw InputError(sensor_where(ft.file, ft.line, world_path) +
+                     "<force_torque> without 'joint' is a wrist sensor, but the rover has no arm");
   }
   std::string names;
   for (int k = 0; k < count; ++k) {
     if (ft.joint == load_joint_name(k)) return static_cast<std::size_t>(k);
     names += (names.empty() ? "" : ", ") + std::string(load_joint_name(k));
   }
-  throw InputError(world_path + ":" + std::to_string(ft.line) + ": attribute 'joint' of <force_torque>: " +
+  throw InputError(sensor_where(ft.file, ft.line, world_path) + "attribute 'joint' of <force_torque>: " +
                    detail::quote(ft.joint) + " is not a load joint of the rover (" + names + ")");
 }
 
@@ -83,10 +83,10 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
   if (s.force_torque.enabled) ft_joint_ = force_torque_joint(s.force_torque, model, world.path);
   readings_.arm_q = ArmVector::Zero(model.arm_dof());
   for (std::size_t i = 0; i < kWheelCount; ++i) steerable_[i] = model.steer_joints[i] >= 0;
-  if (s.imu.enabled) imu_link_ = sensor_link(model, s.imu.link, world.path, s.imu.line, "imu");
+  if (s.imu.enabled) imu_link_ = sensor_link(model, s.imu, world.path, "imu");
   for (std::size_t k = 0; k < s.lidars.size(); ++k) {
     const LidarSpec& l = s.lidars[k];
-    lidar_links_.push_back(sensor_link(model, l.link, world.path, l.line, "lidar"));
+    lidar_links_.push_back(sensor_link(model, l, world.path, "lidar"));
     lidar_mounts_.push_back(Frame{rotation_from_rpy(l.rpy), l.xyz});
     lidars_.emplace_back(l, stream_seed(world.seed, 16 + k));
     lidar_clocks_.emplace_back(l.rate_hz, world.physics.dt);
@@ -102,7 +102,7 @@ SensorSuite::SensorSuite(const WorldDescription& world, const RoverModel& model)
 
 void SensorSuite::add_camera(const CameraSensorSpec& c, std::size_t k, const WorldDescription& world,
                              const RoverModel& model) {
-  camera_links_.push_back(sensor_link(model, c.link, world.path, c.line, "camera"));
+  camera_links_.push_back(sensor_link(model, c, world.path, "camera"));
   camera_mounts_.push_back(Frame{rotation_from_rpy(c.rpy), c.xyz});
   camera_clocks_.emplace_back(c.rate_hz, world.physics.dt);
   camera_noise_.push_back(c.depth_noise);

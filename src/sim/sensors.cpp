@@ -1,5 +1,5 @@
-// The sensor noise models (sensors.hpp): IMU, wheel encoders, angle sensors, and the rate check of a
-// world's <sensors>.
+// The sensor noise models (sensors.hpp): IMU, wheel encoders, angle sensors; the merge of a rover's and a
+// world's <sensors>, and their checks.
 
 #include "mobmanip/sim/sensors.hpp"
 
@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "mobmanip/sim/error.hpp"
 #include "text.hpp"
@@ -87,9 +88,11 @@ double AngleSensorModel::measure(double value) {
   return value;
 }
 
+namespace {
+
 // a lidar's ranges and angles in order; one line at its <lidar>
 void check_lidar(const LidarSpec& l, const std::string& world_path) {
-  const std::string where = world_path + ":" + std::to_string(l.line) + ": <lidar> " + detail::quote(l.name) + ": ";
+  const std::string where = sensor_where(l.file, l.line, world_path) + "<lidar> " + detail::quote(l.name) + ": ";
   if (!(l.range_min < l.range_max))
     throw InputError(where + "range_min " + detail::format_number(l.range_min) + " m is not below range_max " +
                      detail::format_number(l.range_max) + " m");
@@ -104,7 +107,7 @@ void check_lidar(const LidarSpec& l, const std::string& world_path) {
 
 // a camera's intrinsics in order; one line at its <camera>
 void check_camera(const CameraSensorSpec& c, const std::string& world_path) {
-  const std::string where = world_path + ":" + std::to_string(c.line) + ": <camera> " + detail::quote(c.name) + ": ";
+  const std::string where = sensor_where(c.file, c.line, world_path) + "<camera> " + detail::quote(c.name) + ": ";
   if (!(c.near_clip < c.far_clip))
     throw InputError(where + "near " + detail::format_number(c.near_clip) + " m is not below far " +
                      detail::format_number(c.far_clip) + " m");
@@ -113,26 +116,57 @@ void check_camera(const CameraSensorSpec& c, const std::string& world_path) {
                      " is not inside (0, 180) deg");
 }
 
+// `list` with each of `over` in place of the one of its name, or after them all
+template <class Spec>
+void merge_by_name(std::vector<Spec>& list, const std::vector<Spec>& over) {
+  for (const Spec& s : over) {
+    const auto same = std::find_if(list.begin(), list.end(), [&](const Spec& mine) { return mine.name == s.name; });
+    if (same != list.end())
+      *same = s;
+    else
+      list.push_back(s);
+  }
+}
+
+}  // namespace
+
+SensorsSpec merge_sensors(const SensorsSpec& rover, const SensorsSpec& world) {
+  SensorsSpec out = rover;
+  const auto over = [](auto& mine, const auto& theirs) {
+    if (theirs.enabled) mine = theirs;
+  };
+  over(out.imu, world.imu);
+  over(out.encoders, world.encoders);
+  over(out.steering, world.steering);
+  over(out.suspension, world.suspension);
+  over(out.arm_encoders, world.arm_encoders);
+  over(out.wheel_forces, world.wheel_forces);
+  over(out.force_torque, world.force_torque);
+  merge_by_name(out.lidars, world.lidars);
+  merge_by_name(out.cameras, world.cameras);
+  return out;
+}
+
 void check_sensors(const SensorsSpec& sensors, double dt, const std::string& world_path) {
-  const auto check = [&](bool enabled, int line, double rate, const char* element) {
-    if (!enabled || rate <= 1.0 / dt * (1.0 + 1e-12)) return;
-    throw InputError(world_path + ":" + std::to_string(line) + ": attribute 'rate_hz' of <" + element +
-                     ">: " + detail::format_number(rate) + " Hz is above the physics rate of " +
+  const auto check = [&](bool enabled, const auto& spec, const char* element) {
+    if (!enabled || spec.rate_hz <= 1.0 / dt * (1.0 + 1e-12)) return;
+    throw InputError(sensor_where(spec.file, spec.line, world_path) + "attribute 'rate_hz' of <" + element +
+                     ">: " + detail::format_number(spec.rate_hz) + " Hz is above the physics rate of " +
                      detail::format_number(1.0 / dt) + " Hz (1 / physics dt)");
   };
-  check(sensors.imu.enabled, sensors.imu.line, sensors.imu.rate_hz, "imu");
-  check(sensors.encoders.enabled, sensors.encoders.line, sensors.encoders.rate_hz, "encoders");
-  check(sensors.steering.enabled, sensors.steering.line, sensors.steering.rate_hz, "steering");
-  check(sensors.suspension.enabled, sensors.suspension.line, sensors.suspension.rate_hz, "suspension");
-  check(sensors.arm_encoders.enabled, sensors.arm_encoders.line, sensors.arm_encoders.rate_hz, "arm_encoders");
-  check(sensors.wheel_forces.enabled, sensors.wheel_forces.line, sensors.wheel_forces.rate_hz, "wheel_forces");
-  check(sensors.force_torque.enabled, sensors.force_torque.line, sensors.force_torque.rate_hz, "force_torque");
+  check(sensors.imu.enabled, sensors.imu, "imu");
+  check(sensors.encoders.enabled, sensors.encoders, "encoders");
+  check(sensors.steering.enabled, sensors.steering, "steering");
+  check(sensors.suspension.enabled, sensors.suspension, "suspension");
+  check(sensors.arm_encoders.enabled, sensors.arm_encoders, "arm_encoders");
+  check(sensors.wheel_forces.enabled, sensors.wheel_forces, "wheel_forces");
+  check(sensors.force_torque.enabled, sensors.force_torque, "force_torque");
   for (const LidarSpec& l : sensors.lidars) {
-    check(true, l.line, l.rate_hz, "lidar");
+    check(true, l, "lidar");
     check_lidar(l, world_path);
   }
   for (const CameraSensorSpec& c : sensors.cameras) {
-    check(true, c.line, c.rate_hz, "camera");
+    check(true, c, "camera");
     check_camera(c, world_path);
   }
 }

@@ -51,6 +51,12 @@ physics::WorldHandle make_world(const WorldDescription& world) {
   return w;
 }
 
+// the world with the sensors it simulates: the rover's with the world's over them (merge_sensors())
+WorldDescription with_rover_sensors(WorldDescription world, const RoverModel& model) {
+  world.sensors = merge_sensors(model.sensors, world.sensors);
+  return world;
+}
+
 RoverModel with_overrides(RoverModel model, const RoverSpawn& spawn) {
   physics::apply_rover_overrides(spawn, model);
   return model;
@@ -78,8 +84,8 @@ Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) {
 
 // The members in construction order: each stage is built from those above it (and destroyed before them).
 struct Simulation::Impl {
-  WorldDescription world;
-  RoverModel model;  // with the world's overrides
+  WorldDescription world;  // with the rover's sensors merged in
+  RoverModel model;        // with the world's overrides
   SceneDescription scene;
   physics::WorldHandle ode_world;
   physics::Terrain terrain;
@@ -100,7 +106,7 @@ struct Simulation::Impl {
   ScenePoses image_poses;                 // the bodies the cameras see, reused
 
   Impl(const WorldDescription& w, const RoverModel& m, SensorImageRenderer* image_renderer)
-      : world(w),
+      : world(with_rover_sensors(w, m)),
         model(with_overrides(m, w.rover)),
         ode_world(make_world(world)),
         terrain(world, ode_world.get(), scene, static_cast<int>(model.links.size())),
@@ -130,7 +136,7 @@ struct Simulation::Impl {
     const std::vector<CameraSensorSpec>& cameras = world.sensors.cameras;
     if (cameras.empty()) return;
     if (!renderer)
-      throw InputError(world.path + ":" + std::to_string(cameras.front().line) + ": <camera> " +
+      throw InputError(sensor_where(cameras.front().file, cameras.front().line, world.path) + "<camera> " +
                        detail::quote(cameras.front().name) +
                        " needs a renderer: cameras are drawn by the renderer library (mobmanip::render), and "
                        "this program gave the simulation none");

@@ -21,6 +21,7 @@
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/world.hpp"
+#include "sensors_reader.hpp"
 #include "text.hpp"
 #include "world_element.hpp"
 #include "world_schema.hpp"
@@ -366,14 +367,16 @@ void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
   e.boolean("loads", wr.w.telemetry_loads);
 }
 
-// <sensors>: each sensor at most once, none with children
+// <sensors> (a world's, or a rover URDF's through read_sensors_element()): each sensor at most once, none
+// with children.
+
 // The name, link, mount and rate of a sensor element (<lidar>, <camera>): `count` of its kind so far,
 // `names` theirs; the name names a file or folder (`names_what`), so it holds only [A-Za-z0-9_-].
 template <class Spec>
-void read_mount(const Element& e, const WorldReader& wr, const std::string& kind, std::map<std::string, int>& names,
+void read_mount(const Element& e, const std::string& file, const std::string& kind, std::map<std::string, int>& names,
                 std::size_t count, const char* names_what, Spec& spec) {
   spec.name = e.text("name", kind + "_" + std::to_string(count + 1));
-  unique_name(wr.path, e.line(), kind, spec.name, names);
+  unique_name(file, e.line(), kind, spec.name, names);
   const auto file_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
   if (!std::all_of(spec.name.begin(), spec.name.end(), file_char))
     e.fail("attribute 'name' of <" + kind + ">: " + quote(spec.name) +
@@ -386,13 +389,14 @@ void read_mount(const Element& e, const WorldReader& wr, const std::string& kind
 }
 
 // a <lidar> of <sensors>: mount, rays, ranges, noise (the cross checks are check_sensors()'s)
-void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::string, int>& names) {
-  Element e(t, wr.path,
+void read_lidar(const tinyxml2::XMLElement* t, const std::string& file, SensorsSpec& s,
+                std::map<std::string, int>& names) {
+  Element e(t, file,
             {"name", "link", "xyz", "rpy_deg", "rate_hz", "beams", "channels", "azimuth_min_deg", "azimuth_max_deg",
              "elevation_min_deg", "elevation_max_deg", "range_min", "range_max", "noise"});
   LidarSpec l;
   l.line = e.line();
-  read_mount(e, wr, "lidar", names, wr.w.sensors.lidars.size(), "the scan file NAME.scan", l);
+  read_mount(e, file, "lidar", names, s.lidars.size(), "the scan file NAME.scan", l);
   double beams = l.beams, channels = l.channels;
   e.scalar("beams", beams, 1.0, 65536.0, true);
   e.scalar("channels", channels, 1.0, 1024.0, true);
@@ -405,17 +409,18 @@ void read_lidar(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::st
   e.number("range_min", l.range_min, 0.0, 1e4);
   e.number("range_max", l.range_max, 1e-3, 1e4);
   e.number("noise", l.noise, 0.0, 10.0);
-  wr.w.sensors.lidars.push_back(l);
+  s.lidars.push_back(l);
 }
 
 // a <camera> of <sensors>: mount, image size, intrinsics, depth (the cross checks are check_sensors()'s)
-void read_camera(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::string, int>& names) {
-  Element e(t, wr.path,
+void read_camera(const tinyxml2::XMLElement* t, const std::string& file, SensorsSpec& s,
+                 std::map<std::string, int>& names) {
+  Element e(t, file,
             {"name", "link", "xyz", "rpy_deg", "rate_hz", "width", "height", "fov_deg", "near", "far", "depth",
              "depth_noise"});
   CameraSensorSpec c;
   c.line = e.line();
-  read_mount(e, wr, "camera", names, wr.w.sensors.cameras.size(), "the image folder DIR/NAME/", c);
+  read_mount(e, file, "camera", names, s.cameras.size(), "the image folder DIR/NAME/", c);
   double width = c.width, height = c.height;
   e.scalar("width", width, 1.0, kMaxCameraSide, true);
   e.scalar("height", height, 1.0, kMaxCameraSide, true);
@@ -426,13 +431,14 @@ void read_camera(const tinyxml2::XMLElement* t, WorldReader& wr, std::map<std::s
   e.number("far", c.far_clip, 1e-3, 1e4);
   e.boolean("depth", c.depth);
   e.number("depth_noise", c.depth_noise, 0.0, 10.0);
-  wr.w.sensors.cameras.push_back(c);
+  s.cameras.push_back(c);
 }
 
-void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element(c, wr.path, {});
+// <sensors> of `file` into w.sensors (the schema's rows, which read the sensors' numbers, address a world)
+void read_sensors_into(const tinyxml2::XMLElement* c, const std::string& file, WorldDescription& w) {
+  Element(c, file, {});
   std::map<std::string, int> lidar_names, camera_names;
-  SensorsSpec& s = wr.w.sensors;
+  SensorsSpec& s = w.sensors;
   struct Kind {
     const char* name;
     bool& enabled;
@@ -446,20 +452,20 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
                         {"wheel_forces", s.wheel_forces.enabled, s.wheel_forces.line},
                         {"force_torque", s.force_torque.enabled, s.force_torque.line}};
   for (const tinyxml2::XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement()) {
-    check_no_children(t, wr.path);
+    check_no_children(t, file);
     const std::string kind = t->Name();
     if (kind == "lidar") {
-      read_lidar(t, wr, lidar_names);
+      read_lidar(t, file, s, lidar_names);
       continue;
     }
     if (kind == "camera") {
-      read_camera(t, wr, camera_names);
+      read_camera(t, file, s, camera_names);
       continue;
     }
     const Kind* k = nullptr;
     for (const Kind& candidate : kinds)
       if (kind == candidate.name) k = &candidate;
-    const std::string where = wr.path + ":" + std::to_string(t->GetLineNum()) + ": ";
+    const std::string where = file + ":" + std::to_string(t->GetLineNum()) + ": ";
     if (!k)
       throw InputError(where + "unknown element <" + kind +
                        "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders, wheel_forces, "
@@ -467,7 +473,7 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
     if (k->enabled)
       throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(k->line) + ")");
     const char* text_attribute = kind == "imu" ? "link" : kind == "force_torque" ? "joint" : nullptr;
-    Element e(t, wr.path, text_attribute ? attributes(kind, {text_attribute}) : attributes(kind, {}));
+    Element e(t, file, text_attribute ? attributes(kind, {text_attribute}) : attributes(kind, {}));
     k->enabled = true;
     k->line = e.line();
     if (text_attribute) {
@@ -476,8 +482,12 @@ void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
       if (e.has(text_attribute) && value.empty())
         e.fail("attribute '" + std::string(text_attribute) + "' of <" + kind + "> is empty");
     }
-    read_schema_attributes(e, kind, wr.w);
+    read_schema_attributes(e, kind, w);
   }
+}
+
+void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  read_sensors_into(c, wr.path, wr.w);
 }
 
 // <soil>: a preset (or "custom") with any of its parameters overridden, a region and the rut grid
@@ -559,6 +569,16 @@ const ElementKind kWorldElements[] = {
 };
 
 }  // namespace
+
+namespace detail {
+
+SensorsSpec read_sensors_element(const tinyxml2::XMLElement* sensors, const std::string& file) {
+  WorldDescription holder;
+  read_sensors_into(sensors, file, holder);
+  return std::move(holder.sensors);
+}
+
+}  // namespace detail
 
 WorldDescription parse_world(const std::string& xml, const std::string& path) {
   tinyxml2::XMLDocument doc;

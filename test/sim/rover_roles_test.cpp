@@ -346,3 +346,188 @@ TEST_F(RoverRoles, TheConventionalRootNameIsRequiredOnlyWithoutTheElement) {
 
 }  // namespace
 }  // namespace mobmanip::sim
+
+// ---- <sensors> in <mobmanip_rover> ---------------------------------------------------------------------
+
+namespace mobmanip::sim {
+namespace {
+
+using RoverSensors = test::UrdfFileTest;
+
+const std::string kRoverSensors =
+    "  <sensors>\n"
+    "    <imu rate_hz=\"250\" gyro_noise_density=\"0.0003\"/>\n"
+    "    <encoders ticks_per_rev=\"1024\"/>\n"
+    "    <lidar name=\"front\" link=\"chassis\" xyz=\"0.3 0 0.2\" beams=\"90\" range_max=\"12\"/>\n"
+    "    <camera name=\"mast\" width=\"64\" height=\"48\" fov_deg=\"70\"/>\n"
+    "  </sensors>\n";
+
+// The element reads as a world's <sensors> does (the same reader), each spec marked with the URDF.
+TEST_F(RoverSensors, AreReadAsTheWorldsAre) {
+  const std::string text = with_roles(renamed(absolute_), renamed_roles(true, kRoverSensors));
+  ASSERT_EQ(load_error(text, "sensors.urdf"), "");
+  const SensorsSpec s = load_rover_model(path_).sensors;
+  const WorldDescription w =
+      test::world_from_text(test::rover_line() + "\n<ground/>\n" + kRoverSensors.substr(2), "same.world");
+  ASSERT_TRUE(s.imu.enabled && s.encoders.enabled);
+  EXPECT_FALSE(s.steering.enabled || s.suspension.enabled || s.arm_encoders.enabled || s.wheel_forces.enabled ||
+               s.force_torque.enabled);
+  EXPECT_EQ(s.imu.line, line_of(text, "<imu"));
+  EXPECT_EQ(s.imu.file, path_);
+  EXPECT_EQ(s.imu.rate_hz, 250.0);
+  EXPECT_EQ(s.imu.rate_hz, w.sensors.imu.rate_hz);
+  EXPECT_EQ(s.imu.gyro_noise_density, w.sensors.imu.gyro_noise_density);
+  EXPECT_EQ(s.encoders.ticks_per_rev, 1024.0);
+  EXPECT_EQ(s.encoders.file, path_);
+  ASSERT_EQ(s.lidars.size(), 1u);
+  ASSERT_EQ(w.sensors.lidars.size(), 1u);
+  EXPECT_EQ(s.lidars[0].name, "front");
+  EXPECT_EQ(s.lidars[0].link, "chassis");
+  EXPECT_EQ(s.lidars[0].line, line_of(text, "<lidar"));
+  EXPECT_EQ(s.lidars[0].file, path_);
+  EXPECT_EQ(s.lidars[0].beams, 90);
+  EXPECT_EQ(s.lidars[0].range_max, w.sensors.lidars[0].range_max);
+  EXPECT_TRUE(s.lidars[0].xyz == w.sensors.lidars[0].xyz);
+  ASSERT_EQ(s.cameras.size(), 1u);
+  EXPECT_EQ(s.cameras[0].name, "mast");
+  EXPECT_EQ(s.cameras[0].width, 64);
+  EXPECT_EQ(s.cameras[0].fov_y, w.sensors.cameras[0].fov_y);
+  EXPECT_EQ(s.cameras[0].file, path_);
+  // the world's own sensors name no file: messages about them name the world
+  EXPECT_EQ(w.sensors.imu.file, "");
+  // the shipped rover declares none (its worlds' telemetry is the world's sensors' alone)
+  EXPECT_FALSE(conventional().sensors.any());
+}
+
+// Every bad sensor is the world file's error, one line naming the URDF and the line.
+TEST_F(RoverSensors, BadSensorsNameTheUrdfAndTheirLine) {
+  struct Bad {
+    const char* what;
+    std::string sensors;  // inside <sensors>
+    const char* at;       // the line the error names contains this
+    std::vector<std::string> mentions;
+  };
+  const std::vector<Bad> cases = {
+      {"unknown attribute", "<imu bias_instability=\"1\"/>", "<imu", {"unknown attribute 'bias_instability' of <imu>"}},
+      {"out of range",
+       "<encoders/>\n<imu gyro_noise_density=\"-0.001\"/>",
+       "<imu",
+       {"attribute 'gyro_noise_density' of <imu>: -0.001 is out of range [0, 1]"}},
+      {"not a number",
+       "<encoders rate_hz=\"fast\"/>",
+       "<encoders",
+       {"attribute 'rate_hz' of <encoders>: bad number 'fast'"}},
+      {"not an integer", "<lidar beams=\"10.5\"/>", "<lidar", {"attribute 'beams' of <lidar>", "not an integer"}},
+      {"unknown element", "<gps/>", "<gps", {"unknown element <gps> in <sensors>"}},
+      {"twice", "<imu/>\n<imu rate_hz=\"5\"/>", "<imu rate_hz", {"<imu> may appear only once"}},
+      {"lidar ranges",
+       "<lidar name=\"l\" range_min=\"5\" range_max=\"2\"/>",
+       "<lidar",
+       {"<lidar> 'l': range_min 5 m is not below range_max 2 m"}},
+      {"camera field of view", "<camera name=\"c\" fov_deg=\"190\"/>", "<camera", {"<camera> 'c': fov_deg 190"}},
+      {"a lidar name twice",
+       "<lidar name=\"l\"/>\n<lidar name=\"l\"/>",
+       "<lidar name=\"l\"/>\n<lidar",
+       {"<lidar> name 'l' is already used"}},
+  };
+  const std::string urdf = renamed(absolute_);
+  for (const Bad& b : cases) {
+    SCOPED_TRACE(b.what);
+    const std::string text = with_roles(urdf, renamed_roles(true, "  <sensors>\n" + b.sensors + "\n  </sensors>\n"));
+    int line = line_of(text, b.at);
+    if (std::string(b.at).find('\n') != std::string::npos) ++line;  // the second of the two
+    expect_error(load_error(text), line, b.mentions);
+  }
+  const std::string twice = with_roles(urdf, renamed_roles(true, "  <sensors/>\n  <sensors/>\n"));
+  expect_error(load_error(twice), line_of(twice, "<sensors/>") + 1, {"<sensors> given twice"});
+}
+
+// What the URDF cannot check, the simulation does against the world, naming the URDF: a rate above the
+// world's physics rate, a link the rover lacks.
+TEST_F(RoverSensors, TheSimulationChecksThemAgainstTheWorld) {
+  const std::string text = with_roles(
+      renamed(absolute_), renamed_roles(true, "  <sensors>\n    <encoders rate_hz=\"800\"/>\n  </sensors>\n"));
+  ASSERT_EQ(load_error(text, "fast.urdf"), "");
+  const RoverModel fast = load_rover_model(path_);
+  const WorldDescription slow =
+      test::world_from_text("<rover urdf=\"" + path_ + "\"/>\n<ground/>\n<physics dt=\"0.002\"/>");
+  try {
+    Simulation sim(slow, fast);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    expect_error(e.what(), line_of(text, "<encoders"),
+                 {"attribute 'rate_hz' of <encoders>: 800 Hz is above the "
+                  "physics rate of 500 Hz"});
+  }
+  // the world's <encoders> replaces the rover's: then the rate is the world's
+  const WorldDescription overridden = test::world_from_text("<rover urdf=\"" + path_ +
+                                                            "\"/>\n<ground/>\n<physics dt=\"0.002\"/>\n"
+                                                            "<sensors><encoders rate_hz=\"100\"/></sensors>");
+  Simulation sim(overridden, fast);
+  EXPECT_EQ(sim.world().sensors.encoders.rate_hz, 100.0);
+
+  const std::string mast =
+      with_roles(renamed(absolute_), renamed_roles(true, "  <sensors><imu link=\"mast\"/></sensors>\n"));
+  ASSERT_EQ(load_error(mast, "mast.urdf"), "");
+  try {
+    Simulation sim2(test::world_from_text("<rover urdf=\"" + path_ + "\"/>\n<ground/>"), load_rover_model(path_));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    expect_error(e.what(), line_of(mast, "<imu"), {"attribute 'link' of <imu>: the rover has no link 'mast'"});
+  }
+}
+
+// The same sensors declared by the rover or by the world: byte-identical telemetry (noise-free IMU,
+// encoders, suspension) and lidar scans.
+TEST_F(RoverSensors, ReadAsTheSameSensorsDeclaredInTheWorld) {
+  const std::string sensors =
+      "<imu rate_hz=\"200\"/><encoders rate_hz=\"100\"/><suspension rate_hz=\"50\" resolution_deg=\"0.05\"/>"
+      "<lidar name=\"front\" xyz=\"0.3 0 0.2\" beams=\"90\" rate_hz=\"20\"/>";
+  const std::string carrier_text =
+      replace_once(absolute_, "  </mobmanip_rover>", "    <sensors>" + sensors + "</sensors>\n  </mobmanip_rover>");
+  ASSERT_EQ(load_error(carrier_text, "carrier.urdf"), "");
+  const std::string carrier = path_;
+  const auto run = [&](const std::string& urdf, const std::string& world_sensors, const std::string& name) {
+    const std::string world = (dir_ / (name + ".world")).string();
+    test::write_text_file(world, "<world name=\"" + name + "\" duration=\"1.5\" seed=\"4\">\n<rover urdf=\"" + urdf +
+                                     "\"/>\n<ground/>\n<box position=\"2 0 0.3\" size=\"0.2 2 0.6\"/>\n<mission>"
+                                     "<drive_to position=\"1 0\"/></mission>\n" +
+                                     world_sensors + "</world>\n");
+    RunOptions opt;
+    opt.world_path = world;
+    opt.telemetry_path = (dir_ / (name + ".csv")).string();
+    opt.sensors_out_dir = (dir_ / name).string();
+    run_simulation(opt);
+    return std::make_pair(test::read_text_file(opt.telemetry_path),
+                          test::read_text_file((dir_ / name / "front.scan").string()));
+  };
+  const auto [rover_csv, rover_scan] = run(carrier, "", "from_rover");
+  const auto [world_csv, world_scan] =
+      run(test::kUrdfSourceDir + "/urdf/rover.urdf", "<sensors>" + sensors + "</sensors>\n", "from_world");
+  EXPECT_NE(rover_csv.find("imu_az_m_s2"), std::string::npos);
+  EXPECT_GT(rover_scan.size(), 1000u);
+  EXPECT_TRUE(rover_csv == world_csv) << "the telemetry differs";
+  EXPECT_TRUE(rover_scan == world_scan) << "the scans differ";
+}
+
+// The shipped carrier and its world: the rover's encoders, suspension sensors and lidar, the world's IMU.
+TEST_F(RoverSensors, TheShippedWorldMergesTheCarriersSensorsWithItsImu) {
+  const WorldDescription world = load_world(test::source_path("worlds/rover_sensors.world"));
+  const RoverModel carrier = load_rover_model(world.rover.urdf);
+  ASSERT_TRUE(carrier.sensors.imu.enabled);
+  EXPECT_EQ(carrier.sensors.imu.rate_hz, 200.0);
+  const Simulation sim(world, carrier);
+  const SensorsSpec& s = sim.world().sensors;
+  EXPECT_EQ(s.imu.rate_hz, 100.0);  // the world's noise-free IMU
+  EXPECT_EQ(s.imu.gyro_noise_density, 0.0);
+  EXPECT_EQ(s.imu.file, "");
+  EXPECT_TRUE(s.encoders.enabled && s.suspension.enabled);
+  EXPECT_EQ(s.encoders.file, world.rover.urdf);
+  ASSERT_EQ(s.lidars.size(), 1u);
+  EXPECT_EQ(s.lidars[0].name, "front");
+  EXPECT_EQ(s.lidars[0].beams, 360);
+  EXPECT_FALSE(s.steering.enabled || s.arm_encoders.enabled || !s.cameras.empty());
+}
+
+}  // namespace
+}  // namespace mobmanip::sim

@@ -333,5 +333,111 @@ TEST(SimulationSensors, AWorldWithoutSensorsHasNone) {
   EXPECT_EQ(sim.sensors().encoder_sample.samples, 0);
 }
 
+// ---- a rover's sensors and a world's --------------------------------------------------------------------
+
+LidarSpec lidar(const std::string& name, double rate_hz) {
+  LidarSpec l;
+  l.name = name;
+  l.rate_hz = rate_hz;
+  return l;
+}
+
+CameraSensorSpec camera(const std::string& name, int width) {
+  CameraSensorSpec c;
+  c.name = name;
+  c.width = width;
+  return c;
+}
+
+std::vector<std::string> names(const std::vector<LidarSpec>& lidars) {
+  std::vector<std::string> out;
+  for (const LidarSpec& l : lidars) out.push_back(l.name);
+  return out;
+}
+
+// Per kind the world's replaces the rover's; lidars and cameras by name, the world's others after the rover's.
+TEST(MergeSensors, TheWorldOverridesTheRoverByKindAndByName) {
+  SensorsSpec rover;
+  for (auto* rate : {&rover.imu.rate_hz, &rover.encoders.rate_hz, &rover.steering.rate_hz, &rover.suspension.rate_hz,
+                     &rover.arm_encoders.rate_hz, &rover.wheel_forces.rate_hz, &rover.force_torque.rate_hz})
+    *rate = 10.0;
+  rover.imu.enabled = rover.encoders.enabled = rover.suspension.enabled = rover.force_torque.enabled = true;
+  rover.imu.file = rover.encoders.file = "rover.urdf";
+  rover.imu.link = "mast";
+  rover.lidars = {lidar("front", 10.0), lidar("rear", 10.0)};
+  rover.cameras = {camera("mast", 64)};
+  SensorsSpec world;
+  world.imu.enabled = true;  // replaces the rover's, link and all
+  world.imu.rate_hz = 50.0;
+  world.steering.enabled = true;  // the rover has none: added
+  world.steering.rate_hz = 20.0;
+  world.force_torque.enabled = true;
+  world.force_torque.rate_hz = 30.0;
+  world.lidars = {lidar("top", 5.0), lidar("front", 20.0)};
+  world.cameras = {camera("hand", 32), camera("mast", 128)};
+
+  const SensorsSpec m = merge_sensors(rover, world);
+  EXPECT_TRUE(m.imu.enabled);
+  EXPECT_EQ(m.imu.rate_hz, 50.0);
+  EXPECT_EQ(m.imu.link, "");
+  EXPECT_EQ(m.imu.file, "");  // the world's: its messages name the world file
+  EXPECT_TRUE(m.encoders.enabled);
+  EXPECT_EQ(m.encoders.rate_hz, 10.0);  // the world has none: the rover's stays
+  EXPECT_EQ(m.encoders.file, "rover.urdf");
+  EXPECT_TRUE(m.steering.enabled);
+  EXPECT_EQ(m.steering.rate_hz, 20.0);
+  EXPECT_TRUE(m.suspension.enabled);
+  EXPECT_EQ(m.suspension.rate_hz, 10.0);
+  EXPECT_FALSE(m.arm_encoders.enabled);
+  EXPECT_FALSE(m.wheel_forces.enabled);
+  EXPECT_EQ(m.force_torque.rate_hz, 30.0);
+  EXPECT_EQ(names(m.lidars), (std::vector<std::string>{"front", "rear", "top"}));
+  EXPECT_EQ(m.lidars[0].rate_hz, 20.0);  // the world's "front", in the rover's place
+  EXPECT_EQ(m.lidars[1].rate_hz, 10.0);
+  ASSERT_EQ(m.cameras.size(), 2u);
+  EXPECT_EQ(m.cameras[0].name, "mast");
+  EXPECT_EQ(m.cameras[0].width, 128);
+  EXPECT_EQ(m.cameras[1].name, "hand");
+
+  // either side alone is itself
+  const SensorsSpec only_rover = merge_sensors(rover, SensorsSpec{});
+  EXPECT_EQ(names(only_rover.lidars), (std::vector<std::string>{"front", "rear"}));
+  EXPECT_EQ(only_rover.imu.link, "mast");
+  EXPECT_FALSE(only_rover.steering.enabled);
+  const SensorsSpec only_world = merge_sensors(SensorsSpec{}, world);
+  EXPECT_EQ(names(only_world.lidars), (std::vector<std::string>{"top", "front"}));
+  EXPECT_FALSE(only_world.encoders.enabled);
+  EXPECT_FALSE(merge_sensors(SensorsSpec{}, SensorsSpec{}).any());
+}
+
+// worlds/rover_sensors.world: the rover's sensors (urdf/rover_sensors.urdf) in the simulation, the world's
+// <imu> in place of the rover's; the rover's lidar scans the world's wall.
+TEST(SimulationSensors, ARoversSensorsAreSimulatedUnderTheWorlds) {
+  const WorldDescription world = load_world(source_path("worlds/rover_sensors.world"));
+  const RoverModel model = load_rover_model(world.rover.urdf);
+  EXPECT_TRUE(world.sensors.imu.enabled);
+  EXPECT_TRUE(world.sensors.lidars.empty());
+  ASSERT_EQ(model.sensors.lidars.size(), 1u);
+  EXPECT_GT(model.sensors.imu.accel_noise_density, 0.0);
+  Simulation sim(world, model);
+  const SensorsSpec& s = sim.world().sensors;
+  EXPECT_EQ(s.imu.rate_hz, 100.0);
+  EXPECT_EQ(s.imu.accel_noise_density, 0.0);  // the world's IMU, noise-free
+  EXPECT_TRUE(s.encoders.enabled && s.suspension.enabled);
+  EXPECT_FALSE(s.steering.enabled);
+  const SensorReadings& r = sim.sensors();
+  EXPECT_TRUE(r.imu_sample.present && r.encoder_sample.present && r.suspension_sample.present);
+  EXPECT_FALSE(r.steer_sample.present);
+  ASSERT_EQ(r.lidars.size(), 1u);
+  EXPECT_EQ(r.lidars[0].name, "front");
+  FixedCommand stop;
+  run_steps(sim, stop, 0.25, [](const RoverState&) {});
+  EXPECT_EQ(r.lidars[0].sample.samples, 3);  // t = 0, 0.1, 0.2
+  EXPECT_EQ(r.imu_sample.samples, 26);
+  // beam 180 looks straight ahead (azimuth 0): the wall's face at x = 3.9, the lidar 0.3 m ahead of base_link
+  ASSERT_EQ(r.lidars[0].ranges.size(), 360u);
+  EXPECT_NEAR(r.lidars[0].ranges[180], 3.9 - 0.3 - sim.state().body.translation.x(), 0.05);
+}
+
 }  // namespace
 }  // namespace mobmanip::sim::test

@@ -37,7 +37,7 @@ void expect_error_at(const std::string& xml, int line, const std::string& needle
 }
 
 TEST(WorldLoader, ShippedWorldsLoad) {
-  for (const char* name : {"flat", "rocks", "stairs", "terrain", "reach", "teleop"}) {
+  for (const char* name : {"flat", "rocks", "stairs", "terrain", "reach", "teleop", "rover_sensors"}) {
     const WorldDescription w = load_world(source_path(std::string("worlds/") + name + ".world"));
     EXPECT_EQ(w.name, name);
     EXPECT_FALSE(w.mission.empty()) << name;

@@ -19,6 +19,7 @@
 #include "mobmanip/paper_arm.hpp"
 #include "mobmanip/rocker_bogie_geometry.hpp"
 #include "mobmanip/sim/arm_vector.hpp"
+#include "mobmanip/sim/sensors.hpp"
 
 namespace mobmanip::sim {
 
@@ -99,6 +100,9 @@ struct RoverModel {
   /// wheel motor can give falls linearly from its joint's effort (the stall torque) to 0 at this rate;
   /// 0: a constant limit, the effort at any rate
   double wheel_no_load_speed = 0.0;
+  /// The sensors the rover carries (<mobmanip_rover><sensors>, docs/robot.md; each spec's `file` the
+  /// URDF's path); none without it. A world's <sensors> overrides them (merge_sensors()).
+  SensorsSpec sensors;
 
   DhChain<5> arm;  ///< Table 1 chain derived from the URDF arm joint origins (when arm_dof() == 5)
   /// The arm's lengths when it is of the paper's family (PaperArm::parameters_of(arm)): it then has the

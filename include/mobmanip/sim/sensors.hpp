@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// \brief The rover's sensors (world file `<sensors>`, docs/world-format.md): an IMU, wheel encoders, and
-/// angle sensors on the steering, the rocker and bogie hinges and the arm joints. What they are
-/// (SensorsSpec, read from the world file), what they report (SensorReadings) and the noise models that
-/// turn the simulator's exact state into those reports (one class per sensor kind).
+/// \brief The rover's sensors (`<sensors>` of a world file, docs/world-format.md, or of a rover URDF,
+/// docs/robot.md): an IMU, wheel encoders, and angle sensors on the steering, the rocker and bogie hinges
+/// and the arm joints. What they are (SensorsSpec, read from the file), what they report (SensorReadings)
+/// and the noise models that turn the simulator's exact state into those reports (one class per sensor
+/// kind).
 ///
 /// A sensor is sampled at its own rate in sim time: on the steps where floor(t rate) grows, t = steps dt,
 /// so a rate that divides the physics rate samples exactly every 1 / (rate dt) steps (the first sample is
@@ -32,7 +33,8 @@ namespace mobmanip::sim {
 /// link's frame. Noise parameters are the Allan-variance ones of a datasheet.
 struct ImuSpec {
   bool enabled = false;                 ///< the world declares an <imu>
-  int line = 0;                         ///< line in the world file, for messages
+  int line = 0;                         ///< line in the file that declares it, for messages
+  std::string file;                     ///< that file (a rover URDF); empty: the world file
   std::string link;                     ///< the link it is fixed to (its frame is the IMU frame); empty: base_link
   double rate_hz = 100.0;               ///< Hz, samples per simulated second (at most the physics rate)
   double accel_noise_density = 0.0;     ///< m/s^2/sqrt(Hz), white noise: sigma = density sqrt(rate)
@@ -48,6 +50,7 @@ struct ImuSpec {
 struct EncoderSpec {
   bool enabled = false;
   int line = 0;
+  std::string file;               ///< the file that declares it (a rover URDF); empty: the world file
   double rate_hz = 100.0;         ///< Hz
   double ticks_per_rev = 4096.0;  ///< ticks per wheel revolution (an integer)
 };
@@ -57,6 +60,7 @@ struct EncoderSpec {
 struct AngleSensorSpec {
   bool enabled = false;
   int line = 0;
+  std::string file;         ///< the file that declares it (a rover URDF); empty: the world file
   double rate_hz = 100.0;   ///< Hz
   double resolution = 0.0;  ///< rad, one count (0: not quantised)
   double noise = 0.0;       ///< rad, standard deviation of the white noise of one sample
@@ -67,6 +71,7 @@ struct AngleSensorSpec {
 struct WheelForceSpec {
   bool enabled = false;
   int line = 0;
+  std::string file;        ///< the file that declares it (a rover URDF); empty: the world file
   double rate_hz = 100.0;  ///< Hz
   double noise = 0.0;      ///< N, standard deviation of each axis of one sample
 };
@@ -78,6 +83,7 @@ struct WheelForceSpec {
 struct ForceTorqueSpec {
   bool enabled = false;
   int line = 0;
+  std::string file;           ///< the file that declares it (a rover URDF); empty: the world file
   std::string joint;          ///< a load_joint_name(); empty: the arm's last joint
   double rate_hz = 100.0;     ///< Hz
   double force_noise = 0.0;   ///< N, standard deviation per axis
@@ -94,6 +100,7 @@ inline constexpr long kMaxLidarRays = 1L << 21;
 /// A 2D scanner is one channel at elevation 0.
 struct LidarSpec {
   int line = 0;
+  std::string file;                                 ///< the file that declares it (a rover URDF); empty: the world file
   std::string name;                                 ///< unique among the lidars
   std::string link;                                 ///< the link it is mounted on; empty: base_link
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();    ///< m, sensor origin in the link frame
@@ -121,12 +128,13 @@ inline constexpr int kMaxCameraSide = 4096;
 /// along +x to the surface it sees.
 struct CameraSensorSpec {
   int line = 0;
-  std::string name;                                      ///< unique among the cameras (names the folder DIR/NAME/)
-  std::string link;                                      ///< the link it is mounted on; empty: base_link
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();         ///< m, optical centre in the link frame
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();         ///< rad, camera axes in the link frame (Z-Y-X)
-  double rate_hz = 10.0;                                 ///< Hz, images per simulated second
-  int width = 320, height = 240;                         ///< px, 1 .. kMaxCameraSide
+  std::string file;                               ///< the file that declares it (a rover URDF); empty: the world file
+  std::string name;                               ///< unique among the cameras (names the folder DIR/NAME/)
+  std::string link;                               ///< the link it is mounted on; empty: base_link
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  ///< m, optical centre in the link frame
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  ///< rad, camera axes in the link frame (Z-Y-X)
+  double rate_hz = 10.0;                          ///< Hz, images per simulated second
+  int width = 320, height = 240;                  ///< px, 1 .. kMaxCameraSide
   double fov_y = 60.0 * 3.14159265358979323846 / 180.0;  ///< rad, vertical field of view, in (0, pi)
   double near_clip = 0.05;                               ///< m, nothing nearer is seen
   double far_clip = 50.0;                                ///< m, nothing farther is seen (no return)
@@ -144,10 +152,12 @@ inline Eigen::Vector3d camera_pixel_ray(const CameraSensorSpec& camera, double u
   return {1.0, -t * aspect * (2.0 * (u + 0.5) / camera.width - 1.0), t * (1.0 - 2.0 * (v + 0.5) / camera.height)};
 }
 
-/// The sensors of a world (<sensors>); none is enabled unless the world declares it.
+/// \brief The sensors a `<sensors>` element declares: a world file's, or a rover URDF's (inside
+/// `<mobmanip_rover>`, docs/robot.md); none is enabled unless declared. A simulation has the two merged
+/// (merge_sensors()).
 struct SensorsSpec {
-  std::vector<LidarSpec> lidars;          ///< in the order of the world file
-  std::vector<CameraSensorSpec> cameras;  ///< in the order of the world file
+  std::vector<LidarSpec> lidars;          ///< in the order of the file
+  std::vector<CameraSensorSpec> cameras;  ///< in the order of the file
   ImuSpec imu;
   EncoderSpec encoders;
   AngleSensorSpec steering;      ///< one per wheel (0 for the fixed wheels)
@@ -308,9 +318,22 @@ class AngleSensorModel {
   NormalDeviates rng_;
 };
 
-/// \brief Checks the sensors of a world: every rate at most the physics rate 1 / dt, and each lidar's
+/// \brief The sensors a simulation of a world with a rover has: the rover's (its URDF's `<sensors>`) with
+/// the world's (the world file's `<sensors>`) over them. Per kind: a world `<imu>`, `<encoders>`,
+/// `<steering>`, `<suspension>`, `<arm_encoders>`, `<wheel_forces>` or `<force_torque>` replaces the
+/// rover's of that kind; a world `<lidar>` or `<camera>` replaces the rover's of the same name (in the
+/// rover's place) and is added after the rover's otherwise. A world cannot remove a rover's sensor.
+SensorsSpec merge_sensors(const SensorsSpec& rover, const SensorsSpec& world);
+
+/// \brief "FILE:LINE: ", the start of a message about the sensor declared at `line` of `file` (the
+/// spec's `file`; empty: the world file `world_path`).
+inline std::string sensor_where(const std::string& file, int line, const std::string& world_path) {
+  return (file.empty() ? world_path : file) + ":" + std::to_string(line) + ": ";
+}
+
+/// \brief Checks a set of sensors: every rate at most the physics rate 1 / dt, and each lidar's
 /// ranges and angles in order (range_min < range_max, min <= max angles, at most a full turn of azimuth).
-/// \throws InputError "FILE:LINE: ..." at the sensor's line in `world_path`.
+/// \throws InputError "FILE:LINE: ..." at the sensor's line in its file (sensor_where()).
 void check_sensors(const SensorsSpec& sensors, double dt, const std::string& world_path);
 
 }  // namespace mobmanip::sim

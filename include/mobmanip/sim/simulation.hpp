@@ -132,8 +132,10 @@ struct StepTiming {
 /// on the step path once the contact buffers have grown to their working size.
 class Simulation {
  public:
+  /// The sensors simulated are the rover's (`model.sensors`, from its URDF) with the world's over them
+  /// (merge_sensors()); world() has them merged.
   /// \throws InputError when the model and the world cannot be combined (e.g. a missing wheel joint), or
-  /// the world has cameras (they need the constructor below).
+  /// the world or the rover has cameras (they need the constructor below).
   Simulation(const WorldDescription& world, const RoverModel& model);
   /// \brief With the renderer of the world's cameras (`<camera>` in `<sensors>`; may be null in a world
   /// without them): begun here, then called on each step a camera is due. It must outlive the Simulation.
@@ -154,6 +156,7 @@ class Simulation {
   /// The sensors' last readings (also state().sensors).
   const SensorReadings& sensors() const;
   const RoverModel& model() const;
+  /// The world as simulated: the one given, its `sensors` merged with the rover's (merge_sensors()).
   const WorldDescription& world() const;
   double dt() const;
   long steps() const;
