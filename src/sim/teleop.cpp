@@ -9,12 +9,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
+
+#include "mobmanip/angles.hpp"
 
 namespace mobmanip::sim {
 
+namespace {
+
+// a tool key (i k j l u o) in joint mode: i / k turn the selected joint, j / l select another
+void apply_joint_key(char key, TeleopInput& in) {
+  const double turn = kDegToRad;
+  switch (key) {
+    case 'i': in.joint_step += turn; break;
+    case 'k': in.joint_step -= turn; break;
+    case 'j': --in.joint; break;
+    case 'l': ++in.joint; break;
+    default: break;
+  }
+}
+
+}  // namespace
+
 void apply_teleop_key(char key, TeleopInput& in) {
   const double step = 0.1, jog = 0.01;
+  if (in.joint_mode && key != '\0' && std::strchr("ikjluo", key)) {  // u / o: nothing
+    apply_joint_key(key, in);
+    return;
+  }
   switch (key) {
     case 'w':
     case 'W':
@@ -33,6 +56,7 @@ void apply_teleop_key(char key, TeleopInput& in) {
     case 'l': in.tool_step.y() -= jog; break;
     case 'u': in.tool_step.z() += jog; break;
     case 'o': in.tool_step.z() -= jog; break;
+    case 'm': in.joint_mode = !in.joint_mode; break;
     case 'q':
     case 'Q': in.quit = true; break;
     default: break;
@@ -55,6 +79,9 @@ void apply_teleop_joystick_event(int type, int number, int value, TeleopInput& i
   } else if ((type & ~JS_EVENT_INIT) == JS_EVENT_BUTTON && value) {
     if (number == 0) in.forward = in.turn = 0.0;
     if (number == 1) in.quit = true;
+    if (number == 2) in.joint_mode = !in.joint_mode;
+    if (number == 4) --in.joint;
+    if (number == 5) ++in.joint;
   }
 }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -50,6 +51,8 @@ class LiveViewer::Teleop : public sim::TeleopDevice {
  public:
   explicit Teleop(ViewerControls& controls) : controls_(controls) {}
   void poll(sim::TeleopInput& input) override {
+    // as the task left it after its last step (the joint wrapped into the arm's)
+    arm_mode_ = input.joint_mode ? "joint " + std::to_string(input.joint + 1) : "tool";
     for (char key : controls_.teleop_keys) sim::apply_teleop_key(key, input);
     controls_.teleop_keys.clear();
     polled_ = true;
@@ -57,11 +60,14 @@ class LiveViewer::Teleop : public sim::TeleopDevice {
   std::string name() const override { return "viewer keyboard"; }
   // true when a task polled since the last call: keys go to it
   bool take_polled() { return std::exchange(polled_, false); }
+  /// What the arm keys move: "tool" (through the IK) or "joint N" (from 1)
+  const std::string& arm_mode() const { return arm_mode_; }
   bool active = false;
 
  private:
   ViewerControls& controls_;
   bool polled_ = false;
+  std::string arm_mode_ = "tool";
 };
 
 std::unique_ptr<LiveViewer> LiveViewer::open(const LiveViewerOptions& options, std::string* error) {
@@ -319,6 +325,7 @@ std::string LiveViewer::hud() const {
   std::snprintf(text, sizeof text, "%s | t %.1f s | %s x%g | rtf %.2f | %.2f m/s | %s camera | margin %s",
                 options_.title.c_str(), poses_.time, clock, controls_.time_scale, rtf_, speed_,
                 camera_slot_name(controls_.camera), margin);
+  if (teleop_->active) return text + (" | teleop arm: " + teleop_->arm_mode());
   return text;
 }
 

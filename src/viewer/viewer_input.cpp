@@ -30,7 +30,7 @@ char teleop_code(int key) {
     case kKeyLeft: return 'D';
     default: break;
   }
-  if (key > 0 && key < 128 && std::strchr("wsadWSQq ijklou", key)) return static_cast<char>(key);
+  if (key > 0 && key < 128 && std::strchr("wsadWSQq ijkloum", key)) return static_cast<char>(key);
   return 0;
 }
 

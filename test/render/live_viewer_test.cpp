@@ -362,6 +362,22 @@ TEST_F(LiveViewerTest, TeleopKeysDriveTheRoverTheirWay) {
   }
 }
 
+TEST_F(LiveViewerTest, TheHeadsUpLineShowsWhatTheArmKeysMove) {
+  std::string before, after;
+  options_.on_frame = [&](LiveViewer& v) {
+    if (v.frames() == 2) {
+      before = v.hud();
+      for (const char key : {'m', 'l'}) v.inject(InputEvent::key_press(key));  // joint mode, the second joint
+    }
+    if (v.frames() == 6) after = v.hud();
+  };
+  auto viewer = open();
+  ASSERT_TRUE(viewer);
+  run("teleop.world", 1.0, *viewer);
+  EXPECT_NE(before.find("| teleop arm: tool"), std::string::npos) << before;
+  EXPECT_NE(after.find("| teleop arm: joint 2"), std::string::npos) << after;
+}
+
 TEST_F(LiveViewerTest, EscapeSentThroughXClosesTheWindowAndEndsTheRun) {
   options_.on_frame = [](LiveViewer& v) {
     if (v.frames() == 3) XSender(v.window_id()).key(XK_Escape);

@@ -225,9 +225,9 @@ TEST(ViewerInput, TeleopKeysGoToTheTaskOnlyWhenOneListens) {
   EXPECT_NEAR(in.turn, 0.1, 1e-12);  // left arrow: turn left
   expect_near(in.tool_step, Eigen::Vector3d(0.01, 0.0, 0.01), 1e-12);
   c.teleop_keys.clear();
-  const int more[] = {kKeyUp, kKeyDown, kKeyRight, ' ', 'q'};
+  const int more[] = {kKeyUp, kKeyDown, kKeyRight, ' ', 'm', 'q'};
   for (int key : more) handle_event(Ev::key_press(key), ctx, c);
-  EXPECT_EQ(c.teleop_keys, "ABC q");
+  EXPECT_EQ(c.teleop_keys, "ABC mq");  // m: the arm's joint mode
 }
 
 }  // namespace

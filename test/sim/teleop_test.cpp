@@ -56,6 +56,36 @@ TEST(Teleop, JoystickAxesAndButtons) {
   EXPECT_TRUE(in.quit);
 }
 
+// m switches the arm keys to one joint at a time: i / k turn it by a degree, j / l select another
+TEST(Teleop, JointModeKeysTurnAndSelectTheJoint) {
+  TeleopInput in;
+  apply_teleop_key('m', in);
+  EXPECT_TRUE(in.joint_mode);
+  for (char k : std::string("iiikluo")) apply_teleop_key(k, in);
+  EXPECT_NEAR(in.joint_step, 2.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_EQ(in.joint, 1);
+  EXPECT_EQ(in.tool_step, Eigen::Vector3d::Zero());  // no tool motion in joint mode (u / o: nothing)
+  apply_teleop_key('j', in);
+  apply_teleop_key('j', in);
+  EXPECT_EQ(in.joint, -1);    // the task wraps it into the arm's joints
+  apply_teleop_key('w', in);  // the drive keys are the same in both modes
+  EXPECT_NEAR(in.forward, 0.1, 1e-12);
+  apply_teleop_key('m', in);
+  apply_teleop_key('i', in);
+  EXPECT_FALSE(in.joint_mode);
+  EXPECT_TRUE(in.tool_step.isApprox(Eigen::Vector3d(0.01, 0.0, 0.0)));
+  // the gamepad: button 2 switches, the shoulder buttons 4 / 5 select
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 2, 1, in);
+  EXPECT_TRUE(in.joint_mode);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 5, 1, in);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 5, 1, in);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 4, 1, in);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 4, 0, in);  // released: nothing
+  EXPECT_EQ(in.joint, 0);
+  apply_teleop_joystick_event(JS_EVENT_BUTTON, 2, 1, in);
+  EXPECT_FALSE(in.joint_mode);
+}
+
 // a device that replays a fixed list of events on its first poll, and nothing after
 class ScriptedDevice : public TeleopDevice {
  public:

@@ -6,10 +6,13 @@
 ///
 /// Joystick (the Linux joystick API): axis 1 (left stick up/down) drives forward and back, axis 0 (left
 /// stick left/right) turns, axes 3 and 4 (right stick) jog the tool in the arm frame's x and y, axes 2 and 5
-/// (triggers) down and up; button 0 stops, button 1 ends the task.
+/// (triggers) down and up; button 0 stops, button 1 ends the task, button 2 switches the arm between tool
+/// and joint mode; in joint mode axis 4 (right stick up/down) turns the selected joint and buttons 4 / 5
+/// (the shoulder buttons) select the previous / next joint.
 /// Keyboard: w / s (or up / down arrows) speed up and slow down by a tenth of the full speed, a / d (or left /
 /// right) turn more left / right, space stops; i / k, j / l, u / o jog the tool 1 cm in x, y, z of the
-/// arm frame; q ends the task.
+/// arm frame; m switches the arm between tool and joint mode, in which i / k turn the selected joint by
+/// +-1 degree and j / l select the previous / next joint; q ends the task.
 
 #include <Eigen/Core>
 #include <memory>
@@ -24,6 +27,11 @@ struct TeleopInput {
   double turn = 0.0;                                    ///< -1 .. 1, of the full turn rate, > 0 left
   Eigen::Vector3d tool_rate = Eigen::Vector3d::Zero();  ///< -1 .. 1 per axis, of the full tool speed (joystick)
   Eigen::Vector3d tool_step = Eigen::Vector3d::Zero();  ///< m, tool displacement requested since the last poll
+  /// The arm's mode: false, the tool moves in the arm frame through the IK (tool_step, tool_rate); true,
+  /// one joint at a time (joint_step, and tool_rate.x() as the joint's rate)
+  bool joint_mode = false;
+  int joint = 0;            ///< the selected arm joint, from 0 (the task wraps it into the arm's joints)
+  double joint_step = 0.0;  ///< rad, turn of the selected joint requested since the last poll
   bool quit = false;
 };
 

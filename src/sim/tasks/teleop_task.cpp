@@ -2,6 +2,7 @@
 
 #include "teleop_task.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "mobmanip/sim/error.hpp"
@@ -40,17 +41,41 @@ TaskResult TeleopTask::step(TaskContext& ctx) {
                                          Eigen::Vector3d(input_.forward * task_.speed, 0.0, input_.turn * task_.rate)),
                c);
   if (steer_error(s, c) > 0.05) stop_wheels(c);  // let the steering turn first
+  if (!ctx.model.has_arm()) {                    // the tool keys do nothing
+    input_.tool_step.setZero();
+    input_.joint_step = 0.0;
+    return TaskResult::running();
+  }
+  if (input_.joint_mode)
+    turn_joint(ctx);
+  else
+    jog_tool(ctx);
+  hold_arm(ctx.arm_q, c);
+  tool_target_ = to_world(ctx.model, s, jog_target_);
+  return TaskResult::running();
+}
+
+void TeleopTask::jog_tool(TaskContext& ctx) {
   const Eigen::Vector3d next = jog_target_ + input_.tool_step + 0.1 * ctx.control_dt * input_.tool_rate;
   input_.tool_step.setZero();
-  if (!ctx.model.has_arm()) return TaskResult::running();  // the tool keys do nothing
+  input_.joint_step = 0.0;
   Vec5 q;
   if (next != jog_target_ && arm_ik(ctx.model, next, ctx.arm_q, q, false)) {  // out of reach: the tool stays
     jog_target_ = next;
     ctx.arm_q = q;
   }
-  hold_arm(ctx.arm_q, c);
-  tool_target_ = to_world(ctx.model, s, jog_target_);
-  return TaskResult::running();
+}
+
+void TeleopTask::turn_joint(TaskContext& ctx) {
+  const int n = static_cast<int>(ctx.arm_q.size());
+  input_.joint = (input_.joint % n + n) % n;
+  const int j = input_.joint;
+  const double lower = ctx.model.arm.joint(j).lower, upper = ctx.model.arm.joint(j).upper;
+  const double turned = ctx.arm_q[j] + input_.joint_step + kJointRate * ctx.control_dt * input_.tool_rate.x();
+  input_.joint_step = 0.0;
+  input_.tool_step.setZero();
+  ctx.arm_q[j] = std::clamp(turned, lower, upper);
+  jog_target_ = ctx.model.arm.tool_pose(ctx.arm_q).translation;  // tool mode goes on from here
 }
 
 }  // namespace mobmanip::sim::tasks

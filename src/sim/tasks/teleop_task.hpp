@@ -15,7 +15,9 @@ namespace mobmanip::sim::tasks {
 /// \brief The paper's gamepad (docs/world-format.md, teleop): the operator's body twist (forward at `speed`
 /// times the stick, turning at `rate` times the stick) goes through the inverse wheel model, the wheels
 /// waiting for the steering; the tool target (arm frame) moves by the jog steps and 0.1 m/s times the
-/// tool rates, through the position IK (out of reach: it stays). Done after `duration` or when the operator
+/// tool rates, through the position IK (out of reach: it stays); in joint mode (TeleopInput::joint_mode) the
+/// selected joint turns by the joint steps and kJointRate times the tool rate's x, within its limits, and
+/// the tool target follows the tool. Done after `duration` or when the operator
 /// quits. The device opens at the task's first step: without one (device="none") the task fails at once;
 /// an auto, joystick or keyboard device that does not open is an input error naming the world's line.
 class TeleopTask : public Task {
@@ -34,7 +36,13 @@ class TeleopTask : public Task {
   bool real_time() const override { return device_ != nullptr; }
   Eigen::Vector3d tool_target() const override { return tool_target_; }
 
+  /// rad/s, the selected joint's rate at a full stick in joint mode
+  static constexpr double kJointRate = 0.5;
+
  private:
+  void jog_tool(TaskContext& ctx);
+  void turn_joint(TaskContext& ctx);
+
   MissionTask task_;
   std::string world_path_;
   Opener open_;

@@ -100,22 +100,79 @@ TEST(TeleopTask, JogsTheToolOneCentimetrePerKeyInTheArmFrame) {
   EXPECT_LT((targets[4] - targets[3]).norm(), 1e-12);  // a metre further is out of reach: the tool stays
 }
 
+// The right stick held fully forward (axis 4 at -32767: tool rate +1 along the arm frame's x, or the
+// selected joint's rate +1 in joint mode, which button 2 switches to at the first poll when `joints`)
+class Stick : public TeleopDevice {
+ public:
+  explicit Stick(bool joints) : joints_(joints) {}
+  void poll(TeleopInput& input) override {
+    if (joints_ && !input.joint_mode) apply_teleop_joystick_event(JS_EVENT_BUTTON, 2, 1, input);
+    apply_teleop_joystick_event(JS_EVENT_AXIS, 4, -32767, input);
+  }
+  std::string name() const override { return "stick"; }
+
+ private:
+  bool joints_;
+};
+
+// the task on a harness with the arm at q0 and the stick held
+TeleopTask stick_task(TaskHarness& h, const Vec5& q0, bool joints) {
+  h.place(0.0, 0.0, 0.0, q0);
+  return TeleopTask(teleop(), "/worlds/op.world",
+                    [joints](const std::string&) { return std::make_unique<Stick>(joints); });
+}
+
 TEST(TeleopTask, TheRightStickMovesTheToolAtATenthOfAMetrePerSecond) {
-  // the right stick fully forward (axis 4 at -32767): tool rate +1 along the arm frame's x
-  class Stick : public TeleopDevice {
-   public:
-    void poll(TeleopInput& input) override { apply_teleop_joystick_event(JS_EVENT_AXIS, 4, -32767, input); }
-    std::string name() const override { return "stick"; }
-  };
   TaskHarness h;
   const Vec5 q0 = (Vec5() << 0.1, 0.6, -1.2, 0.5, 0.0).finished();
-  h.place(0.0, 0.0, 0.0, q0);
-  TeleopTask task(teleop(), "/worlds/op.world", [](const std::string&) { return std::make_unique<Stick>(); });
+  TeleopTask task = stick_task(h, q0, false);
   for (int k = 0; k < 20; ++k) h.step(task);
   const Frame arm_world = h.rover.state.body * h.model.arm_base;
   const Eigen::Vector3d moved =
       arm_world.rotation.transpose() * (task.tool_target() - tool_point(h.model, h.rover.state.body, q0));
   EXPECT_LT((moved - Eigen::Vector3d(0.1 * 20 * h.dt, 0.0, 0.0)).norm(), 1e-12);  // 20 steps of 1 mm
+}
+
+// Joint mode: the selected joint turns by a degree per key within its limits, the others hold, and the tool
+// target follows the tool (forward kinematics), so that tool mode goes on from where the joint left it.
+TEST(TeleopTask, JointModeTurnsTheSelectedJointByADegreePerKey) {
+  TaskHarness h;
+  const Vec5 q0 = (Vec5() << 0.1, 0.6, -1.2, 0.5, 0.0).finished();
+  h.place(1.0, -0.5, 0.4, q0);
+  const double deg = 3.14159265358979323846 / 180.0;
+  TeleopTask task = scripted(teleop(), {"mll", "iii", "k", "jjj", "i", std::string(400, 'k'), "mi"});
+  std::vector<Vec5> q;
+  std::vector<Eigen::Vector3d> targets;
+  for (int k = 0; k < 7; ++k) {
+    ASSERT_EQ(h.step(task).status, TaskStatus::Running);
+    q.push_back(h.command.arm_q);
+    targets.push_back(task.tool_target());
+    const double tolerance = k < 6 ? 1e-12 : 1e-4;  // the joints' forward kinematics; the IK's tolerance
+    EXPECT_LT((tool_point(h.model, h.rover.state.body, h.command.arm_q) - targets.back()).norm(), tolerance) << k;
+  }
+  EXPECT_EQ(q[0], q0);  // selecting moves nothing
+  Vec5 expected = q0;
+  expected[2] += 3.0 * deg;  // joint 3 (index 2): three degrees
+  EXPECT_LT((q[1] - expected).cwiseAbs().maxCoeff(), 1e-15);
+  expected[2] -= deg;
+  EXPECT_LT((q[2] - expected).cwiseAbs().maxCoeff(), 1e-15);
+  expected[4] += deg;  // three to the left of index 2 wraps to the last joint
+  EXPECT_LT((q[4] - expected).cwiseAbs().maxCoeff(), 1e-15);
+  expected[4] = h.model.arm.joint(4).lower;  // 400 degrees down: stops at the limit
+  EXPECT_LT((q[5] - expected).cwiseAbs().maxCoeff(), 1e-15);
+  // back in tool mode, i moves the tool 1 cm along the arm frame's x from where the joints left it
+  const Frame arm_world = h.rover.state.body * h.model.arm_base;
+  EXPECT_LT((targets[6] - (targets[5] + arm_world.rotation * Eigen::Vector3d(0.01, 0.0, 0.0))).norm(), 1e-12);
+}
+
+TEST(TeleopTask, InJointModeTheRightStickTurnsTheJointAtHalfARadianPerSecond) {
+  TaskHarness h;
+  const Vec5 q0 = (Vec5() << 0.1, 0.6, -1.2, 0.5, 0.0).finished();
+  TeleopTask task = stick_task(h, q0, true);  // joint 1
+  for (int k = 0; k < 20; ++k) h.step(task);
+  Vec5 expected = q0;
+  expected[0] += TeleopTask::kJointRate * 20 * h.dt;
+  EXPECT_LT((h.command.arm_q - expected).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(TeleopTask, EndsWhenTheOperatorQuitsOrAfterItsDuration) {
