@@ -46,8 +46,9 @@ class Simulator(_mobmanip.Simulator):
 def run(world: str, rover: Optional[str] = None, seed: Optional[int] = None, dt: Optional[float] = None,
         duration: Optional[float] = None, controller: Any = None, telemetry: Optional[str] = None,
         summary: Optional[str] = None, frames: Optional[str] = None, video: Optional[str] = None,
-        replay: Optional[str] = None, sensors_out: Optional[str] = None, fps: float = 30.0, width: int = 640, height: int = 480, camera: str = "chase", progress: bool = False,
-        overrides: Optional[Mapping[str, Any]] = None, **keywords: Any) -> dict:
+        fps: float = 30.0, width: int = 640, height: int = 480, camera: str = "chase", progress: bool = False,
+        overrides: Optional[Mapping[str, Any]] = None, replay: Optional[str] = None,
+        sensors_out: Optional[str] = None, **keywords: Any) -> dict:
     """Runs a whole simulation as ``rover_sim`` does and returns its summary (the summary JSON as a dict).
 
     ``controller=None`` runs the world's mission; a Python controller (see Simulator) replaces it.

@@ -88,7 +88,9 @@ Simulator::Simulator(SimulatorSpec spec, nb::object controller) : spec_(std::mov
 void Simulator::build() {
   loop_.reset();
   sim_.reset();
-  if (!world_.sensors.cameras.empty() && !cameras_) cameras_ = std::make_unique<render::SensorCameraRenderer>();
+  // the world's cameras or the rover's (merged by the Simulation)
+  const bool cameras = !world_.sensors.cameras.empty() || !model_.sensors.cameras.empty();
+  if (cameras && !cameras_) cameras_ = std::make_unique<render::SensorCameraRenderer>();
   sim_ = std::make_unique<sim::Simulation>(world_, model_, cameras_.get());
   static long built = 0;  // under the GIL: unique over every Simulator of the process
   generation_ = ++built;

@@ -80,8 +80,8 @@ void apply_teleop_joystick_event(int type, int number, int value, TeleopInput& i
     if (number == 0) in.forward = in.turn = 0.0;
     if (number == 1) in.quit = true;
     if (number == 2) in.joint_mode = !in.joint_mode;
-    if (number == 4) --in.joint;
-    if (number == 5) ++in.joint;
+    if (number == 4 && in.joint_mode) --in.joint;
+    if (number == 5 && in.joint_mode) ++in.joint;
   }
 }
 

@@ -127,20 +127,22 @@ def test_run_writes_the_same_telemetry_as_rover_sim(rover_sim, tmp_path):
     assert json.loads((tmp_path / "py.json").read_text())["distance_m"] == summary["distance_m"]
 
 
-def test_run_writes_the_same_replay_and_sensor_files_as_rover_sim(rover_sim, tmp_path):
-    # cameras.world: two RGB-D cameras, which run() draws as rover_sim does; the .glb of the same run
-    # is the same bytes, and so are the camera images
-    summary = mobmanip.run("cameras", duration=0.3, replay=tmp_path / "py.glb", sensors_out=tmp_path / "py", fps=10)
-    subprocess.run([rover_sim, "--world", "cameras", "--duration", "0.3", "--fps", "10", "--quiet", "--replay",
+@pytest.mark.parametrize("world, kinds", [("cameras", {".png"}), ("rover_sensors", {".scan"})])
+def test_run_writes_the_same_replay_and_sensor_files_as_rover_sim(rover_sim, tmp_path, world, kinds):
+    # cameras.world: two RGB-D cameras, which run() draws as rover_sim does; rover_sensors.world: the
+    # lidar its rover declares. The .glb of the same run is the same bytes, and so is every sensor file.
+    summary = mobmanip.run(world, duration=0.3, replay=tmp_path / "py.glb", sensors_out=tmp_path / "py", fps=10)
+    subprocess.run([rover_sim, "--world", world, "--duration", "0.3", "--fps", "10", "--quiet", "--replay",
                     str(tmp_path / "cli.glb"), "--sensors-out", str(tmp_path / "cli"), "--summary", "/dev/null"],
                    check=True, cwd=tmp_path)
     glb = (tmp_path / "py.glb").read_bytes()
     assert glb[:4] == b"glTF" and int.from_bytes(glb[4:8], "little") == 2
     assert glb == (tmp_path / "cli.glb").read_bytes()
-    images = sorted(p.relative_to(tmp_path / "cli") for p in (tmp_path / "cli").rglob("*.png"))
-    assert images and images == sorted(p.relative_to(tmp_path / "py") for p in (tmp_path / "py").rglob("*.png"))
-    for image in images:
-        assert (tmp_path / "py" / image).read_bytes() == (tmp_path / "cli" / image).read_bytes(), image
+    files = sorted(p.relative_to(tmp_path / "cli") for p in (tmp_path / "cli").rglob("*") if p.is_file())
+    assert files and {f.suffix for f in files} == kinds
+    assert files == sorted(p.relative_to(tmp_path / "py") for p in (tmp_path / "py").rglob("*") if p.is_file())
+    for f in files:
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
     assert summary["outcome"] in ("completed", "timeout")
 
 

@@ -108,7 +108,9 @@ class ScriptedDevice : public TeleopDevice {
 };
 
 TEST(Teleop, CombinedDevicePollsEachInOrderIntoOneInput) {
-  auto keys = std::make_unique<ScriptedDevice>("viewer keyboard", std::vector<char>{'a', 'i'},
+  // the keys slow down twice (-0.2), then the stick, polled after them, sets full speed: in the other
+  // order the keys would leave 0.8
+  auto keys = std::make_unique<ScriptedDevice>("viewer keyboard", std::vector<char>{'a', 'i', 's', 's'},
                                                std::vector<std::array<int, 3>>{});
   // the stick fully up, then the tool up on the right trigger
   auto stick = std::make_unique<ScriptedDevice>(
@@ -124,7 +126,7 @@ TEST(Teleop, CombinedDevicePollsEachInOrderIntoOneInput) {
   both.poll(in);
   EXPECT_EQ(k->polls, 1);
   EXPECT_EQ(j->polls, 1);
-  EXPECT_DOUBLE_EQ(in.forward, 1.0);                                // the stick's
+  EXPECT_DOUBLE_EQ(in.forward, 1.0);                                // the stick's, after the keys'
   EXPECT_NEAR(in.turn, 0.1, 1e-12);                                 // the key's
   EXPECT_TRUE(in.tool_step.isApprox(Eigen::Vector3d(0.01, 0, 0)));  // the key's jog
   EXPECT_DOUBLE_EQ(in.tool_rate.z(), 1.0);                          // the trigger's

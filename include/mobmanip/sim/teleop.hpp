@@ -7,12 +7,13 @@
 /// Joystick (the Linux joystick API): axis 1 (left stick up/down) drives forward and back, axis 0 (left
 /// stick left/right) turns, axes 3 and 4 (right stick) jog the tool in the arm frame's x and y, axes 2 and 5
 /// (triggers) down and up; button 0 stops, button 1 ends the task, button 2 switches the arm between tool
-/// and joint mode; in joint mode axis 4 (right stick up/down) turns the selected joint and buttons 4 / 5
-/// (the shoulder buttons) select the previous / next joint.
+/// and joint mode; in joint mode axis 4 (right stick up/down) turns the selected joint, buttons 4 / 5
+/// (the shoulder buttons) select the previous / next joint, and axis 3 and the triggers do nothing.
 /// Keyboard: w / s (or up / down arrows) speed up and slow down by a tenth of the full speed, a / d (or left /
 /// right) turn more left / right, space stops; i / k, j / l, u / o jog the tool 1 cm in x, y, z of the
 /// arm frame; m switches the arm between tool and joint mode, in which i / k turn the selected joint by
-/// +-1 degree and j / l select the previous / next joint; q ends the task.
+/// +-1 degree, j / l select the previous / next joint and u / o do nothing; q ends the task. On a rover
+/// without an arm the tool and joint keys do nothing.
 
 #include <Eigen/Core>
 #include <memory>
@@ -68,7 +69,7 @@ class CombinedTeleopDevice : public TeleopDevice {
   /// `devices`: polled in this order (none null).
   explicit CombinedTeleopDevice(std::vector<std::unique_ptr<TeleopDevice>> devices);
   void poll(TeleopInput& input) override;
-  /// The devices' names joined by " + " ("viewer keys + joystick /dev/input/js0").
+  /// The devices' names joined by " + " ("viewer keyboard + joystick /dev/input/js0").
   std::string name() const override;
 
  private:

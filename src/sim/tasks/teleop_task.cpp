@@ -41,9 +41,11 @@ TaskResult TeleopTask::step(TaskContext& ctx) {
                                          Eigen::Vector3d(input_.forward * task_.speed, 0.0, input_.turn * task_.rate)),
                c);
   if (steer_error(s, c) > 0.05) stop_wheels(c);  // let the steering turn first
-  if (!ctx.model.has_arm()) {                    // the tool keys do nothing
+  if (!ctx.model.has_arm()) {                    // the tool and joint keys do nothing
     input_.tool_step.setZero();
     input_.joint_step = 0.0;
+    input_.joint_mode = false;
+    input_.joint = 0;
     return TaskResult::running();
   }
   if (input_.joint_mode)
