@@ -20,9 +20,7 @@ const char* const kSides[2] = {"left", "right"};
 
 /// Every spec of `s` marked as declared in `file` (its messages then name the URDF, not the world).
 void declared_in(SensorsSpec& s, const std::string& file) {
-  for (std::string* f : {&s.imu.file, &s.encoders.file, &s.steering.file, &s.suspension.file, &s.arm_encoders.file,
-                         &s.wheel_forces.file, &s.force_torque.file})
-    *f = file;
+  for_each_single_sensor([&](const char*, auto member) { (s.*member).file = file; });
   for (LidarSpec& l : s.lidars) l.file = file;
   for (CameraSensorSpec& c : s.cameras) c.file = file;
 }

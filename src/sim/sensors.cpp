@@ -116,15 +116,23 @@ void check_camera(const CameraSensorSpec& c, const std::string& world_path) {
                      " is not inside (0, 180) deg");
 }
 
-// `list` with each of `over` in place of the one of its name, or after them all
+// `list` with each of `over` in place of the one it names, or after them all; one without a name (`kind`_N
+// by default) takes the next default name that `list` does not use
 template <class Spec>
-void merge_by_name(std::vector<Spec>& list, const std::vector<Spec>& over) {
+void merge_by_name(std::vector<Spec>& list, const std::vector<Spec>& over, const std::string& kind) {
+  const auto find = [&](const std::string& name) {
+    return std::find_if(list.begin(), list.end(), [&](const Spec& mine) { return mine.name == name; });
+  };
   for (const Spec& s : over) {
-    const auto same = std::find_if(list.begin(), list.end(), [&](const Spec& mine) { return mine.name == s.name; });
-    if (same != list.end())
+    const auto same = s.named ? find(s.name) : list.end();
+    if (same != list.end()) {
       *same = s;
-    else
-      list.push_back(s);
+      continue;
+    }
+    Spec added = s;
+    for (std::size_t n = list.size() + 1; !added.named && find(added.name) != list.end(); ++n)
+      added.name = kind + "_" + std::to_string(n);
+    list.push_back(added);
   }
 }
 
@@ -132,18 +140,11 @@ void merge_by_name(std::vector<Spec>& list, const std::vector<Spec>& over) {
 
 SensorsSpec merge_sensors(const SensorsSpec& rover, const SensorsSpec& world) {
   SensorsSpec out = rover;
-  const auto over = [](auto& mine, const auto& theirs) {
-    if (theirs.enabled) mine = theirs;
-  };
-  over(out.imu, world.imu);
-  over(out.encoders, world.encoders);
-  over(out.steering, world.steering);
-  over(out.suspension, world.suspension);
-  over(out.arm_encoders, world.arm_encoders);
-  over(out.wheel_forces, world.wheel_forces);
-  over(out.force_torque, world.force_torque);
-  merge_by_name(out.lidars, world.lidars);
-  merge_by_name(out.cameras, world.cameras);
+  for_each_single_sensor([&](const char*, auto member) {
+    if ((world.*member).enabled) out.*member = world.*member;
+  });
+  merge_by_name(out.lidars, world.lidars, "lidar");
+  merge_by_name(out.cameras, world.cameras, "camera");
   return out;
 }
 
@@ -154,13 +155,8 @@ void check_sensors(const SensorsSpec& sensors, double dt, const std::string& wor
                      ">: " + detail::format_number(spec.rate_hz) + " Hz is above the physics rate of " +
                      detail::format_number(1.0 / dt) + " Hz (1 / physics dt)");
   };
-  check(sensors.imu.enabled, sensors.imu, "imu");
-  check(sensors.encoders.enabled, sensors.encoders, "encoders");
-  check(sensors.steering.enabled, sensors.steering, "steering");
-  check(sensors.suspension.enabled, sensors.suspension, "suspension");
-  check(sensors.arm_encoders.enabled, sensors.arm_encoders, "arm_encoders");
-  check(sensors.wheel_forces.enabled, sensors.wheel_forces, "wheel_forces");
-  check(sensors.force_torque.enabled, sensors.force_torque, "force_torque");
+  for_each_single_sensor(
+      [&](const char* element, auto member) { check((sensors.*member).enabled, sensors.*member, element); });
   for (const LidarSpec& l : sensors.lidars) {
     check(true, l, "lidar");
     check_lidar(l, world_path);

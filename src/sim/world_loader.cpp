@@ -376,6 +376,7 @@ template <class Spec>
 void read_mount(const Element& e, const std::string& file, const std::string& kind, std::map<std::string, int>& names,
                 std::size_t count, const char* names_what, Spec& spec) {
   spec.name = e.text("name", kind + "_" + std::to_string(count + 1));
+  spec.named = e.has("name");
   unique_name(file, e.line(), kind, spec.name, names);
   const auto file_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
   if (!std::all_of(spec.name.begin(), spec.name.end(), file_char))
@@ -439,18 +440,6 @@ void read_sensors_into(const tinyxml2::XMLElement* c, const std::string& file, W
   Element(c, file, {});
   std::map<std::string, int> lidar_names, camera_names;
   SensorsSpec& s = w.sensors;
-  struct Kind {
-    const char* name;
-    bool& enabled;
-    int& line;
-  };
-  const Kind kinds[] = {{"imu", s.imu.enabled, s.imu.line},
-                        {"encoders", s.encoders.enabled, s.encoders.line},
-                        {"steering", s.steering.enabled, s.steering.line},
-                        {"suspension", s.suspension.enabled, s.suspension.line},
-                        {"arm_encoders", s.arm_encoders.enabled, s.arm_encoders.line},
-                        {"wheel_forces", s.wheel_forces.enabled, s.wheel_forces.line},
-                        {"force_torque", s.force_torque.enabled, s.force_torque.line}};
   for (const tinyxml2::XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement()) {
     check_no_children(t, file);
     const std::string kind = t->Name();
@@ -462,20 +451,25 @@ void read_sensors_into(const tinyxml2::XMLElement* c, const std::string& file, W
       read_camera(t, file, s, camera_names);
       continue;
     }
-    const Kind* k = nullptr;
-    for (const Kind& candidate : kinds)
-      if (kind == candidate.name) k = &candidate;
+    bool* enabled = nullptr;  // the kind's
+    int* line = nullptr;
+    for_each_single_sensor([&](const char* element, auto member) {
+      if (kind != element) return;
+      enabled = &(s.*member).enabled;
+      line = &(s.*member).line;
+    });
     const std::string where = file + ":" + std::to_string(t->GetLineNum()) + ": ";
-    if (!k)
-      throw InputError(where + "unknown element <" + kind +
-                       "> in <sensors> (allowed: imu, encoders, steering, suspension, arm_encoders, wheel_forces, "
-                       "force_torque, lidar, camera)");
-    if (k->enabled)
-      throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(k->line) + ")");
+    if (!enabled) {
+      std::string allowed;
+      for_each_single_sensor([&](const char* element, auto) { allowed += std::string(element) + ", "; });
+      throw InputError(where + "unknown element <" + kind + "> in <sensors> (allowed: " + allowed + "lidar, camera)");
+    }
+    if (*enabled)
+      throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(*line) + ")");
     const char* text_attribute = kind == "imu" ? "link" : kind == "force_torque" ? "joint" : nullptr;
     Element e(t, file, text_attribute ? attributes(kind, {text_attribute}) : attributes(kind, {}));
-    k->enabled = true;
-    k->line = e.line();
+    *enabled = true;
+    *line = e.line();
     if (text_attribute) {
       std::string& value = kind == "imu" ? s.imu.link : s.force_torque.joint;
       value = e.text(text_attribute, value);

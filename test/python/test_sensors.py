@@ -11,12 +11,12 @@ import mobmanip
 G = 9.81
 
 
-def rover_urdf():
+def rover_urdf(name="rover.urdf"):
     for folder in mobmanip.data_directories():
-        path = os.path.join(folder, "urdf", "rover.urdf")
+        path = os.path.join(folder, "urdf", name)
         if os.path.isfile(path):
             return path
-    pytest.fail("no urdf/rover.urdf in mobmanip.data_directories()")
+    pytest.fail("no urdf/%s in mobmanip.data_directories()" % name)
 
 
 def world(tmp_path, sensors, extra="", seed=3):
@@ -140,3 +140,20 @@ def test_a_camera_gives_rgb_and_the_depth_of_the_ground_plane(tmp_path):
         assert image.depth[v, u] == pytest.approx(expected, rel=0.01), (u, v)
     with pytest.raises(KeyError):
         sim.sensors.camera("hand")
+
+
+def test_a_camera_the_rover_declares_is_drawn(tmp_path):
+    # urdf/rover_sensors.urdf with a camera added to its <sensors>, in a world that declares none
+    carrier = rover_urdf("rover_sensors.urdf")
+    meshes = os.path.join(os.path.dirname(os.path.dirname(carrier)), "meshes") + "/"
+    text = open(carrier).read().replace('filename="../meshes/', 'filename="' + meshes)
+    text = text.replace("</sensors>", '<camera name="mast" xyz="0.2 0 0.7" width="32" height="24"/>\n    </sensors>')
+    (tmp_path / "carrier.urdf").write_text(text)
+    path = tmp_path / "carrier.world"
+    path.write_text('<world name="carrier" duration="1">\n  <rover urdf="carrier.urdf"/>\n  <ground/>\n</world>\n')
+    sim = mobmanip.Simulator(str(path), controller=None)
+    sim.step(1)
+    image = sim.sensors.camera("mast")
+    assert image.sample.present and image.rgb.shape == (24, 32, 3)
+    assert np.isfinite(image.depth).any()  # the ground below the horizon
+    assert sim.sensors.lidar("front").sample.present  # the rover's lidar beside it

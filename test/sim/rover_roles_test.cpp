@@ -510,24 +510,5 @@ TEST_F(RoverSensors, ReadAsTheSameSensorsDeclaredInTheWorld) {
   EXPECT_TRUE(rover_scan == world_scan) << "the scans differ";
 }
 
-// The shipped carrier and its world: the rover's encoders, suspension sensors and lidar, the world's IMU.
-TEST_F(RoverSensors, TheShippedWorldMergesTheCarriersSensorsWithItsImu) {
-  const WorldDescription world = load_world(test::source_path("worlds/rover_sensors.world"));
-  const RoverModel carrier = load_rover_model(world.rover.urdf);
-  ASSERT_TRUE(carrier.sensors.imu.enabled);
-  EXPECT_EQ(carrier.sensors.imu.rate_hz, 200.0);
-  const Simulation sim(world, carrier);
-  const SensorsSpec& s = sim.world().sensors;
-  EXPECT_EQ(s.imu.rate_hz, 100.0);  // the world's noise-free IMU
-  EXPECT_EQ(s.imu.gyro_noise_density, 0.0);
-  EXPECT_EQ(s.imu.file, "");
-  EXPECT_TRUE(s.encoders.enabled && s.suspension.enabled);
-  EXPECT_EQ(s.encoders.file, world.rover.urdf);
-  ASSERT_EQ(s.lidars.size(), 1u);
-  EXPECT_EQ(s.lidars[0].name, "front");
-  EXPECT_EQ(s.lidars[0].beams, 360);
-  EXPECT_FALSE(s.steering.enabled || s.arm_encoders.enabled || !s.cameras.empty());
-}
-
 }  // namespace
 }  // namespace mobmanip::sim

@@ -335,16 +335,18 @@ TEST(SimulationSensors, AWorldWithoutSensorsHasNone) {
 
 // ---- a rover's sensors and a world's --------------------------------------------------------------------
 
-LidarSpec lidar(const std::string& name, double rate_hz) {
+LidarSpec lidar(const std::string& name, double rate_hz, bool named = true) {
   LidarSpec l;
   l.name = name;
+  l.named = named;
   l.rate_hz = rate_hz;
   return l;
 }
 
-CameraSensorSpec camera(const std::string& name, int width) {
+CameraSensorSpec camera(const std::string& name, int width, bool named = true) {
   CameraSensorSpec c;
   c.name = name;
+  c.named = named;
   c.width = width;
   return c;
 }
@@ -408,6 +410,41 @@ TEST(MergeSensors, TheWorldOverridesTheRoverByKindAndByName) {
   EXPECT_EQ(names(only_world.lidars), (std::vector<std::string>{"top", "front"}));
   EXPECT_FALSE(only_world.encoders.enabled);
   EXPECT_FALSE(merge_sensors(SensorsSpec{}, SensorsSpec{}).any());
+}
+
+// A file's lidars and cameras are named or take kind_N (the N-th of their kind); which is recorded.
+TEST(MergeSensors, TheLoaderRecordsWhichNamesWereGiven) {
+  const WorldDescription w = world_from_text(
+      rover_line() + "<ground/><sensors><lidar/><lidar name=\"top\"/><camera name=\"mast\"/><camera/></sensors>");
+  ASSERT_EQ(w.sensors.lidars.size(), 2u);
+  EXPECT_EQ(w.sensors.lidars[0].name, "lidar_1");
+  EXPECT_FALSE(w.sensors.lidars[0].named);
+  EXPECT_TRUE(w.sensors.lidars[1].named);
+  ASSERT_EQ(w.sensors.cameras.size(), 2u);
+  EXPECT_TRUE(w.sensors.cameras[0].named);
+  EXPECT_EQ(w.sensors.cameras[1].name, "camera_2");
+  EXPECT_FALSE(w.sensors.cameras[1].named);
+}
+
+// A world's lidar or camera without a name is another sensor, never the rover's of its default name: it
+// takes the next default name the rover's do not use.
+TEST(MergeSensors, AnUnnamedWorldSensorIsAddedUnderTheNextFreeDefaultName) {
+  SensorsSpec rover;
+  rover.lidars = {lidar("lidar_1", 10.0, false), lidar("lidar_2", 10.0, true)};  // the second named so
+  rover.cameras = {camera("camera_1", 64, false)};
+  SensorsSpec world;
+  world.lidars = {lidar("lidar_1", 20.0, false), lidar("lidar_2", 5.0, false)};
+  world.cameras = {camera("camera_1", 32, false), camera("camera_1", 16, true)};  // the second names the rover's
+  const SensorsSpec m = merge_sensors(rover, world);
+  EXPECT_EQ(names(m.lidars), (std::vector<std::string>{"lidar_1", "lidar_2", "lidar_3", "lidar_4"}));
+  EXPECT_EQ(m.lidars[0].rate_hz, 10.0);  // the rover's stay as they were
+  EXPECT_EQ(m.lidars[1].rate_hz, 10.0);
+  EXPECT_EQ(m.lidars[2].rate_hz, 20.0);
+  EXPECT_EQ(m.lidars[3].rate_hz, 5.0);
+  ASSERT_EQ(m.cameras.size(), 2u);
+  EXPECT_EQ(m.cameras[0].width, 16);  // replaced by the world's named camera_1
+  EXPECT_EQ(m.cameras[1].name, "camera_2");
+  EXPECT_EQ(m.cameras[1].width, 32);
 }
 
 // worlds/rover_sensors.world: the rover's sensors (urdf/rover_sensors.urdf) in the simulation, the world's

@@ -32,7 +32,7 @@ namespace mobmanip::sim {
 /// \brief An inertial measurement unit (`<imu>`) on one link: 3-axis accelerometer and gyro in that
 /// link's frame. Noise parameters are the Allan-variance ones of a datasheet.
 struct ImuSpec {
-  bool enabled = false;                 ///< the world declares an <imu>
+  bool enabled = false;                 ///< an <imu> is declared (by the world or the rover)
   int line = 0;                         ///< line in the file that declares it, for messages
   std::string file;                     ///< that file (a rover URDF); empty: the world file
   std::string link;                     ///< the link it is fixed to (its frame is the IMU frame); empty: base_link
@@ -102,6 +102,7 @@ struct LidarSpec {
   int line = 0;
   std::string file;                                 ///< the file that declares it (a rover URDF); empty: the world file
   std::string name;                                 ///< unique among the lidars
+  bool named = false;                               ///< the file gave `name` (else lidar_N, N-th in its file)
   std::string link;                                 ///< the link it is mounted on; empty: base_link
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();    ///< m, sensor origin in the link frame
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();    ///< rad, sensor axes in the link frame (Z-Y-X)
@@ -130,6 +131,7 @@ struct CameraSensorSpec {
   int line = 0;
   std::string file;                               ///< the file that declares it (a rover URDF); empty: the world file
   std::string name;                               ///< unique among the cameras (names the folder DIR/NAME/)
+  bool named = false;                             ///< the file gave `name` (else camera_N, N-th in its file)
   std::string link;                               ///< the link it is mounted on; empty: base_link
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  ///< m, optical centre in the link frame
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  ///< rad, camera axes in the link frame (Z-Y-X)
@@ -165,15 +167,32 @@ struct SensorsSpec {
   AngleSensorSpec arm_encoders;  ///< one per arm joint
   WheelForceSpec wheel_forces;
   ForceTorqueSpec force_torque;
-  bool any() const {
-    return imu.enabled || encoders.enabled || steering.enabled || suspension.enabled || arm_encoders.enabled ||
-           wheel_forces.enabled || force_torque.enabled || !lidars.empty() || !cameras.empty();
-  }
+  bool any() const;
 };
+
+/// \brief Calls `f(element, member)` for each sensor a `<sensors>` declares at most once (all but the
+/// lidars and cameras), in the documented order: `element` its element's name ("imu"), `member` a pointer
+/// to its spec in SensorsSpec (`SensorsSpec::*`). The one list of those kinds.
+template <class F>
+void for_each_single_sensor(F&& f) {
+  f("imu", &SensorsSpec::imu);
+  f("encoders", &SensorsSpec::encoders);
+  f("steering", &SensorsSpec::steering);
+  f("suspension", &SensorsSpec::suspension);
+  f("arm_encoders", &SensorsSpec::arm_encoders);
+  f("wheel_forces", &SensorsSpec::wheel_forces);
+  f("force_torque", &SensorsSpec::force_torque);
+}
+
+inline bool SensorsSpec::any() const {
+  bool some = !lidars.empty() || !cameras.empty();
+  for_each_single_sensor([&](const char*, auto member) { some = some || (this->*member).enabled; });
+  return some;
+}
 
 /// When a group of readings was last sampled.
 struct SampleTime {
-  bool present = false;                                    ///< the world declares this sensor
+  bool present = false;                                    ///< this sensor is declared (world or rover)
   double time = std::numeric_limits<double>::quiet_NaN();  ///< s, sim time of the last sample (NaN: none yet)
   long samples = 0;                                        ///< samples so far
 };
@@ -321,8 +340,10 @@ class AngleSensorModel {
 /// \brief The sensors a simulation of a world with a rover has: the rover's (its URDF's `<sensors>`) with
 /// the world's (the world file's `<sensors>`) over them. Per kind: a world `<imu>`, `<encoders>`,
 /// `<steering>`, `<suspension>`, `<arm_encoders>`, `<wheel_forces>` or `<force_torque>` replaces the
-/// rover's of that kind; a world `<lidar>` or `<camera>` replaces the rover's of the same name (in the
-/// rover's place) and is added after the rover's otherwise. A world cannot remove a rover's sensor.
+/// rover's of that kind, whole; a world `<lidar>` or `<camera>` that names one of the rover's (its `name`
+/// given) replaces it whole, in its place in the order, and is added after the rover's otherwise (one
+/// without a name takes the next free default name: a world's unnamed lidar beside the rover's unnamed one
+/// becomes lidar_2). A world cannot remove a rover's sensor.
 SensorsSpec merge_sensors(const SensorsSpec& rover, const SensorsSpec& world);
 
 /// \brief "FILE:LINE: ", the start of a message about the sensor declared at `line` of `file` (the
