@@ -11,7 +11,6 @@ compared with the segment. Seeds 1..3 (flat ground: they should agree).
 usage: scripts/experiments/arm_line.py [--line-experiment PATH]   (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import math
 import os
 import subprocess
@@ -36,9 +35,8 @@ def find_line_experiment(explicit):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = common.parser(__doc__)
     ap.add_argument("--line-experiment")
-    ap.add_argument("--jobs", type=int, default=None)
     args = ap.parse_args()
     common.check_plotting()
     out = common.out_dir("arm_line")

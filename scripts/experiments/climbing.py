@@ -9,7 +9,6 @@ all six wheels are on top. Grid: speed x wheel_radius x step_height (rover_sim -
 usage: scripts/experiments/climbing.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import collections
 import os
 import sys
@@ -25,11 +24,7 @@ COLOURS = {"completed": "tab:green", "stuck": "tab:orange", "tipped_over": "tab:
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("climbing")
+    args, out = common.start(__doc__, "climbing")
     world = common.one_step_world(out)
     rows = common.run_sweep(out, ["--world", world, "--duration", "40", "--quiet",
                                   "--param", "speed=" + ",".join(map(str, SPEEDS)),

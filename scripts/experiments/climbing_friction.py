@@ -7,7 +7,6 @@ step height 0.06 .. 0.42 m. The climbing sweeps elsewhere use the worlds' fricti
 usage: scripts/experiments/climbing_friction.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import collections
 import os
 import sys
@@ -21,11 +20,7 @@ RADIUS = 0.1  # m, the paper rover's wheels
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("climbing_friction")
+    args, out = common.start(__doc__, "climbing_friction")
     world = common.one_step_world(out)
     rows = common.run_sweep(out, ["--world", world, "--duration", "40", "--quiet", "--set", "speed=0.2",
                                   "--param", "friction=" + ",".join(map(str, FRICTIONS)),

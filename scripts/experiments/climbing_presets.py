@@ -15,7 +15,6 @@ gen.KEY keys.
 usage: scripts/experiments/climbing_presets.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import os
 import sys
 
@@ -59,11 +58,7 @@ def step_world(out, preset, gravity=None):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("climbing_presets")
+    args, out = common.start(__doc__, "climbing_presets")
     results = {}
     for label, preset, rover_args, gravity in ROVERS:
         r = common.preset(preset)["wheel"]["radius"]

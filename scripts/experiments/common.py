@@ -4,6 +4,7 @@ read results and telemetry, and load matplotlib.
 The plots need matplotlib (with numpy); nothing is installed from here. Install them with
 scripts/install_deps.sh --with-plots (Debian packages) or pip install -r scripts/requirements.txt."""
 
+import argparse
 import csv
 import functools
 import math
@@ -180,3 +181,18 @@ def num(row, key):
 
 if __name__ == "__main__":
     check_plotting()  # scripts/experiments/run_all.sh: fails before building when the plots cannot be made
+
+
+def parser(doc):
+    """The command line every experiment takes: its docstring as the description, --jobs (parallel runs)."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--jobs", type=int, default=None, help="parallel runs (default: the sweep tool's)")
+    return ap
+
+
+def start(doc, name):
+    """An experiment's start: its command line (parser()) parsed, plotting checked, its output folder
+    out/NAME made: (args, out)."""
+    args = parser(doc).parse_args()
+    check_plotting()
+    return args, out_dir(name)

@@ -16,7 +16,6 @@ From each run's telemetry (50 Hz):
 usage: scripts/experiments/kinematics_vs_physics.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import collections
 import math
 import os
@@ -108,11 +107,7 @@ def run_metrics(t):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("kinematics_vs_physics")
+    args, out = common.start(__doc__, "kinematics_vs_physics")
     rows = common.run_sweep(out, ["--world", "terrain.world", "--duration", "40", "--seeds", "1:2", "--telemetry",
                                   "--quiet", "--param", "terrain.amplitude=" + ",".join(map(str, AMPLITUDES)),
                                   "--param", "speed=" + ",".join(map(str, SPEEDS))],

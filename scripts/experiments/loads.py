@@ -10,7 +10,6 @@ motor holds the arm against gravity and the bumps); a run's peaks are taken from
 usage: scripts/experiments/loads.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import collections
 import os
 import statistics
@@ -40,11 +39,7 @@ def with_pivots(rows):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("loads")
+    args, out = common.start(__doc__, "loads")
     world = common.one_step_world(out)
     steps = common.run_sweep(os.path.join(out, "step"),
                              ["--world", world, "--duration", "30", "--quiet", "--set", "speed=%g" % STEP_SPEED,

@@ -9,7 +9,6 @@ the run of the driven wheels' slip on the soil.
 usage: scripts/experiments/soil_slope.py [--jobs N] [--soil NAME]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import os
 import sys
 
@@ -31,8 +30,7 @@ def course(out, soil):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
+    ap = common.parser(__doc__)
     ap.add_argument("--soil", default="dry_sand")
     args = ap.parse_args()
     common.check_plotting()

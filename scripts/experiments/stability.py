@@ -16,7 +16,6 @@ on 0 and 20 deg lateral slopes.
 usage: scripts/experiments/stability.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import collections
 import json
 import math
@@ -74,11 +73,7 @@ def sweep(out, grid, slopes, directions, poses, jobs, sets=None, hold=HOLD):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("stability")
+    args, out = common.start(__doc__, "stability")
     keyed = sweep(out, "A", SLOPES, list(DIRECTIONS), POSES, args.jobs)
     keyed += sweep(out, "B", YAW_SLOPES, ["lateral"], {y: (y, 0, 0, 0, 0) for y in YAWS}, args.jobs)
     analyse(keyed)

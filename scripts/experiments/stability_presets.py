@@ -10,7 +10,6 @@ stiffer contact it needs under 899 kg and 50 solver iterations.
 usage: scripts/experiments/stability_presets.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import collections
 import math
 import os
@@ -29,11 +28,7 @@ MARKERS = {"forward": "o-", "left (uphill)": "^-", "right (downhill)": "v-", sta
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("stability_presets")
+    args, out = common.start(__doc__, "stability_presets")
     res = {}
     for preset in PRESETS:
         poses = POSES if common.preset(preset)["arm"] is not None else None

@@ -11,7 +11,6 @@ printed rocker/bogie ranges are 0). Seeds change the rock field.
 usage: scripts/experiments/suspension.py [--jobs N]      (ROVER_SIM=path/to/rover_sim)
 """
 
-import argparse
 import math
 import os
 import statistics
@@ -25,11 +24,7 @@ SIZES = ["0.22", "0.32"]  # m, largest rock diameter: the world's, and a rougher
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--jobs", type=int, default=None)
-    args = ap.parse_args()
-    common.check_plotting()
-    out = common.out_dir("suspension")
+    args, out = common.start(__doc__, "suspension")
     world = os.path.join(common.REPO, "worlds", "rocks.world")
     rows = common.run_sweep(out, ["--world", world, "--param", "suspension.locked=0,1", "--param",
                                   "rocks.size_max=" + ",".join(SIZES), "--seeds", SEEDS, "--telemetry", "--quiet"],
