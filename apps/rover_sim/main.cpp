@@ -93,6 +93,8 @@ const char* kUsage =
     "  --view-paused         start the window paused (p resumes, n steps one frame)\n"
     "  --view-scale S        draw S times the window's size, shown enlarged (0.25 .. 1, default 1): for a\n"
     "                        software rasteriser that cannot fill the window at 30 frames per second\n"
+    "  --view-quality Q      fast (default: one-tap shadows, no edge filter, 30 fps at 1280x720 on two\n"
+    "                        cores with a software rasteriser) or full (the off-screen frames' quality)\n"
     "  --view-frames N       close the window, ending the run, after N frames\n"
     "  --screenshots DIR     where the window's screenshot key (F12) writes view-NNNN.png (default .)\n"
     "  --set KEY=VALUE       override a world or rover parameter (repeatable); --set help lists the keys\n"
@@ -120,7 +122,7 @@ struct Args {
   bool quiet = false;
   bool size_given = false;  // --width or --height
   // --view and its options
-  bool view = false, view_paused = false;
+  bool view = false, view_paused = false, view_full_quality = false;
   double view_speed = 1.0, view_scale = 1.0;
   long view_frames = 0;
   std::string screenshots = ".";
@@ -211,6 +213,11 @@ const ValueOption kValueOptions[] = {
      }},
     {"--view-scale",
      [](Args& a, const std::string& o, const std::string& v) { a.view_scale = parse_number(o, v, 0.25, 1.0); }},
+    {"--view-quality",
+     [](Args& a, const std::string& o, const std::string& v) {
+       if (v != "fast" && v != "full") throw InputError("option " + o + ": '" + v + "' is not fast or full");
+       a.view_full_quality = v == "full";
+     }},
     {"--view-frames",
      [](Args& a, const std::string& o, const std::string& v) { a.view_frames = parse_integer(o, v, 1, 1000000000); }},
     {"--screenshots",
@@ -366,6 +373,7 @@ void make_viewer(Args& a, FrameSinks& s) {
   o.real_time = a.view_speed > 0.0;
   o.time_scale = a.view_speed > 0.0 ? a.view_speed : 1.0;
   o.render_scale = a.view_scale;
+  if (a.view_full_quality) o.full_quality();
   std::string error;
   s.viewer = mobmanip::viewer::LiveViewer::open(o, &error);
   if (!s.viewer) throw InputError("--view: " + error);

@@ -198,7 +198,6 @@ void Renderer::Impl::set_scene_uniforms(const Eigen::Matrix4f& view_proj, const 
   const Eigen::Vector3f haze = to_linear(horizon);
   gl.Uniform3f(su.haze, haze.x(), haze.y(), haze.z());
   gl.Uniform1f(su.haze_distance, static_cast<float>(options.haze_distance));
-  gl.Uniform1i(su.shadows, options.shadows ? 1 : 0);
   gl.Uniform1i(su.shadow_map, 0);
   gl.Uniform1i(su.normals, 1);
   gl.Uniform1f(su.relief, static_cast<float>(options.terrain_relief));
@@ -285,7 +284,7 @@ void Renderer::Impl::resolve_frame() {
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.BindVertexArray(0);
     gl.Enable(GL_DEPTH_TEST);
-  } else {
+  } else if (options.msaa_samples > 1) {  // resolved by a blit; unfiltered single samples are read in place
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
     gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height, GL_COLOR_BUFFER_BIT,
@@ -295,7 +294,8 @@ void Renderer::Impl::resolve_frame() {
 
 void Renderer::Impl::read_rgb(std::uint8_t* rgb) {
   if (!context.make_current()) return;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+  const bool resolved = options.msaa_samples > 1 || options.edge_antialiasing;
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved ? resolve_fbo : draw_fbo);
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   context.read_framebuffer(options.width, options.height, rgb);
 }

@@ -3,6 +3,7 @@
 #include "mobmanip/render/renderer.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "renderer_impl.hpp"
 #include "shaders.hpp"
@@ -44,9 +45,12 @@ GLuint Renderer::Impl::compile(GLenum type, const char* source, const char* name
   return shader;
 }
 
-GLuint Renderer::Impl::link(const char* vertex, const char* fragment, const char* name) {
+GLuint Renderer::Impl::link(const char* vertex, const char* fragment, const char* name, const std::string& defines) {
+  // the definitions go right after the fragment source's first line (its #version)
+  std::string source = fragment;
+  source.insert(source.find('\n') + 1, defines);
   const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
-  const GLuint fs = vs != 0 ? compile(GL_FRAGMENT_SHADER, fragment, name) : 0;
+  const GLuint fs = vs != 0 ? compile(GL_FRAGMENT_SHADER, source.c_str(), name) : 0;
   GLuint program = 0;
   if (fs != 0) {
     program = gl.CreateProgram();
@@ -66,6 +70,8 @@ GLuint Renderer::Impl::link(const char* vertex, const char* fragment, const char
 
 bool Renderer::Impl::init() {
   if (options.width <= 0 || options.height <= 0) return fail("render: width and height must be positive");
+  if (options.shadow_taps != 1 && options.shadow_taps != 4)
+    return fail("render: shadow_taps must be 1 or 4, not " + std::to_string(options.shadow_taps));
   if (!context.make_current()) return fail("GL: could not make the context current");
   std::string missing;
   if (!gl.load(context, &missing)) return fail("GL: entry point " + missing + " not found");
@@ -76,20 +82,34 @@ bool Renderer::Impl::init() {
 
 // the five programs and their uniform locations
 bool Renderer::Impl::link_programs() {
-  scene_program = link(detail::kSceneVertex, detail::kSceneFragment, "scene");
+  const std::string scene_defines = "#define SHADOWS " + std::to_string(options.shadows ? 1 : 0) +
+                                    "\n#define SHADOW_TAPS " + std::to_string(options.shadow_taps) + "\n";
+  scene_program = link(detail::kSceneVertex, detail::kSceneFragment, "scene", scene_defines);
   shadow_program = scene_program ? link(detail::kShadowVertex, detail::kShadowFragment, "shadow") : 0;
   sky_program = shadow_program ? link(detail::kFullScreenVertex, detail::kSkyFragment, "sky") : 0;
   overlay_program = sky_program ? link(detail::kOverlayVertex, detail::kOverlayFragment, "overlay") : 0;
   edge_program = overlay_program ? link(detail::kFullScreenVertex, detail::kEdgeFilterFragment, "edge filter") : 0;
   if (edge_program == 0) return false;
   auto u = [&](GLuint p, const char* n) { return gl.GetUniformLocation(p, n); };
-  su = {u(scene_program, "u_model"),        u(scene_program, "u_view_proj"),    u(scene_program, "u_albedo"),
-        u(scene_program, "u_grid"),         u(scene_program, "u_normal_map"),   u(scene_program, "u_normals"),
-        u(scene_program, "u_normals_uv"),   u(scene_program, "u_relief"),       u(scene_program, "u_to_light"),
-        u(scene_program, "u_sun"),          u(scene_program, "u_sky_ambient"),  u(scene_program, "u_ground_ambient"),
-        u(scene_program, "u_eye"),          u(scene_program, "u_haze"),         u(scene_program, "u_haze_distance"),
-        u(scene_program, "u_shadows"),      u(scene_program, "u_shadow_map"),   u(scene_program, "u_light_view_proj"),
-        u(scene_program, "u_shadow_texel"), u(scene_program, "u_normal_offset")};
+  su = {u(scene_program, "u_model"),
+        u(scene_program, "u_view_proj"),
+        u(scene_program, "u_albedo"),
+        u(scene_program, "u_grid"),
+        u(scene_program, "u_normal_map"),
+        u(scene_program, "u_normals"),
+        u(scene_program, "u_normals_uv"),
+        u(scene_program, "u_relief"),
+        u(scene_program, "u_to_light"),
+        u(scene_program, "u_sun"),
+        u(scene_program, "u_sky_ambient"),
+        u(scene_program, "u_ground_ambient"),
+        u(scene_program, "u_eye"),
+        u(scene_program, "u_haze"),
+        u(scene_program, "u_haze_distance"),
+        u(scene_program, "u_shadow_map"),
+        u(scene_program, "u_light_view_proj"),
+        u(scene_program, "u_shadow_texel"),
+        u(scene_program, "u_normal_offset")};
   shu = {u(shadow_program, "u_model"), u(shadow_program, "u_light_view_proj")};
   sky = {u(sky_program, "u_inverse_view_proj"), u(sky_program, "u_eye"), u(sky_program, "u_zenith"),
          u(sky_program, "u_horizon"), u(sky_program, "u_to_light")};

@@ -55,7 +55,7 @@ struct Renderer::Impl {
   GLuint scene_program = 0, shadow_program = 0, sky_program = 0, overlay_program = 0, edge_program = 0;
   struct {
     GLint model, view_proj, albedo, grid, normal_map, normals, normals_uv, relief, to_light, sun, sky_ambient,
-        ground_ambient, eye, haze, haze_distance, shadows, shadow_map, light_view_proj, shadow_texel, normal_offset;
+        ground_ambient, eye, haze, haze_distance, shadow_map, light_view_proj, shadow_texel, normal_offset;
   } su{};
   struct {
     GLint model, light_view_proj;
@@ -114,7 +114,7 @@ struct Renderer::Impl {
     return false;
   }
   GLuint compile(GLenum type, const char* source, const char* name);
-  GLuint link(const char* vertex, const char* fragment, const char* name);
+  GLuint link(const char* vertex, const char* fragment, const char* name, const std::string& defines = {});
   bool init();
   bool link_programs();
   bool create_colour_framebuffers();

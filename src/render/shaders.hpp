@@ -1,6 +1,8 @@
 #pragma once
 // Internal to the renderer: the GLSL 3.30 core sources of its programs (scene, shadow, sky, overlay and
-// the edge filter).
+// the edge filter). The scene program is compiled with two definitions after its #version line (see
+// scene_defines in renderer.cpp): SHADOWS (0 or 1) and SHADOW_TAPS (1 or 4), fixed when the renderer is
+// created, so that llvmpipe (which runs both sides of a branch) pays nothing for what is off.
 
 namespace mobmanip::render::detail {
 
@@ -35,7 +37,6 @@ uniform vec3 u_ground_ambient;
 uniform vec3 u_eye;
 uniform vec3 u_haze;            // linear
 uniform float u_haze_distance;
-uniform int u_shadows;
 uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_light_view_proj;
 uniform float u_shadow_texel;   // uv units
@@ -52,12 +53,16 @@ float sun_visibility(vec3 p, vec3 n) {
   vec4 s = u_light_view_proj * vec4(p + n * u_normal_offset, 1.0);
   vec3 c = s.xyz * 0.5 + 0.5;
   if (c.x <= 0.0 || c.y <= 0.0 || c.x >= 1.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
+#if SHADOW_TAPS == 1
+  float lit = texture(u_shadow_map, c);  // one bilinear comparison: a 2 x 2 texel filter
+#else
   // four bilinear comparisons half a texel apart: a 3 x 3 texel tent filter
   float h = 0.5 * u_shadow_texel;
-  float sum = texture(u_shadow_map, vec3(c.x - h, c.y - h, c.z)) + texture(u_shadow_map, vec3(c.x + h, c.y - h, c.z)) +
-              texture(u_shadow_map, vec3(c.x - h, c.y + h, c.z)) + texture(u_shadow_map, vec3(c.x + h, c.y + h, c.z));
+  float lit = 0.25 * (texture(u_shadow_map, vec3(c.x - h, c.y - h, c.z)) + texture(u_shadow_map, vec3(c.x + h, c.y - h, c.z)) +
+                      texture(u_shadow_map, vec3(c.x - h, c.y + h, c.z)) + texture(u_shadow_map, vec3(c.x + h, c.y + h, c.z)));
+#endif
   vec2 edge = min(c.xy, 1.0 - c.xy);
-  return mix(1.0, 0.25 * sum, clamp(min(edge.x, edge.y) * 12.0, 0.0, 1.0));
+  return mix(1.0, lit, clamp(min(edge.x, edge.y) * 12.0, 0.0, 1.0));
 }
 
 void main() {
@@ -77,7 +82,11 @@ void main() {
     albedo *= 1.0 - g * fade;
   }
   float lambert = max(dot(n, u_to_light), 0.0);
-  float visible = (u_shadows != 0 && lambert > 0.0) ? sun_visibility(v_world, n) : 1.0;
+#if SHADOWS
+  float visible = lambert > 0.0 ? sun_visibility(v_world, n) : 1.0;
+#else
+  float visible = 1.0;
+#endif
   vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * n.z);
   vec3 colour = albedo * (ambient + u_sun * (lambert * visible));
   vec3 to_eye = v_world - u_eye;

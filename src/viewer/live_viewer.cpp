@@ -24,13 +24,6 @@ constexpr double kMaxLag = 0.25;  // s of wall time behind the clock before it r
 constexpr auto kIdleSleep = std::chrono::milliseconds(5);
 constexpr double kTitleInterval = 0.25;  // s between title updates
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 double seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
@@ -44,7 +37,26 @@ int start_camera(const LiveViewerOptions& o) {
   return kCameraChase;
 }
 
+constexpr double kBinMs = 0.1;
+
 }  // namespace
+
+void detail::MillisecondHistogram::add(double ms) {
+  const double bin = std::floor(std::max(ms, 0.0) / kBinMs);  // NaN: bin 0
+  const std::size_t last = bins_.size() - 1;
+  ++bins_[bin < static_cast<double>(last) ? static_cast<std::size_t>(bin) : last];
+  ++count_;
+}
+
+double detail::MillisecondHistogram::median() const {
+  if (count_ == 0) return 0.0;
+  std::uint64_t below = 0;
+  for (std::size_t i = 0; i < bins_.size(); ++i) {
+    below += bins_[i];
+    if (below > count_ / 2) return (static_cast<double>(i) + 0.5) * kBinMs;
+  }
+  return (static_cast<double>(bins_.size()) - 0.5) * kBinMs;
+}
 
 /// The keys of a <teleop> task: what the window queued, applied as the terminal keyboard's are.
 class LiveViewer::Teleop : public sim::TeleopDevice {
@@ -52,7 +64,7 @@ class LiveViewer::Teleop : public sim::TeleopDevice {
   explicit Teleop(ViewerControls& controls) : controls_(controls) {}
   void poll(sim::TeleopInput& input) override {
     // as the task left it after its last step (the joint wrapped into the arm's)
-    arm_mode_ = input.joint_mode ? "joint " + std::to_string(input.joint + 1) : "tool";
+    arm_mode_ = input.arm_joints == 0 ? "" : input.joint_mode ? "joint " + std::to_string(input.joint + 1) : "tool";
     for (char key : controls_.teleop_keys) sim::apply_teleop_key(key, input);
     controls_.teleop_keys.clear();
     polled_ = true;
@@ -60,7 +72,7 @@ class LiveViewer::Teleop : public sim::TeleopDevice {
   std::string name() const override { return "viewer keyboard"; }
   // true when a task polled since the last call: keys go to it
   bool take_polled() { return std::exchange(polled_, false); }
-  /// What the arm keys move: "tool" (through the IK) or "joint N" (from 1)
+  /// What the arm keys move: "tool" (through the IK) or "joint N" (from 1); empty for a rover without an arm
   const std::string& arm_mode() const { return arm_mode_; }
   bool active = false;
 
@@ -105,6 +117,7 @@ LiveViewer::LiveViewer(const LiveViewerOptions& options, std::unique_ptr<detail:
       rgb_(static_cast<std::size_t>(renderer_->options().width) * renderer_->options().height * 3, 0) {
   controls_.camera = start_camera(options);
   controls_.paused = options.paused;
+  controls_.hud = options.hud;
   controls_.real_time = options.real_time;
   controls_.time_scale = options.time_scale;
   for (render::CameraMode mode : {render::CameraMode::kChase, render::CameraMode::kSide, render::CameraMode::kTop}) {
@@ -244,9 +257,9 @@ void LiveViewer::draw() {
   renderer_->render(drawn_, view_);
   renderer_->read_rgb(rgb_.data());
   const auto t1 = Clock::now();
-  window_->present(rgb_.data(), render_options().width, render_options().height);
-  draw_ms_.push_back(Ms(t1 - t0).count());
-  present_ms_.push_back(Ms(Clock::now() - t1).count());
+  window_->present(rgb_.data(), render_options().width, render_options().height, controls_.hud ? hud() : "");
+  draw_ms_.add(Ms(t1 - t0).count());
+  present_ms_.add(Ms(Clock::now() - t1).count());
 }
 
 void LiveViewer::update_rates() {
@@ -276,7 +289,7 @@ void LiveViewer::frame(const sim::ScenePoses& poses) {
   }
   if (quit_) return;
   const auto now = Clock::now();
-  if (frames_ > 0 && !held_) interval_ms_.push_back(Ms(now - last_shown_).count());
+  if (frames_ > 0 && !held_) interval_ms_.add(Ms(now - last_shown_).count());
   last_shown_ = now;
   held_ = false;
   draw();
@@ -325,17 +338,19 @@ std::string LiveViewer::hud() const {
   std::snprintf(text, sizeof text, "%s | t %.1f s | %s x%g | rtf %.2f | %.2f m/s | %s camera | margin %s",
                 options_.title.c_str(), poses_.time, clock, controls_.time_scale, rtf_, speed_,
                 camera_slot_name(controls_.camera), margin);
-  if (teleop_->active) return text + (" | teleop arm: " + teleop_->arm_mode());
+  if (teleop_->active)
+    return text +
+           (teleop_->arm_mode().empty() ? std::string(" | teleop (no arm)") : " | teleop arm: " + teleop_->arm_mode());
   return text;
 }
 
 std::string LiveViewer::stats_line() const {
   char text[192];
-  const double interval = median(interval_ms_);
+  const double interval = interval_ms_.median();
   std::snprintf(text, sizeof text,
                 "%ld frames (%ld dropped), %.1f fps (median frame interval %.1f ms), draw %.1f ms, present %.1f ms",
-                frames_, dropped_, interval > 0.0 ? 1000.0 / interval : 0.0, interval, median(draw_ms_),
-                median(present_ms_));
+                frames_, dropped_, interval > 0.0 ? 1000.0 / interval : 0.0, interval, draw_ms_.median(),
+                present_ms_.median());
   return text;
 }
 

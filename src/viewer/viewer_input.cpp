@@ -122,6 +122,7 @@ bool viewer_key(int key, const InputContext& ctx, ViewerControls& c) {
     case '2': return toggle(c.support.contacts, c);
     case '3': return toggle(c.support.support, c);
     case '4': return toggle(c.support.com, c);
+    case 'h': return toggle(c.hud, c);
     case kKeyF12:
     case kKeyPrint: c.screenshot = true; return true;
     case kKeyEscape: c.quit = true; return true;

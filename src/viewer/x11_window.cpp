@@ -30,6 +30,8 @@ void mask_shift(unsigned long mask, int* shift, int* bits) {
   }
 }
 
+constexpr int kTextMargin = 3;  // px around the heads-up line
+
 int key_of(XKeyEvent& e) {
   char text[8] = {};
   KeySym sym = 0;
@@ -58,7 +60,9 @@ struct X11Window::Impl {
   Atom delete_atom = 0;
   int width = 0, height = 0;
   int shift[3] = {}, bits[3] = {};
-  std::vector<int> column;  // the source column of each window column
+  std::vector<int> column;       // the source column of each window column
+  int ascent = 11, descent = 2;  // px, of the font the heads-up line is drawn in
+  std::string text;              // the heads-up line shown over the image
 
   ~Impl() {
     if (image) XDestroyImage(image);  // frees its pixels (malloc'd below)
@@ -118,6 +122,11 @@ struct X11Window::Impl {
     XSetWMProtocols(display, window, &delete_atom, 1);
     XStoreName(display, window, title.c_str());
     gc = XCreateGC(display, window, 0, nullptr);
+    if (XFontStruct* font = XQueryFont(display, XGContextFromGC(gc))) {  // the GC's (the server's default) font
+      ascent = font->ascent;
+      descent = font->descent;
+      XFreeFontInfo(nullptr, font, 1);
+    }
     XMapWindow(display, window);
     XFlush(display);
     return true;
@@ -125,7 +134,24 @@ struct X11Window::Impl {
 
   void put() {
     XPutImage(display, window, gc, image, 0, 0, 0, 0, static_cast<unsigned>(width), static_cast<unsigned>(height));
+    if (!text.empty()) draw_text();
     XSync(display, False);  // on screen before the run goes on (and before another client reads the window)
+  }
+
+  // one line in the server's default font (every X server has one, a virtual one too) on a dark strip
+  void draw_text() {
+    XSetForeground(display, gc, pixel_of(24, 24, 24));
+    XFillRectangle(display, window, gc, 0, 0, static_cast<unsigned>(width),
+                   static_cast<unsigned>(ascent + descent + 2 * kTextMargin));
+    XSetForeground(display, gc, pixel_of(255, 255, 255));
+    XDrawString(display, window, gc, 2 * kTextMargin, kTextMargin + ascent, text.data(), static_cast<int>(text.size()));
+  }
+
+  unsigned long pixel_of(unsigned r, unsigned g, unsigned b) const {
+    const unsigned rgb[3] = {r, g, b};
+    unsigned long pixel = 0;
+    for (int c = 0; c < 3; ++c) pixel |= static_cast<unsigned long>(rgb[c] >> (8 - bits[c])) << shift[c];
+    return pixel;
   }
 
   // the image into the window's pixels: each window pixel takes the source pixel under its centre
@@ -167,8 +193,9 @@ std::unique_ptr<X11Window> X11Window::open(int width, int height, const std::str
   return std::unique_ptr<X11Window>(new X11Window(std::move(impl)));
 }
 
-void X11Window::present(const std::uint8_t* rgb, int width, int height) {
+void X11Window::present(const std::uint8_t* rgb, int width, int height, const std::string& text) {
   impl_->fill(rgb, width, height);
+  impl_->text = text;
   impl_->put();
 }
 

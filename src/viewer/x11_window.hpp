@@ -20,8 +20,9 @@ class X11Window {
   X11Window(const X11Window&) = delete;
   X11Window& operator=(const X11Window&) = delete;
 
-  /// Shows a width x height image of packed RGB8 pixels, top row first, scaled to the window (nearest pixel).
-  void present(const std::uint8_t* rgb, int width, int height);
+  /// Shows a width x height image of packed RGB8 pixels, top row first, scaled to the window (nearest pixel),
+  /// with `text` (when not empty) in white on a dark strip along the window's top edge.
+  void present(const std::uint8_t* rgb, int width, int height, const std::string& text = {});
   /// The next pending event, false when there is none (never blocks).
   bool next_event(InputEvent* event);
   void set_title(const std::string& title);

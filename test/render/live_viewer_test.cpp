@@ -10,8 +10,10 @@
 #include <X11/Xutil.h>
 #include <X11/keysym.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -117,9 +119,11 @@ class LiveViewerTest : public ::testing::Test {
     return viewer;
   }
 
-  sim::RunSummary run(const std::string& world, double duration, LiveViewer& viewer, sim::FrameSink* sink = nullptr) {
+  sim::RunSummary run(const std::string& world, double duration, LiveViewer& viewer, sim::FrameSink* sink = nullptr,
+                      const std::string& rover = "") {
     sim::RunOptions run;
     run.world_path = std::string(MOBMANIP_SOURCE_DIR) + "/worlds/" + world;
+    run.rover = rover;
     run.duration = duration;
     run.interrupt = &stop_;
     run.frame_sink = sink ? sink : &viewer;
@@ -134,6 +138,28 @@ class LiveViewerTest : public ::testing::Test {
 };
 
 test::Xvfb* LiveViewerTest::server_ = nullptr;
+
+// The frame-time medians in fixed memory: the sample of rank n / 2, to the 0.1 ms bin's centre.
+TEST(MillisecondHistogram, MedianIsTheMiddleSamplesBin) {
+  detail::MillisecondHistogram h;
+  EXPECT_EQ(h.median(), 0.0);
+  std::vector<double> samples;
+  std::uint64_t state = 12345;
+  for (int i = 0; i < 10001; ++i) {  // a skewed spread: 20 .. 80 ms, more of them short
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0;
+    samples.push_back(20.0 + 60.0 * u * u);
+    h.add(samples.back());
+  }
+  std::vector<double> sorted = samples;
+  std::sort(sorted.begin(), sorted.end());
+  const double exact = sorted[sorted.size() / 2];
+  EXPECT_EQ(h.count(), samples.size());
+  EXPECT_LE(std::abs(h.median() - exact), 0.05 + 1e-12) << exact;
+  h.add(5000.0);  // beyond 2 s: counted in the last bin, the median barely moves
+  h.add(-1.0);
+  EXPECT_LE(std::abs(h.median() - exact), 0.1 + 1e-12);
+}
 
 TEST(LiveViewerNoDisplay, SaysWhyTheWindowDoesNotOpen) {
   const char* saved = std::getenv("DISPLAY");
@@ -188,6 +214,7 @@ std::vector<unsigned long> window_pixels(unsigned long window, int width, int he
 }
 
 TEST_F(LiveViewerTest, WindowShowsTheImageEnlargedByTheRenderScale) {
+  options_.hud = false;  // the image alone
   for (const double scale : {1.0, 0.5}) {
     options_.render_scale = scale;
     options_.max_frames = 3;
@@ -216,6 +243,57 @@ TEST_F(LiveViewerTest, WindowShowsTheImageEnlargedByTheRenderScale) {
       }
     EXPECT_EQ(differ, 0) << "scale " << scale;
   }
+}
+
+// The heads-up line in the window: white text on a dark strip along the top edge, over the image; h hides it.
+TEST_F(LiveViewerTest, TheHeadsUpLineIsDrawnInTheWindowAndHHidesIt) {
+  options_.max_frames = 5;
+  std::vector<unsigned long> with_hud, without;
+  std::vector<std::uint8_t> drawn_with, drawn_without;
+  options_.on_frame = [&](LiveViewer& v) {
+    if (v.frames() == 2) {
+      with_hud = window_pixels(v.window_id(), options_.render.width, options_.render.height);
+      drawn_with = v.image();
+      v.inject(InputEvent::key_press('h'));
+    }
+    if (v.frames() == 4) {
+      without = window_pixels(v.window_id(), options_.render.width, options_.render.height);
+      drawn_without = v.image();
+    }
+  };
+  auto viewer = open();
+  ASSERT_TRUE(viewer);
+  run("flat.world", 10.0, *viewer);
+  const int w = options_.render.width, h = options_.render.height;
+  ASSERT_EQ(with_hud.size(), static_cast<std::size_t>(w) * h);
+  ASSERT_EQ(without.size(), with_hud.size());
+  auto image_pixel = [&](const std::vector<std::uint8_t>& rgb, int x, int y) {
+    const std::size_t s = (static_cast<std::size_t>(y) * w + x) * 3;
+    return static_cast<unsigned long>((rgb[s] << 16) | (rgb[s + 1] << 8) | rgb[s + 2]);
+  };
+  long white = 0, strip_rows = 0;
+  for (int y = 0; y < h / 2; ++y) {
+    long dark = 0;
+    for (int x = 0; x < w; ++x) {
+      const unsigned long p = with_hud[static_cast<std::size_t>(y) * w + x];
+      dark += p == 0x181818ul;
+      white += p == 0xfffffful;
+    }
+    if (dark > w / 2) ++strip_rows;  // a row of the strip: mostly the strip's colour between the letters
+  }
+  EXPECT_GE(strip_rows, 10) << "a strip as high as a line of text";
+  EXPECT_LE(strip_rows, 30);
+  EXPECT_GT(white, 100) << "letters";
+  long below = 0, hidden = 0;  // under the strip the image; with the line hidden, the image everywhere
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      if (y >= strip_rows) below += with_hud[i] != image_pixel(drawn_with, x, y);
+      hidden += without[i] != image_pixel(drawn_without, x, y);
+    }
+  EXPECT_EQ(below, 0);
+  EXPECT_EQ(hidden, 0);
+  EXPECT_FALSE(viewer->controls().hud);
 }
 
 TEST_F(LiveViewerTest, MouseDragSentThroughXOrbitsTheCamera) {
@@ -376,6 +454,15 @@ TEST_F(LiveViewerTest, TheHeadsUpLineShowsWhatTheArmKeysMove) {
   run("teleop.world", 1.0, *viewer);
   EXPECT_NE(before.find("| teleop arm: tool"), std::string::npos) << before;
   EXPECT_NE(after.find("| teleop arm: joint 2"), std::string::npos) << after;
+  std::string armless;  // a rover without an arm: the arm keys move nothing, the line says so
+  options_.on_frame = [&](LiveViewer& v) {
+    if (v.frames() == 3) armless = v.hud();
+  };
+  auto osr = open();
+  ASSERT_TRUE(osr);
+  run("teleop.world", 0.5, *osr, nullptr, "osr");
+  EXPECT_NE(armless.find("| teleop (no arm)"), std::string::npos) << armless;
+  EXPECT_EQ(armless.find("teleop arm"), std::string::npos) << armless;
 }
 
 TEST_F(LiveViewerTest, EscapeSentThroughXClosesTheWindowAndEndsTheRun) {

@@ -233,6 +233,34 @@ TEST_F(RendererTest, BoxCastsAShadowOnTheGround) {
   EXPECT_GT(s2.sum(), 0.9 * l2.sum()) << "without shadows both points are lit";
 }
 
+// One bilinear comparison instead of the 3 x 3 tent: the same shadow, only its edge drawn differently;
+// without the edge filter the frame is read where it was drawn (no resolve pass) and is otherwise the same.
+TEST_F(RendererTest, OneTapShadowsDifferOnlyAtTheShadowsEdge) {
+  const Eigen::Vector3d to_light = -scene_.sun_direction.normalized();
+  const Eigen::Vector3d shadowed = kBoxCentre - to_light * (kBoxCentre.z() / to_light.z());
+  const Eigen::Vector3d lit = shadowed + Eigen::Vector3d(0.0, -1.5, 0.0);
+  auto options = small_options();
+  options.edge_antialiasing = false;
+  const auto tent = render(options);
+  options.shadow_taps = 1;
+  const auto one = render(options);
+  ASSERT_FALSE(tent.empty());
+  ASSERT_FALSE(one.empty());
+  const Rgb s = at(one, shadowed), l = at(one, lit);
+  EXPECT_LT(s.sum(), 0.75 * l.sum()) << "shadow " << s.sum() << " lit " << l.sum();
+  EXPECT_EQ(at(tent, shadowed).sum(), s.sum());  // inside the shadow and in the light: the same
+  EXPECT_EQ(at(tent, lit).sum(), l.sum());
+  long differ = 0;
+  for (std::size_t i = 0; i < one.size(); i += 3) differ += one[i] != tent[i] || one[i + 1] != tent[i + 1];
+  EXPECT_GT(differ, 0) << "the filter changed";
+  EXPECT_LT(differ, kWidth * kHeight / 50) << "only along the shadow's outline";
+
+  options.shadow_taps = 2;
+  std::string error;
+  EXPECT_FALSE(mr::Renderer::create(*context_, options, &error));
+  EXPECT_EQ(error, "render: shadow_taps must be 1 or 4, not 2");
+}
+
 TEST_F(RendererTest, ObjectsOutsideTheViewAreCulled) {
   poses_.bodies[0].translation = view_.eye + 3.0 * (view_.eye - view_.target).normalized();  // behind the eye
   const auto rgb = render(small_options());

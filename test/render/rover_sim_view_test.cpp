@@ -53,14 +53,14 @@ TEST(RoverSimView, HelpListsTheViewOptions) {
   const Result r = rover_sim("env -u DISPLAY", "--help");
   EXPECT_EQ(r.status, 0);
   const std::string& help = r.out;
-  for (const char* option :
-       {"--view ", "--view-speed X", "--view-paused", "--view-frames N", "--view-scale S", "--screenshots DIR"})
+  for (const char* option : {"--view ", "--view-speed X", "--view-paused", "--view-frames N", "--view-scale S",
+                             "--view-quality Q", "--screenshots DIR"})
     EXPECT_NE(help.find(option), std::string::npos) << option;
 }
 
 TEST(RoverSimView, BadViewOptionsAreExit2) {
   for (const char* bad : {"--view-speed 9", "--view-speed 0.01", "--view-speed x", "--view-frames 0",
-                          "--view-scale 0.1", "--screenshots ''"}) {
+                          "--view-scale 0.1", "--view-quality best", "--screenshots ''"}) {
     const Result r = rover_sim("env -u DISPLAY", kWorld + " --view " + bad);
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_EQ(r.err.find("rover_sim: option --"), 0u) << bad << ": " << r.err;

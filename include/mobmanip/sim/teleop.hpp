@@ -34,6 +34,10 @@ struct TeleopInput {
   int joint = 0;            ///< the selected arm joint, from 0 (the task wraps it into the arm's joints)
   double joint_step = 0.0;  ///< rad, turn of the selected joint requested since the last poll
   bool quit = false;
+  /// Written by the teleop task before each poll, for devices that show it: the arm's joints (0: the rover
+  /// has no arm; -1: not known). A key of one mode and `m` in the same poll both take effect: the task
+  /// applies a pending tool_step and a pending joint_step whatever the mode is after the poll.
+  int arm_joints = -1;
 };
 
 /// A source of operator input.

@@ -47,6 +47,7 @@ struct LiveViewerOptions {
   std::atomic<bool>* stop = nullptr;  ///< set when the window closes (Escape, the close button) or after max_frames
   long max_frames = 0;                ///< > 0: close after this many frames
   bool paused = false;                ///< start paused
+  bool hud = true;                    ///< the heads-up line in the window at the start (the h key toggles it)
   bool real_time = true;              ///< false: as fast as possible
   double time_scale = 1.0;            ///< simulated seconds per wall second
   /// Called after each frame is shown (tests: send input, look at the viewer).
@@ -54,11 +55,38 @@ struct LiveViewerOptions {
   /// One line per screenshot or renderer failure; null = stderr ("rover_sim: --view: ...").
   std::function<void(const std::string&)> log;
 
+  /// The window's image by default: 1280 x 720, shadows through one bilinear comparison, no edge filter
+  /// (together a third of the frame's CPU time on llvmpipe: docs/viewer.md, Frame rate). full_quality()
+  /// gives the off-screen renderer's defaults at the same size.
   LiveViewerOptions() {
     render.width = 1280;
     render.height = 720;
+    render.edge_antialiasing = false;
+    render.shadow_taps = 1;
+  }
+  /// The off-screen frames' quality (edge filter, 4-tap shadows) at the current size.
+  void full_quality() {
+    render::RenderOptions defaults;
+    render.edge_antialiasing = defaults.edge_antialiasing;
+    render.shadow_taps = defaults.shadow_taps;
   }
 };
+
+namespace detail {
+/// \brief Durations in 0.1 ms bins up to 2 s (longer ones in the last bin): the median of any number of
+/// frames in fixed memory (80 kB).
+class MillisecondHistogram {
+ public:
+  void add(double ms);
+  /// The centre of the bin holding the middle sample (the sample of rank count / 2 from 0); 0 when empty.
+  double median() const;
+  std::uint64_t count() const { return count_; }
+
+ private:
+  std::vector<std::uint32_t> bins_ = std::vector<std::uint32_t>(20000, 0u);
+  std::uint64_t count_ = 0;
+};
+}  // namespace detail
 
 /// \brief The live viewer (a FrameSink). Paced in real time, a frame that comes later than one frame
 /// period after its time is not drawn (counted as dropped): the physics keeps its pace when drawing cannot.
@@ -146,7 +174,7 @@ class LiveViewer : public sim::FrameSink {
   Eigen::Vector3d last_focus_ = Eigen::Vector3d::Zero();
   double last_time_ = -1.0;
   // timing, ms: draw (render + read back), present (convert + XPutImage), interval between shown frames
-  std::vector<double> draw_ms_, present_ms_, interval_ms_;
+  detail::MillisecondHistogram draw_ms_, present_ms_, interval_ms_;
   bool held_ = false;  // the last frame was held (paused): its interval does not count
 };
 

@@ -80,6 +80,7 @@ struct ViewerControls {
 
   // the rest
   bool overlays = true;     ///< the mission's overlay lines (the planned ICR arc, the arm's target line)
+  bool hud = true;          ///< the heads-up line drawn in the window (it is the window title too)
   SupportOverlays support;  ///< contacts and forces, the support polygon, the centre of mass
   bool screenshot = false;  ///< a screenshot was asked for (the viewer clears it)
   bool quit = false;        ///< the window closed or Escape

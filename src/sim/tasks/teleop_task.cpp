@@ -31,6 +31,7 @@ TaskResult TeleopTask::step(TaskContext& ctx) {
     stop_wheels(c);
     return TaskResult::failed("no input device (device=\"none\")");
   }
+  input_.arm_joints = ctx.model.has_arm() ? static_cast<int>(ctx.arm_q.size()) : 0;
   device_->poll(input_);
   if (input_.quit || time_ >= task_.duration) {
     stop_wheels(c);
@@ -48,19 +49,18 @@ TaskResult TeleopTask::step(TaskContext& ctx) {
     input_.joint = 0;
     return TaskResult::running();
   }
-  if (input_.joint_mode)
-    turn_joint(ctx);
-  else
-    jog_tool(ctx);
+  // steps asked for in either mode are all applied (a jog key and m in one poll), the rates in the mode now
+  if (!input_.joint_mode || !input_.tool_step.isZero()) jog_tool(ctx);
+  if (input_.joint_mode || input_.joint_step != 0.0) turn_joint(ctx);
   hold_arm(ctx.arm_q, c);
   tool_target_ = to_world(ctx.model, s, jog_target_);
   return TaskResult::running();
 }
 
 void TeleopTask::jog_tool(TaskContext& ctx) {
-  const Eigen::Vector3d next = jog_target_ + input_.tool_step + 0.1 * ctx.control_dt * input_.tool_rate;
+  const Eigen::Vector3d rate = input_.joint_mode ? Eigen::Vector3d::Zero() : input_.tool_rate;
+  const Eigen::Vector3d next = jog_target_ + input_.tool_step + 0.1 * ctx.control_dt * rate;
   input_.tool_step.setZero();
-  input_.joint_step = 0.0;
   Vec5 q;
   if (next != jog_target_ && arm_ik(ctx.model, next, ctx.arm_q, q, false)) {  // out of reach: the tool stays
     jog_target_ = next;
@@ -73,9 +73,9 @@ void TeleopTask::turn_joint(TaskContext& ctx) {
   input_.joint = (input_.joint % n + n) % n;
   const int j = input_.joint;
   const double lower = ctx.model.arm.joint(j).lower, upper = ctx.model.arm.joint(j).upper;
-  const double turned = ctx.arm_q[j] + input_.joint_step + kJointRate * ctx.control_dt * input_.tool_rate.x();
+  const double rate = input_.joint_mode ? input_.tool_rate.x() : 0.0;
+  const double turned = ctx.arm_q[j] + input_.joint_step + kJointRate * ctx.control_dt * rate;
   input_.joint_step = 0.0;
-  input_.tool_step.setZero();
   ctx.arm_q[j] = std::clamp(turned, lower, upper);
   jog_target_ = ctx.model.arm.tool_pose(ctx.arm_q).translation;  // tool mode goes on from here
 }

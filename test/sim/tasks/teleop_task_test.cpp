@@ -165,6 +165,43 @@ TEST(TeleopTask, JointModeTurnsTheSelectedJointByADegreePerKey) {
   EXPECT_LT((targets[6] - (targets[5] + arm_world.rotation * Eigen::Vector3d(0.01, 0.0, 0.0))).norm(), 1e-12);
 }
 
+// A jog key and m typed within one control period: the jog of the mode it was typed in is not lost.
+TEST(TeleopTask, AKeyAndTheModeSwitchInOnePollBothTakeEffect) {
+  TaskHarness h;
+  const Vec5 q0 = (Vec5() << 0.1, 0.6, -1.2, 0.5, 0.0).finished();
+  h.place(0.5, 0.2, 0.3, q0);
+  const double deg = 3.14159265358979323846 / 180.0;
+  TeleopTask task = scripted(teleop(), {"im", "im"});
+  const Frame arm_world = h.rover.state.body * h.model.arm_base;
+  const Eigen::Vector3d start = tool_point(h.model, h.rover.state.body, q0);
+  h.step(task);  // tool mode: 1 cm along x (to the IK's tolerance), then joint mode (the target is the tool)
+  const Eigen::Vector3d jogged = tool_point(h.model, h.rover.state.body, h.command.arm_q);
+  EXPECT_LT((jogged - (start + arm_world.rotation * Eigen::Vector3d(0.01, 0.0, 0.0))).norm(), 1e-4);
+  EXPECT_LT((task.tool_target() - jogged).norm(), 1e-12);
+  const Vec5 after_jog = h.command.arm_q;
+  h.step(task);  // joint mode: joint 1 a degree, then tool mode
+  Vec5 expected = after_jog;
+  expected[0] += deg;
+  EXPECT_LT((h.command.arm_q - expected).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((tool_point(h.model, h.rover.state.body, h.command.arm_q) - task.tool_target()).norm(), 1e-12);
+}
+
+// The task tells the device how many arm joints there are (a viewer shows "no arm" for 0).
+TEST(TeleopTask, TellsTheDeviceTheArmsJointCount) {
+  struct Recorder : TeleopDevice {
+    std::vector<int> seen;
+    void poll(TeleopInput& input) override { seen.push_back(input.arm_joints); }
+    std::string name() const override { return "recorder"; }
+  };
+  auto* recorder = new Recorder;
+  std::unique_ptr<TeleopDevice> owned(recorder);
+  TaskHarness h;
+  TeleopTask task(teleop(), "/worlds/op.world", [&owned](const std::string&) { return std::move(owned); });
+  h.step(task);
+  h.step(task);
+  EXPECT_EQ(recorder->seen, (std::vector<int>{5, 5}));
+}
+
 TEST(TeleopTask, InJointModeTheRightStickTurnsTheJointAtHalfARadianPerSecond) {
   TaskHarness h;
   const Vec5 q0 = (Vec5() << 0.1, 0.6, -1.2, 0.5, 0.0).finished();
