@@ -7,6 +7,7 @@
 
 #include "mobmanip/angles.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/seeded_ik.hpp"
 
 namespace mobmanip::sim::tasks {
 
@@ -61,7 +62,10 @@ bool arm_ik(const RoverModel& model, const Eigen::Vector3d& target, const Vec5& 
   o.max_attempts = restarts ? 40 : 1;
   o.max_step = 0.3;
   const Frame goal = tool_axis ? position_axis_target(target, *tool_axis) : position_target(target);
-  const auto r = solve_ik(model.arm, goal, seed, o);
+  // an arm of the paper's family starts from its closed form's solution nearest the seed (seeded_ik.hpp);
+  // any other five-joint arm from the seed itself
+  const auto r = model.arm_closed_form ? solve_ik_seeded(PaperArm(*model.arm_closed_form), goal, seed, o)
+                                       : solve_ik(model.arm, goal, seed, o);
   q = r.q;
   return r.ok();
 }

@@ -32,7 +32,9 @@ Eigen::Vector3d to_world(const RoverModel& model, const RoverState& state, const
 
 /// \brief Position IK of the tool point `target` (arm frame, m), seeded with `seed`; with `tool_axis` (a unit
 /// vector in the arm frame) the tool axis also points along it. `q` gets the last iterate even when the
-/// solver fails. `restarts`: up to 40 random restarts, else one attempt.
+/// solver fails. `restarts`: up to 40 random restarts, else one attempt. An arm of the paper's family
+/// (RoverModel::arm_closed_form) is solved by solve_ik_seeded: the iteration starts from the closed-form
+/// solution nearest `seed`, and falls back to solve_ik from `seed`.
 /// \return True when the solver converged.
 bool arm_ik(const RoverModel& model, const Eigen::Vector3d& target, const Vec5& seed, Vec5& q, bool restarts,
             const Eigen::Vector3d* tool_axis = nullptr);

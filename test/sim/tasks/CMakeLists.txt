@@ -1,4 +1,4 @@
-# Unit tests of the mission tasks (src/sim/tasks/), one file per task.
+# Unit tests of the mission tasks (src/sim/tasks/), one file per task, and of what they share (motion).
 # mobmanip_add_task_test(<name>): test/sim/tasks/<name>.cpp, which may include the tasks' internal headers
 # ("tasks/...") and the simulator tests' helpers.
 function(mobmanip_add_task_test name)
@@ -13,3 +13,4 @@ mobmanip_add_task_test(reach_task_test)
 mobmanip_add_task_test(arm_line_task_test)
 mobmanip_add_task_test(teleop_task_test)
 mobmanip_add_task_test(mission_sequencer_test)
+mobmanip_add_task_test(motion_test)
