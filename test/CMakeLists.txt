@@ -18,6 +18,7 @@ endfunction()
 
 # the kinematics library, one file per header
 mobmanip_add_test(sincos_test)
+mobmanip_add_test(sincos_avx2_test)
 mobmanip_add_test(atan2_test)
 mobmanip_add_test(rotation_test)
 mobmanip_add_test(dh_test)

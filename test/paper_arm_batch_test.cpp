@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "test_util.hpp"
 
 namespace {
@@ -22,38 +25,89 @@ PaperArmBatch random_batch(const PaperArm& arm, std::size_t n, std::uint64_t see
   return b;
 }
 
-// the largest difference of any position (m) or rotation entry from the single FK
-double worst_difference(const PaperArm& arm, const PaperArmBatch& b) {
+PaperArm::JointVector joints(const PaperArmBatch& b, std::size_t k) {
+  PaperArm::JointVector q;
+  for (int i = 0; i < 5; ++i) q[i] = b.q[i][k];
+  return q;
+}
+
+// the largest difference of any position (m) or rotation entry of configuration k from the single FK
+double difference(const PaperArm& arm, const PaperArmBatch& b, std::size_t k) {
+  const mobmanip::Frame f = arm.tool_pose(joints(b, k));
   double worst = 0.0;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    PaperArm::JointVector q;
-    for (int i = 0; i < 5; ++i) q[i] = b.q[i][k];
-    const mobmanip::Frame f = arm.tool_pose(q);
-    for (int r = 0; r < 3; ++r) {
-      worst = std::max(worst, std::fabs(b.p[r][k] - f.translation[r]));
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(b.R[3 * r + c][k] - f.rotation(r, c)));
-    }
+  for (int r = 0; r < 3; ++r) {
+    worst = std::max(worst, std::fabs(b.p[r][k] - f.translation[r]));
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(b.R[3 * r + c][k] - f.rotation(r, c)));
   }
   return worst;
+}
+
+double worst_difference(const PaperArm& arm, const PaperArmBatch& b) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) worst = std::max(worst, difference(arm, b, k));
+  return worst;
+}
+
+/// Calls check(evaluated batch, path name) with `input` evaluated by tool_poses and by each code path the
+/// machine can run.
+template <class Check>
+void on_every_path(const PaperArm& arm, const PaperArmBatch& input, Check&& check) {
+  PaperArmBatch b = input;
+  mobmanip::tool_poses(arm, b);
+  check(b, "dispatch");
+  b = input;
+  mobmanip::detail::tool_poses_baseline(arm.parameters(), b);
+  check(b, "baseline");
+#ifdef MOBMANIP_FK_AVX2
+  if (mobmanip::detail::avx2_fma_available()) {
+    b = input;
+    mobmanip::detail::tool_poses_avx2(arm.parameters(), b);
+    check(b, "avx2");
+  }
+#endif
 }
 
 TEST(PaperArmBatch, AgreesWithTheSingleFkOnEveryPath) {
   const PaperArm arm;
   for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{1001}}) {
-    PaperArmBatch b = random_batch(arm, n, 50 + n);
-    mobmanip::tool_poses(arm, b);
-    EXPECT_LT(worst_difference(arm, b), 1e-15) << n;
-    PaperArmBatch base = random_batch(arm, n, 50 + n);
-    mobmanip::detail::tool_poses_baseline(arm.parameters(), base);
-    EXPECT_LT(worst_difference(arm, base), 1e-15) << n;
-#ifdef MOBMANIP_FK_AVX2
-    if (mobmanip::detail::avx2_available()) {
-      PaperArmBatch wide = random_batch(arm, n, 50 + n);
-      mobmanip::detail::tool_poses_avx2(arm.parameters(), wide);
-      EXPECT_LT(worst_difference(arm, wide), 1e-15) << n;
-    }
-#endif
+    on_every_path(arm, random_batch(arm, n, 50 + n), [&](const PaperArmBatch& b, const char* path) {
+      EXPECT_LT(worst_difference(arm, b), 1e-15) << n << " " << path;
+    });
   }
+}
+
+TEST(PaperArmBatch, AnglesBeyondTheFastReductionAgreeWithTheSingleFk) {
+  // a block with a joint at 1e6 rad goes through libm's sin / cos (as the single FK of that configuration
+  // does); the bound itself, 1e5 rad, still takes the fast reduction
+  const PaperArm arm;
+  PaperArmBatch in = random_batch(arm, 24, 77);
+  in.q[3][9] = 1e6;
+  in.q[0][20] = -1e5;
+  on_every_path(arm, in,
+                [&](const PaperArmBatch& b, const char* path) { EXPECT_LT(worst_difference(arm, b), 1e-15) << path; });
+}
+
+TEST(PaperArmBatch, NanJointSpoilsOnlyWhatItEnters) {
+  // a NaN roll (q5) makes the tool x and y axes of its configuration NaN; its position and tool axis (R
+  // column 2) do not depend on q5, and the other configurations of the block are unaffected
+  const PaperArm arm;
+  PaperArmBatch in = random_batch(arm, 16, 78);
+  in.q[4][3] = std::numeric_limits<double>::quiet_NaN();
+  PaperArm::JointVector q = joints(in, 3);
+  q[4] = 0.0;
+  const mobmanip::Frame f = arm.tool_pose(q);
+  on_every_path(arm, in, [&](const PaperArmBatch& b, const char* path) {
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_NEAR(b.p[r][3], f.translation[r], 1e-15) << path;
+      EXPECT_NEAR(b.R[3 * r + 2][3], f.rotation(r, 2), 1e-15) << path;
+      EXPECT_TRUE(std::isnan(b.R[3 * r][3]) && std::isnan(b.R[3 * r + 1][3])) << path;
+    }
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (k != 3) {
+        EXPECT_LT(difference(arm, b, k), 1e-15) << k << " " << path;
+      }
+    }
+  });
 }
 
 TEST(PaperArmBatch, HandComputedStretchedArm) {

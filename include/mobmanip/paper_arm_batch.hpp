@@ -2,15 +2,18 @@
 /// \file
 /// \brief Forward kinematics of the paper's arm over many configurations at once (structure of arrays, SIMD).
 ///
-/// The same closed form as PaperArm::tool_pose, evaluated for blocks of 8 configurations: the 40 angles of a
-/// block (q1, q2, q2+q3, q2+q3+q4, q5 of each) go through one detail::sincos_n, then the pose products run
-/// over the block's lanes. Laid out as structure of arrays, every loop vectorises; on x86-64 with GCC or
-/// Clang a second copy of the kernel is compiled for AVX2 and chosen at run time when the CPU has it (four
-/// lanes instead of two). Same accuracy as the single FK (batch_test: within 1e-15 of it).
+/// The same closed form as PaperArm::tool_pose, evaluated for blocks of 8 configurations. The portable
+/// kernel sends the 40 angles of a block (q1, q2, q2+q3, q2+q3+q4, q5 of each) through one detail::sincos_n,
+/// then runs the pose products over the block's lanes; laid out as structure of arrays, every loop
+/// vectorises (SSE2 on x86-64). On x86-64 with GCC or Clang a second kernel is written with AVX2 and FMA
+/// intrinsics (four configurations per register, detail::sincos_avx2, every multiply-add fused) and chosen
+/// at run time when the CPU has both. Same accuracy as the single FK (paper_arm_batch_test: within 1e-15 of it on
+/// both paths; the fused path differs by rounding only).
 
 #include <cstddef>
 #include <vector>
 
+#include "mobmanip/detail/sincos_avx2.hpp"
 #include "mobmanip/paper_arm.hpp"
 
 namespace mobmanip {
@@ -82,8 +85,10 @@ inline constexpr int kFkBlock = 8;
   }
 }
 
-/// The batched FK over all of `batch`: whole blocks in place, the last partial block through a padded copy.
-[[gnu::always_inline]] inline void tool_poses_blocks(const PaperArmParameters& P, PaperArmBatch& batch) {
+/// \brief The batched FK over all of `batch` with `block` (tool_pose_block or a SIMD copy of it): whole
+/// blocks in place, the last partial block through a padded copy.
+template <class Block>
+[[gnu::always_inline]] inline void tool_poses_blocks(const PaperArmParameters& P, PaperArmBatch& batch, Block block) {
   constexpr std::size_t B = kFkBlock;
   const std::size_t n = batch.size(), whole = n - n % B;
   const double* const q[5] = {batch.q[0].data(), batch.q[1].data(), batch.q[2].data(), batch.q[3].data(),
@@ -91,7 +96,7 @@ inline constexpr int kFkBlock = 8;
   double* const p[3] = {batch.p[0].data(), batch.p[1].data(), batch.p[2].data()};
   double* const R[9] = {batch.R[0].data(), batch.R[1].data(), batch.R[2].data(), batch.R[3].data(), batch.R[4].data(),
                         batch.R[5].data(), batch.R[6].data(), batch.R[7].data(), batch.R[8].data()};
-  for (std::size_t k0 = 0; k0 < whole; k0 += B) tool_pose_block(P, q, p, R, k0);
+  for (std::size_t k0 = 0; k0 < whole; k0 += B) block(P, q, p, R, k0);
   if (whole == n) return;
   double tq[5][B] = {}, tp[3][B], tR[9][B];
   for (int i = 0; i < 5; ++i) {
@@ -100,7 +105,7 @@ inline constexpr int kFkBlock = 8;
   const double* const tqp[5] = {tq[0], tq[1], tq[2], tq[3], tq[4]};
   double* const tpp[3] = {tp[0], tp[1], tp[2]};
   double* const tRp[9] = {tR[0], tR[1], tR[2], tR[3], tR[4], tR[5], tR[6], tR[7], tR[8]};
-  tool_pose_block(P, tqp, tpp, tRp, 0);
+  block(P, tqp, tpp, tRp, 0);
   for (std::size_t k = whole; k < n; ++k) {
     for (int i = 0; i < 3; ++i) p[i][k] = tp[i][k - whole];
     for (int i = 0; i < 9; ++i) R[i][k] = tR[i][k - whole];
@@ -109,19 +114,71 @@ inline constexpr int kFkBlock = 8;
 
 /// The batched FK compiled for the build's target (SSE2 on x86-64).
 inline void tool_poses_baseline(const PaperArmParameters& P, PaperArmBatch& batch) {
-  tool_poses_blocks(P, batch);
+  tool_poses_blocks(P, batch, tool_pose_block);
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#ifdef MOBMANIP_HAVE_AVX2_FMA
 #define MOBMANIP_FK_AVX2 1
-/// The batched FK compiled for AVX2 (call only when avx2_available()).
-__attribute__((target("avx2"))) inline void tool_poses_avx2(const PaperArmParameters& P, PaperArmBatch& batch) {
-  tool_poses_blocks(P, batch);
+/// \brief The tool poses of the four configurations k .. k + 3 (AVX2, FMA), the same products as
+/// tool_pose_block; every |angle| <= 1e5 (small_angles()).
+__attribute__((target("avx2,fma"))) inline void tool_pose_lanes_avx2(const PaperArmParameters& P, const __m256d (&x)[5],
+                                                                     double* const (&p)[3], double* const (&R)[9],
+                                                                     std::size_t k) {
+  __m256d s1, c1, s2, c2, s23, c23, s234, c234, s5, c5;
+  sincos_avx2(x[0], s1, c1);
+  sincos_avx2(x[1], s2, c2);
+  sincos_avx2(x[2], s23, c23);
+  sincos_avx2(x[3], s234, c234);
+  sincos_avx2(x[4], s5, c5);
+  const __m256d l2 = _mm256_set1_pd(P.l2), l3 = _mm256_set1_pd(P.l3), l4 = _mm256_set1_pd(P.l4);
+  const __m256d l5 = _mm256_set1_pd(P.l5), minus = _mm256_set1_pd(-0.0);
+  // the tool in the arm plane (PaperArm::planar_position), then PaperArm::planar_pose
+  const __m256d r =
+      _mm256_fnmadd_pd(l5, s234, _mm256_fmadd_pd(l4, c234, _mm256_fmadd_pd(l3, c23, _mm256_mul_pd(l2, c2))));
+  const __m256d h =
+      _mm256_fmadd_pd(l5, c234, _mm256_fmadd_pd(l4, s234, _mm256_fmadd_pd(l3, s23, _mm256_mul_pd(l2, s2))));
+  _mm256_storeu_pd(p[0] + k, _mm256_mul_pd(r, c1));
+  _mm256_storeu_pd(p[1] + k, _mm256_mul_pd(r, s1));
+  _mm256_storeu_pd(p[2] + k, _mm256_add_pd(_mm256_set1_pd(P.l1), h));
+  const __m256d x4x = _mm256_mul_pd(c234, c1), x4y = _mm256_mul_pd(c234, s1);  // x4 = (x4x, x4y, s234)
+  _mm256_storeu_pd(R[0] + k, _mm256_fnmadd_pd(s5, s1, _mm256_mul_pd(c5, x4x)));
+  _mm256_storeu_pd(R[1] + k, _mm256_fnmsub_pd(c5, s1, _mm256_mul_pd(s5, x4x)));
+  _mm256_storeu_pd(R[2] + k, _mm256_xor_pd(_mm256_mul_pd(s234, c1), minus));
+  _mm256_storeu_pd(R[3] + k, _mm256_fmadd_pd(s5, c1, _mm256_mul_pd(c5, x4y)));
+  _mm256_storeu_pd(R[4] + k, _mm256_fnmadd_pd(s5, x4y, _mm256_mul_pd(c5, c1)));
+  _mm256_storeu_pd(R[5] + k, _mm256_xor_pd(_mm256_mul_pd(s234, s1), minus));
+  _mm256_storeu_pd(R[6] + k, _mm256_mul_pd(c5, s234));
+  _mm256_storeu_pd(R[7] + k, _mm256_xor_pd(_mm256_mul_pd(s5, s234), minus));
+  _mm256_storeu_pd(R[8] + k, c234);
 }
-/// True when the CPU executes AVX2 (checked once).
-inline bool avx2_available() {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
+
+/// \brief tool_pose_block with AVX2 and FMA, four configurations per register; a block with an angle
+/// beyond the fast reduction's range goes through tool_pose_block (its libm fallback).
+__attribute__((target("avx2,fma"))) inline void tool_pose_block_avx2(const PaperArmParameters& P,
+                                                                     const double* const (&q)[5], double* const (&p)[3],
+                                                                     double* const (&R)[9], std::size_t k0) {
+  constexpr int kLanes = 4, kGroups = kFkBlock / kLanes;
+  __m256d x[kGroups][5];
+  bool small = true;
+  for (int g = 0; g < kGroups; ++g) {
+    const std::size_t k = k0 + static_cast<std::size_t>(g * kLanes);
+    x[g][0] = _mm256_loadu_pd(q[0] + k);
+    x[g][1] = _mm256_loadu_pd(q[1] + k);
+    x[g][2] = _mm256_add_pd(x[g][1], _mm256_loadu_pd(q[2] + k));
+    x[g][3] = _mm256_add_pd(x[g][2], _mm256_loadu_pd(q[3] + k));
+    x[g][4] = _mm256_loadu_pd(q[4] + k);
+    for (const __m256d& v : x[g]) small = small && small_angles(v);
+  }
+  if (!small) {
+    tool_pose_block(P, q, p, R, k0);
+    return;
+  }
+  for (int g = 0; g < kGroups; ++g) tool_pose_lanes_avx2(P, x[g], p, R, k0 + static_cast<std::size_t>(g * kLanes));
+}
+
+/// The batched FK compiled for AVX2 and FMA (call only when avx2_fma_available()).
+__attribute__((target("avx2,fma"))) inline void tool_poses_avx2(const PaperArmParameters& P, PaperArmBatch& batch) {
+  tool_poses_blocks(P, batch, tool_pose_block_avx2);
 }
 #endif
 
@@ -130,7 +187,7 @@ inline bool avx2_available() {
 /// \brief Tool poses of every configuration of `batch` (batch.q -> batch.p, batch.R); never allocates.
 inline void tool_poses(const PaperArm& arm, PaperArmBatch& batch) {
 #ifdef MOBMANIP_FK_AVX2
-  if (detail::avx2_available()) {
+  if (detail::avx2_fma_available()) {
     detail::tool_poses_avx2(arm.parameters(), batch);
     return;
   }
