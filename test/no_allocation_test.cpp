@@ -1,6 +1,6 @@
 // Proves that the per-call paths of the library never touch the heap: FK, Jacobians, iterative and
-// closed-form IK (with restarts and the time budget), the wheel model, the ICR solver and the stability
-// measure. Two independent counters: every global operator new of this binary, and every Eigen heap
+// closed-form IK (with restarts and the time budget, and the seed cache), the wheel model, the ICR solver and the
+// stability measure. Two independent counters: every global operator new of this binary, and every Eigen heap
 // allocation (EIGEN_RUNTIME_NO_MALLOC routes Eigen's malloc check through eigen_assert, which this file
 // turns into a counter so that it works in release builds). Both counters are checked to see allocations.
 #include <atomic>
@@ -68,7 +68,8 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
   q << 0.3, -0.4, 1.1, 0.2, -0.7;
   const mobmanip::Frame target = arm.tool_pose(q);
   mobmanip::PaperArmBatch batch;
-  batch.resize(19);  // allocates here, not in tool_poses
+  batch.resize(19);                                  // allocates here, not in tool_poses
+  const mobmanip::IkSeedCache<PaperArm> cache(arm);  // likewise
   volatile double sink = 0;
   const long n = allocations_of([&] {
     mobmanip::tool_poses(arm, batch);
@@ -88,6 +89,7 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
         sink = sink + mobmanip::solve_ik(arm, target, Q::Zero(), o).q[0];
         sink = sink + mobmanip::solve_ik(chain, target, Q::Zero(), o).q[0];
         sink = sink + mobmanip::solve_ik_seeded(arm, target, Q::Zero(), o).q[0];
+        sink = sink + cache.solve(target, Q::Zero(), o).q[0];
       }
     }
     // restarts (an unreachable pose: every attempt fails) and the time-budget path
@@ -101,6 +103,7 @@ TEST(NoAllocation, ArmKinematicsAndIk) {
     restarts.time_budget_s = 1e-4;
     sink = sink + mobmanip::solve_ik(arm, tilted, Q::Zero(), restarts).q[1];
     sink = sink + mobmanip::solve_pose(arm, target).q[0][0];
+    sink = sink + cache.solve(tilted, Q::Zero(), restarts).q[3];  // its fallback, on the time budget
     sink = sink + mobmanip::solve_position_pitch(arm, target.translation, 0.3).count;
   });
   EXPECT_EQ(n, 0);
@@ -123,6 +126,7 @@ TEST(NoAllocation, JointChainKinematicsAndIk) {
   CQ q(chain.dof());
   q << 0.3, -0.4, 1.1, 0.1, -0.7, 0.2;
   const Frame target = chain.tool_pose(q);
+  const mobmanip::IkSeedCache<mobmanip::JointChain> cache(chain);  // built (allocating) outside
   volatile double sink = 0;
   const long n = allocations_of([&] {
     mobmanip::JointChainData data;
@@ -140,6 +144,7 @@ TEST(NoAllocation, JointChainKinematicsAndIk) {
         o.method = method;
         o.max_attempts = 3;  // restarts included
         sink = sink + mobmanip::solve_ik(chain, target, CQ::Zero(chain.dof()), o).q[0];
+        sink = sink + cache.solve(target, CQ::Zero(chain.dof()), o).q[1];
       }
     }
   });

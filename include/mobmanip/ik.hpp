@@ -176,6 +176,13 @@ bool ik_input_valid(const Frame& target, const JointVector& q0, Eigen::Index dof
   return task == IkTask::Position || (target.rotation.allFinite() && is_rotation(target.rotation));
 }
 
+/// \brief The interval [l, h] that restarts draw a joint from: its limits [lo, hi], an infinite limit
+/// replaced by -pi (lower) or pi (upper).
+inline void restart_range(double lo, double hi, double& l, double& h) {
+  l = std::isfinite(lo) ? lo : -kPi;
+  h = std::isfinite(hi) ? hi : kPi;
+}
+
 /// How one attempt (one descent from one start) ended.
 enum class IkAttemptEnd {
   Converged,  ///< the error is below tolerance
@@ -334,7 +341,8 @@ class IkSolver {
     for (int c = 0; c < std::max(1, options_.restart_candidates); ++c) {
       Vec qs(n());
       for (int i = 0; i < n(); ++i) {
-        const double l = std::isfinite(lo_[i]) ? lo_[i] : -kPi, h = std::isfinite(hi_[i]) ? hi_[i] : kPi;
+        double l, h;
+        restart_range(lo_[i], hi_[i], l, h);
         qs[i] = rng.uniform(l, h);
       }
       evaluate(qs, *cand_);

@@ -9,6 +9,7 @@
 #include "mobmanip/dh.hpp"
 #include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/ik_seed_cache.hpp"
 #include "mobmanip/joint_chain.hpp"
 #include "mobmanip/joint_type.hpp"
 #include "mobmanip/odometry.hpp"
