@@ -4,6 +4,7 @@
 #include "bench_targets.hpp"
 #include "mobmanip/analytic_ik.hpp"
 #include "mobmanip/ik.hpp"
+#include "mobmanip/ik_seed_cache.hpp"
 #include "mobmanip/paper_arm_batch.hpp"
 #include "mobmanip/seeded_ik.hpp"
 
@@ -125,6 +126,13 @@ void run_ik(benchmark::State& state, const mobmanip::bench::TargetSet<Model>& t,
 const auto general = [](const auto&... args) { return mobmanip::solve_ik(args...); };
 // seeded from the closed form (seeded_ik.hpp)
 const auto seeded = [](const auto&... args) { return mobmanip::solve_ik_seeded(args...); };
+// seeded from a cache of configurations (ik_seed_cache.hpp, its defaults), built once (one per model type)
+// before the first timed solve
+template <class Model>
+auto cached(const mobmanip::bench::TargetSet<Model>& t) {
+  static const mobmanip::IkSeedCache<Model> cache(t.arm);
+  return [](const Model&, const auto& target, const auto& q0, const auto& o) { return cache.solve(target, q0, o); };
+}
 
 void BM_IkPosition(benchmark::State& state) {
   run_ik(state, targets(), mobmanip::IkTask::Position, general);
@@ -140,6 +148,11 @@ void BM_IkPose(benchmark::State& state) {
   run_ik(state, targets(), mobmanip::IkTask::Pose, general);
 }
 BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPoseCached(benchmark::State& state) {
+  run_ik(state, targets(), mobmanip::IkTask::Pose, cached(targets()));
+}
+BENCHMARK(BM_IkPoseCached)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPositionSeeded(benchmark::State& state) {
   run_ik(state, targets(), mobmanip::IkTask::Position, seeded);
@@ -161,6 +174,16 @@ void BM_IkPose7Dof(benchmark::State& state) {
   run_ik(state, mobmanip::bench::arm7_targets(), mobmanip::IkTask::Pose, general);
 }
 BENCHMARK(BM_IkPose7Dof)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPoseUr5Cached(benchmark::State& state) {
+  run_ik(state, mobmanip::bench::ur5_targets(), mobmanip::IkTask::Pose, cached(mobmanip::bench::ur5_targets()));
+}
+BENCHMARK(BM_IkPoseUr5Cached)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPose7DofCached(benchmark::State& state) {
+  run_ik(state, mobmanip::bench::arm7_targets(), mobmanip::IkTask::Pose, cached(mobmanip::bench::arm7_targets()));
+}
+BENCHMARK(BM_IkPose7DofCached)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkAnalytic(benchmark::State& state) {
   const auto& t = targets();
