@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -95,97 +96,94 @@ void read_schema_attributes(const Element& e, const std::string& element, WorldD
   }
 }
 
+// The schema rows' defaults of <element> into element `index` of its kind (a task takes its kind's).
+void set_schema_defaults(const std::string& element, WorldDescription& w, std::size_t index) {
+  for (const auto& row : detail::schema_rows())
+    if (row.info.element == element) row.set(w, index, row.info.default_value);
+}
+
+struct TaskKind {
+  const char* element;
+  MissionTask::Type type;
+  std::array<const char*, 4> others;  // the attributes besides the schema's numbers (null: none)
+};
+
+const TaskKind kTaskKinds[] = {
+    {"drive_to", MissionTask::Type::DriveTo, {"name", "position"}},
+    {"turn_in_place", MissionTask::Type::TurnInPlace, {"name"}},
+    {"arm_line", MissionTask::Type::ArmLine, {"name", "from", "to", "frame"}},
+    {"arm_joints", MissionTask::Type::ArmJoints, {"name", "q_deg"}},
+    {"reach", MissionTask::Type::Reach, {"name", "position"}},
+    {"teleop", MissionTask::Type::Teleop, {"name", "device"}},
+    {"wait", MissionTask::Type::Wait, {"name"}},
+};
+
+// what a task has besides its numbers: the required attributes, points, joints and choices
+void read_task_shape(const Element& e, MissionTask& task) {
+  switch (task.type) {
+    case MissionTask::Type::DriveTo: {
+      e.require("position");
+      const auto p = e.numbers("position", 2);
+      task.point = Eigen::Vector3d(p[0], p[1], 0.0);
+      break;
+    }
+    case MissionTask::Type::TurnInPlace: e.require("heading_deg"); break;
+    case MissionTask::Type::ArmLine:
+      e.require("to");
+      e.vec3("to", task.point);
+      task.has_from = e.has("from");
+      e.vec3("from", task.from);
+      e.choice("frame", task.frame, {{"arm", TaskFrame::Arm}, {"body", TaskFrame::Body}, {"world", TaskFrame::World}});
+      break;
+    case MissionTask::Type::ArmJoints: {
+      e.require("q_deg");
+      const auto q = e.numbers("q_deg", 5);
+      for (int i = 0; i < 5; ++i) task.q[i] = q[static_cast<std::size_t>(i)] * kDegToRad;
+      break;
+    }
+    case MissionTask::Type::Reach:
+      e.require("position");
+      e.vec3("position", task.point);
+      break;
+    case MissionTask::Type::Teleop:
+      e.choice("device", task.device,
+               {std::pair<const char*, std::string>{"auto", "auto"},
+                {"joystick", "joystick"},
+                {"keyboard", "keyboard"},
+                {"none", "none"}});
+      break;
+    case MissionTask::Type::Wait: e.require("duration"); break;
+  }
+}
+
 void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldDescription& w) {
   Element(m, file, {});
   int index = 0;
   std::map<std::string, int> task_names;  // the tasks are the summary's goals: one name each
   for (const tinyxml2::XMLElement* t = m->FirstChildElement(); t; t = t->NextSiblingElement(), ++index) {
     check_no_children(t, file);
-    MissionTask task;
-    task.line = t->GetLineNum();
     const std::string kind = t->Name();
-    task.name = kind + "_" + std::to_string(index + 1);
-    if (kind == "drive_to") {
-      Element e(t, file, {"name", "position", "speed", "tolerance", "timeout"});
-      e.require("position");
-      task.type = MissionTask::Type::DriveTo;
-      const auto p = e.numbers("position", 2);
-      task.point = Eigen::Vector3d(p[0], p[1], 0.0);
-      e.number("speed", task.speed, 0.0, 5.0);
-      e.number("tolerance", task.tolerance, 0.001, 10.0);
-      e.number("timeout", task.timeout, 0.0, 1e6);
-      task.name = e.text("name", task.name);
-    } else if (kind == "turn_in_place") {
-      Element e(t, file, {"name", "heading_deg", "rate", "tolerance_deg", "timeout"});
-      e.require("heading_deg");
-      task.type = MissionTask::Type::TurnInPlace;
-      e.angle("heading_deg", task.heading, -360.0, 360.0);
-      e.number("rate", task.rate, 0.01, 3.0);
-      task.tolerance = 2.0 * kDegToRad;
-      e.angle("tolerance_deg", task.tolerance, 0.01, 90.0);
-      e.number("timeout", task.timeout, 0.0, 1e6);
-      task.name = e.text("name", task.name);
-    } else if (kind == "arm_line") {
-      Element e(t, file, {"name", "from", "to", "frame", "speed", "tolerance", "timeout"});
-      e.require("to");
-      task.type = MissionTask::Type::ArmLine;
-      e.vec3("to", task.point);
-      task.has_from = e.has("from");
-      e.vec3("from", task.from);
-      e.choice("frame", task.frame, {{"arm", TaskFrame::Arm}, {"body", TaskFrame::Body}, {"world", TaskFrame::World}});
-      task.speed = 0.05;
-      e.number("speed", task.speed, 1e-4, 2.0);
-      task.tolerance = 0.005;
-      e.number("tolerance", task.tolerance, 1e-4, 1.0);
-      e.number("timeout", task.timeout, 0.0, 1e6);
-      task.name = e.text("name", task.name);
-    } else if (kind == "arm_joints") {
-      Element e(t, file, {"name", "q_deg", "duration"});
-      e.require("q_deg");
-      task.type = MissionTask::Type::ArmJoints;
-      const auto q = e.numbers("q_deg", 5);
-      for (int i = 0; i < 5; ++i) task.q[i] = q[static_cast<std::size_t>(i)] * kDegToRad;
-      task.duration = 2.0;
-      e.number("duration", task.duration, 0.01, 1e4);
-      task.name = e.text("name", task.name);
-    } else if (kind == "reach") {
-      Element e(t, file, {"name", "position", "tolerance", "speed", "timeout"});
-      e.require("position");
-      task.type = MissionTask::Type::Reach;
-      e.vec3("position", task.point);
-      task.tolerance = 0.01;
-      e.number("tolerance", task.tolerance, 1e-4, 1.0);
-      task.speed = 0.05;
-      e.number("speed", task.speed, 1e-4, 2.0);
-      e.number("timeout", task.timeout, 0.0, 1e6);
-      task.name = e.text("name", task.name);
-    } else if (kind == "teleop") {
-      Element e(t, file, {"name", "duration", "speed", "rate", "device"});
-      task.type = MissionTask::Type::Teleop;
-      task.duration = 60.0;
-      e.number("duration", task.duration, 0.0, 1e6);
-      task.speed = 0.4;
-      e.number("speed", task.speed, 0.01, 5.0);
-      task.rate = 0.6;
-      e.number("rate", task.rate, 0.01, 5.0);
-      e.choice("device", task.device,
-               {std::pair<const char*, std::string>{"auto", "auto"},
-                {"joystick", "joystick"},
-                {"keyboard", "keyboard"},
-                {"none", "none"}});
-      task.name = e.text("name", task.name);
-    } else if (kind == "wait") {
-      Element e(t, file, {"name", "duration"});
-      e.require("duration");
-      task.type = MissionTask::Type::Wait;
-      e.number("duration", task.duration, 0.0, 1e6);
-      task.name = e.text("name", task.name);
-    } else {
+    const TaskKind* k = std::find_if(std::begin(kTaskKinds), std::end(kTaskKinds),
+                                     [&](const TaskKind& c) { return kind == c.element; });
+    if (k == std::end(kTaskKinds))
       throw InputError(file + ":" + std::to_string(t->GetLineNum()) + ": unknown element <" + kind +
                        "> in <mission> (allowed: drive_to, turn_in_place, arm_line, arm_joints, reach, wait, teleop)");
-    }
-    unique_name(file, task.line, kind, task.name, task_names);
+    std::set<std::string> names = attributes(kind, {});
+    for (const char* a : k->others)
+      if (a) names.insert(a);
+    const Element e(t, file, names);
+    MissionTask task;
+    task.line = t->GetLineNum();
+    task.type = k->type;
+    task.name = kind + "_" + std::to_string(index + 1);
     w.mission.push_back(task);
+    const std::size_t at = w.mission.size() - 1;
+    set_schema_defaults(kind, w, at);
+    read_task_shape(e, w.mission[at]);
+    read_schema_attributes(e, kind, w, at);
+    MissionTask& read = w.mission[at];
+    read.name = e.text("name", read.name);
+    unique_name(file, read.line, kind, read.name, task_names);
   }
 }
 
@@ -229,9 +227,8 @@ void read_rover(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 void read_ground(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"height"});
   wr.w.ground.enabled = true;
-  e.number("height", wr.w.ground.height);
+  read_schema_attributes(Element(c, wr.path, attributes("ground", {})), "ground", wr.w);
 }
 
 void read_heightfield(const tinyxml2::XMLElement* c, WorldReader& wr) {
@@ -307,7 +304,7 @@ void read_ramp(const tinyxml2::XMLElement* c, WorldReader& wr) {
 }
 
 void read_box(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"name", "position", "size", "rpy_deg", "mass", "rgba"});
+  Element e(c, wr.path, attributes("box", {"name", "position", "size", "rpy_deg", "rgba"}));
   BoxSpec b;
   b.line = e.line();
   b.name = e.text("name", "box_" + std::to_string(wr.w.boxes.size() + 1));
@@ -318,26 +315,26 @@ void read_box(const tinyxml2::XMLElement* c, WorldReader& wr) {
     e.fail(e.attr("size") + ": extents are in [" + format_number(kMinExtent) + ", " + format_number(kMaxExtent) +
            "] m");
   e.angles3("rpy_deg", b.rpy);
-  e.number("mass", b.mass, 0.0, 1e6);
   e.rgba("rgba", b.rgba);
   wr.w.boxes.push_back(b);
+  read_schema_attributes(e, "box", wr.w, wr.w.boxes.size() - 1);
 }
 
 void read_marker(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"name", "position", "radius", "rgba"});
+  Element e(c, wr.path, attributes("marker", {"name", "position", "rgba"}));
   MarkerSpec m;
   m.name = e.text("name", "marker_" + std::to_string(wr.w.markers.size() + 1));
   unique_name(wr.path, e.line(), "marker", m.name, wr.marker_names);
   if (static_cast<int>(wr.w.markers.size()) >= kMaxMarkers)
     e.fail("more than " + std::to_string(kMaxMarkers) + " markers (docs/world-format.md, limits)");
   e.vec3("position", m.position);
-  e.number("radius", m.radius, 1e-4, 10.0);
   e.rgba("rgba", m.rgba);
   wr.w.markers.push_back(m);
+  read_schema_attributes(e, "marker", wr.w, wr.w.markers.size() - 1);
 }
 
 void read_camera(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path, {"name", "eye", "target", "fov_deg"});
+  Element e(c, wr.path, attributes("camera", {"name", "eye", "target"}));
   e.require("name");
   e.require("eye");
   e.require("target");
@@ -353,8 +350,8 @@ void read_camera(const tinyxml2::XMLElement* c, WorldReader& wr) {
   e.vec3("eye", cam.eye);
   e.vec3("target", cam.target);
   if ((cam.target - cam.eye).norm() < 1e-6) e.fail("<camera>: 'eye' and 'target' must differ");
-  e.number("fov_deg", cam.fov_deg, 1.0, 170.0);
   wr.w.cameras.push_back(cam);
+  read_schema_attributes(e, "camera", wr.w, wr.w.cameras.size() - 1);
 }
 
 void read_outcome(const tinyxml2::XMLElement* c, WorldReader& wr) {

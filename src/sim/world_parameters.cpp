@@ -206,6 +206,9 @@ const auto heightfield = in_each("heightfield", &W::heightfields);
 const auto rocks = in_each("rocks", &W::rocks);
 const auto stairs = in_each("stairs", &W::stairs);
 const auto ramp = in_each("ramp", &W::ramps);
+const auto box = in_each("box", &W::boxes);
+const auto marker = in_each("marker", &W::markers);
+const auto camera = in_each("camera", &W::cameras);
 
 using P = PhysicsSettings;
 using C = ContactSettings;
@@ -314,6 +317,65 @@ std::vector<SchemaRow> terrain_rows() {
   };
 }
 
+// <ground>, <box>, <marker>, <camera>
+std::vector<SchemaRow> object_rows() {
+  return {
+      number("ground.height", "m", -kMaxCoordinate, kMaxCoordinate, "height of the ground plane",
+             of_part("ground", "height", &W::ground, &GroundPlane::height)),
+      number(kNoKey, "kg", 0.0, 1e6, "box mass (0: fixed in the world)", box("mass", &BoxSpec::mass)),
+      number(kNoKey, "m", 1e-4, 10.0, "marker sphere radius", marker("radius", &MarkerSpec::radius)),
+      number(kNoKey, "deg", 1.0, 170.0, "vertical field of view", camera("fov_deg", &CameraSpec::fov_deg)),
+  };
+}
+
+// a mission task's attribute: a field of the task (its index: the task's in <mission>); `def` is the
+// kind's default (in the unit the file writes), which the reader gives the task before its attributes
+SchemaRow task_row(SchemaRow r, double def) {
+  r.info.default_value = def;
+  return r;
+}
+
+// the mission tasks' numbers (their points, joint lists and choices are read with them)
+std::vector<SchemaRow> task_rows() {
+  using M = MissionTask;
+  const auto in = [](const char* kind) { return in_each(kind, &W::mission); };
+  const auto timeout = [&](const char* kind) {
+    return task_row(number(kNoKey, "s", 0.0, 1e6,
+                           "the task fails when it takes longer (0: three times its expected time and a margin)",
+                           in(kind)("timeout", &M::timeout)),
+                    0.0);
+  };
+  return {
+      task_row(number(kNoKey, "m/s", 0.0, 5.0, "driving speed (0: the rover's cruise speed)",
+                      in("drive_to")("speed", &M::speed)),
+               0.0),
+      task_row(number(kNoKey, "m", 0.001, 10.0, "arrival distance", in("drive_to")("tolerance", &M::tolerance)), 0.05),
+      timeout("drive_to"),
+      task_row(
+          degrees(kNoKey, -360.0, 360.0, "world heading to turn to", in("turn_in_place")("heading_deg", &M::heading)),
+          0.0),
+      task_row(number(kNoKey, "rad/s", 0.01, 3.0, "turn rate", in("turn_in_place")("rate", &M::rate)), 0.4),
+      task_row(
+          degrees(kNoKey, 0.01, 90.0, "heading error accepted", in("turn_in_place")("tolerance_deg", &M::tolerance)),
+          2.0),
+      timeout("turn_in_place"),
+      task_row(number(kNoKey, "m/s", 1e-4, 2.0, "tool speed along the line", in("arm_line")("speed", &M::speed)), 0.05),
+      task_row(
+          number(kNoKey, "m", 1e-4, 1.0, "tool error accepted at the end", in("arm_line")("tolerance", &M::tolerance)),
+          0.005),
+      timeout("arm_line"),
+      task_row(number(kNoKey, "s", 0.01, 1e4, "move time", in("arm_joints")("duration", &M::duration)), 2.0),
+      task_row(number(kNoKey, "m", 1e-4, 1.0, "tool error accepted", in("reach")("tolerance", &M::tolerance)), 0.01),
+      task_row(number(kNoKey, "m/s", 1e-4, 2.0, "tool speed of the approach", in("reach")("speed", &M::speed)), 0.05),
+      timeout("reach"),
+      task_row(number(kNoKey, "s", 0.0, 1e6, "how long the operator drives", in("teleop")("duration", &M::duration)),
+               60.0),
+      task_row(number(kNoKey, "m/s", 0.01, 5.0, "full forward speed", in("teleop")("speed", &M::speed)), 0.4),
+      task_row(number(kNoKey, "rad/s", 0.01, 5.0, "full turn rate", in("teleop")("rate", &M::rate)), 0.6),
+      task_row(number(kNoKey, "s", 0.0, 1e6, "wait time", in("wait")("duration", &M::duration)), 0.0),
+  };
+}
+
 // the experiment keys (docs/simulator.md), <telemetry>, <outcome>, arm.q
 std::vector<SchemaRow> run_rows() {
   const RoverSpawn rv;
@@ -404,7 +466,7 @@ std::vector<SchemaRow> sensor_rows() {
 
 std::vector<SchemaRow> table() {
   std::vector<SchemaRow> rows;
-  for (auto part : {solver_rows(), rover_rows(), terrain_rows(), run_rows(), sensor_rows()})
+  for (auto part : {solver_rows(), rover_rows(), terrain_rows(), object_rows(), run_rows(), sensor_rows(), task_rows()})
     for (auto& r : part) rows.push_back(std::move(r));
   return rows;
 }

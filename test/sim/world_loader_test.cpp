@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mobmanip/sim/error.hpp"
@@ -484,9 +486,27 @@ std::string exact(double v) {
 }
 
 // A world whose <p.element> has p.attribute = value; its line in world_line().
+// a mission task's required attributes other than `attribute`
+std::string task_required(const std::string& kind, const std::string& attribute) {
+  const std::map<std::string, std::pair<std::string, std::string>> required = {
+      {"drive_to", {"position", "1 0"}},  {"turn_in_place", {"heading_deg", "90"}},
+      {"arm_line", {"to", "0.4 0 0.3"}},  {"arm_joints", {"q_deg", "0 0 0 0 0"}},
+      {"reach", {"position", "1 0 0.2"}}, {"wait", {"duration", "1"}}};
+  const auto it = required.find(kind);
+  if (it == required.end() || it->second.first == attribute) return "";
+  return " " + it->second.first + "=\"" + it->second.second + "\"";
+}
+
 std::string world_with(const ParameterInfo& p, const std::string& value) {
   const std::string a = " " + p.attribute + "=\"" + value + "\"";
   if (p.element == "world") return "<world" + a + ">\n" + kRover + "<ground/>\n</world>\n";
+  if (p.element == "ground") return "<world>\n" + kRover + "<ground" + a + "/>\n</world>\n";
+  if (p.element == "camera")
+    return "<world>\n" + kRover + "<ground/>\n<camera name=\"c\" eye=\"1 1 1\" target=\"0 0 0\"" + a + "/>\n</world>\n";
+  for (const char* kind : {"drive_to", "turn_in_place", "arm_line", "arm_joints", "reach", "wait", "teleop"})
+    if (p.element == kind)
+      return "<world>\n" + kRover + "<ground/>\n<mission><" + p.element + task_required(kind, p.attribute) + a +
+             "/></mission>\n</world>\n";
   if (p.element == "rover") return "<world>\n  <rover urdf=\"../urdf/rover.urdf\"" + a + "/>\n<ground/>\n</world>\n";
   // a sensor sits in <sensors>; the physics step of 1e-5 s lets every rate of the rows' range through
   for (const char* sensor :
@@ -497,7 +517,7 @@ std::string world_with(const ParameterInfo& p, const std::string& value) {
   return "<world>\n" + kRover + "<ground/>\n<" + p.element + a + "/>\n</world>\n";
 }
 int world_line(const ParameterInfo& p) {
-  return p.element == "world" ? 1 : p.element == "rover" ? 2 : 4;
+  return p.element == "world" ? 1 : p.element == "rover" ? 2 : p.element == "ground" ? 3 : 4;
 }
 
 // "[lo, hi]", what follows "out of range " in a message
@@ -567,6 +587,11 @@ std::vector<double> numbers_of(const WorldDescription& w) {
   for (const auto& s : w.stairs)
     v.insert(v.end(), {s.yaw, static_cast<double>(s.steps), s.rise, s.run, s.width, s.landing});
   for (const auto& m : w.ramps) v.insert(v.end(), {m.yaw, m.length, m.width, m.height});
+  v.push_back(w.ground.height);
+  for (const auto& b : w.boxes) v.push_back(b.mass);
+  for (const auto& m : w.markers) v.push_back(m.radius);
+  for (const auto& cam : w.cameras) v.push_back(cam.fov_deg);
+  for (const auto& t : w.mission) v.insert(v.end(), {t.speed, t.rate, t.heading, t.tolerance, t.duration, t.timeout});
   const ImuSpec& i = w.sensors.imu;
   v.insert(v.end(),
            {i.rate_hz, i.accel_noise_density, i.accel_bias_random_walk, i.gyro_noise_density, i.gyro_bias_random_walk,
@@ -634,13 +659,22 @@ TEST(WorldSchema, AnAttributeAndItsKeySetTheSameValue) {
   EXPECT_GE(keyed, 15);
 }
 
-// Every attribute of the schema is documented in its element's section of docs/world-format.md.
+// Every attribute of the schema is documented in its element's section of docs/world-format.md (a
+// mission task's in its row of the <mission> table).
 TEST(WorldSchema, EveryAttributeIsDocumented) {
   std::ifstream in(source_path("docs/world-format.md"));
   std::stringstream text;
   text << in.rdbuf();
   const std::string doc = text.str();
+  const std::size_t mission = doc.find("## `<mission>`");
+  ASSERT_NE(mission, std::string::npos);
   for (const ParameterInfo& p : world_file_parameters()) {
+    const std::size_t task = doc.find("| `<" + p.element + ">` |", mission);
+    if (task != std::string::npos && task < doc.find("\n## ", mission + 1)) {
+      const std::string row = doc.substr(task, doc.find('\n', task) - task);
+      EXPECT_NE(row.find("`" + p.attribute + "`"), std::string::npos) << "<" << p.element << " " << p.attribute << ">";
+      continue;
+    }
     const std::size_t section = doc.find("# `<" + p.element + ">`");  // its "##" or "###" heading
     ASSERT_NE(section, std::string::npos) << p.element;
     const std::size_t next = doc.find("\n#", section);
