@@ -27,6 +27,15 @@ nanobind_add_module(_mobmanip NB_STATIC NOMINSIZE
 target_link_libraries(_mobmanip PRIVATE mobmanip::mobmanip mobmanip_sim mobmanip_render)
 target_compile_definitions(_mobmanip PRIVATE MOBMANIP_VERSION="${PROJECT_VERSION}")
 
+# the replay page's viewer script, when this build makes it (web/: MOBMANIP_BUILD_WEB_VIEWER with node and
+# npm): in the package's data, where run(replay_html=...) looks first
+get_property(mobmanip_web_file GLOBAL PROPERTY MOBMANIP_WEB_VIEWER_FILE)
+if(mobmanip_web_file)
+  add_dependencies(_mobmanip mobmanip_web_viewer)
+  target_compile_definitions(_mobmanip PRIVATE MOBMANIP_WEB_VIEWER_BUILD_FILE="${mobmanip_web_file}")
+  install(FILES ${mobmanip_web_file} DESTINATION mobmanip/data/web COMPONENT python)
+endif()
+
 install(TARGETS _mobmanip LIBRARY DESTINATION mobmanip COMPONENT python)
 # the worlds, rovers and meshes inside the package: the module registers the folder (add_data_directory)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds ${PROJECT_SOURCE_DIR}/urdf ${PROJECT_SOURCE_DIR}/meshes

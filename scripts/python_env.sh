@@ -15,6 +15,12 @@ fi
 "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$root/python/requirements-build.txt"
 # no build isolation: the build uses the environment's scikit-build-core and nanobind, and the build folder
 # stays between runs
+# with node and npm the package carries the replay page's viewer (run(replay_html=...)); npm ci fetches
+# the pinned three.js and esbuild
+web=()
+if command -v node >/dev/null && command -v npm >/dev/null; then
+  web=(-Ccmake.define.MOBMANIP_BUILD_WEB_VIEWER=ON)
+fi
 "$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps \
-  -Cbuild-dir="$build" -Ccmake.args=-GNinja "$root"
+  -Cbuild-dir="$build" -Ccmake.args=-GNinja "${web[@]}" "$root"
 echo "$venv/bin/python"

@@ -26,9 +26,8 @@
 #include "mobmanip/sim/world.hpp"
 
 #if MOBMANIP_HAVE_RENDER
-#include "mobmanip/render/replay_html.hpp"
-#include "mobmanip/render/replay_writer.hpp"
 #include "mobmanip/render/run_frame_sink.hpp"
+#include "mobmanip/render/run_replays.hpp"
 #include "mobmanip/render/sensor_camera_renderer.hpp"
 #endif
 
@@ -302,9 +301,7 @@ void prepare_outputs(const Args& a) {
 struct FrameSinks {
 #if MOBMANIP_HAVE_RENDER
   // opened now: a bad path is exit 2 before the run
-  std::unique_ptr<mobmanip::sim::OutputFile> replay_file, replay_html_file;
-  std::unique_ptr<mobmanip::render::ReplayWriter> replay;
-  std::unique_ptr<mobmanip::render::ReplayHtmlWriter> replay_html;
+  std::unique_ptr<mobmanip::render::RunReplays> replays;
   std::unique_ptr<mobmanip::render::RunFrameSink> frames;
   mobmanip::render::FanOutFrameSink fan;
   mobmanip::render::SensorCameraRenderer cameras;  // the world's <camera> sensors (begun by the run when it has any)
@@ -318,17 +315,7 @@ struct FrameSinks {
 // The replay page's viewer script: web/mobmanip-replay.js in the data folders, else in the build tree
 std::string load_web_viewer() {
 #if MOBMANIP_HAVE_WEB_VIEWER
-  std::vector<std::string> candidates;
-  for (const std::string& folder : mobmanip::sim::data_directories())
-    candidates.push_back(folder + "/web/mobmanip-replay.js");
-  candidates.emplace_back(MOBMANIP_WEB_VIEWER_BUILD_FILE);
-  for (const std::string& path : candidates) {
-    std::ifstream in(path, std::ios::binary);
-    if (in) return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  throw InputError(
-      "option --replay-html: the web viewer (web/mobmanip-replay.js) is in none of the data folders "
-      "or the build tree (set MOBMANIP_DATA_DIR to the installed share/mobmanip)");
+  return mobmanip::render::load_web_viewer_script({MOBMANIP_WEB_VIEWER_BUILD_FILE}, "option --replay-html");
 #else
   throw InputError(
       "option --replay-html: this rover_sim was built without the web viewer (node and npm were "
@@ -337,20 +324,12 @@ std::string load_web_viewer() {
 }
 
 void make_replays(Args& a, FrameSinks& s) {
-  if (!a.replay_html_path.empty()) {
-    std::string viewer = load_web_viewer();
-    s.replay_html_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_html_path, "--replay-html");
-    if (!a.replay_path.empty()) s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
-    std::string title = a.run.world_path.substr(a.run.world_path.find_last_of('/') + 1);
-    s.replay_html = std::make_unique<mobmanip::render::ReplayHtmlWriter>(
-        std::move(viewer), std::move(title), a.render.fps, mobmanip::sim::commit_whole(*s.replay_html_file),
-        s.replay_file ? mobmanip::sim::commit_whole(*s.replay_file) : mobmanip::render::ReplayWriter::Write{});
-    s.fan.add(s.replay_html.get(), false);
-  } else if (!a.replay_path.empty()) {
-    s.replay_file = std::make_unique<mobmanip::sim::OutputFile>(a.replay_path, "--replay");
-    s.replay = std::make_unique<mobmanip::render::ReplayWriter>(mobmanip::sim::commit_whole(*s.replay_file));
-    s.fan.add(s.replay.get(), false);
-  }
+  if (a.replay_path.empty() && a.replay_html_path.empty()) return;
+  std::string viewer = a.replay_html_path.empty() ? std::string() : load_web_viewer();
+  s.replays = std::make_unique<mobmanip::render::RunReplays>(
+      a.replay_path, "--replay", a.replay_html_path, "--replay-html", std::move(viewer),
+      a.run.world_path.substr(a.run.world_path.find_last_of('/') + 1), a.render.fps);
+  s.fan.add(s.replays->sink(), false);
 }
 #endif
 

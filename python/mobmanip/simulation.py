@@ -48,18 +48,19 @@ def run(world: str, rover: Optional[str] = None, seed: Optional[int] = None, dt:
         summary: Optional[str] = None, frames: Optional[str] = None, video: Optional[str] = None,
         fps: float = 30.0, width: int = 640, height: int = 480, camera: str = "chase", progress: bool = False,
         overrides: Optional[Mapping[str, Any]] = None, replay: Optional[str] = None,
-        sensors_out: Optional[str] = None, **keywords: Any) -> dict:
+        sensors_out: Optional[str] = None, replay_html: Optional[str] = None, **keywords: Any) -> dict:
     """Runs a whole simulation as ``rover_sim`` does and returns its summary (the summary JSON as a dict).
 
     ``controller=None`` runs the world's mission; a Python controller (see Simulator) replaces it.
-    ``telemetry`` / ``summary`` / ``frames`` / ``video`` / ``replay`` (a .glb) / ``sensors_out`` write the same
-    files as rover_sim's options of those names (``--sensors-out`` for the last). A world's cameras are drawn.
+    ``telemetry`` / ``summary`` / ``frames`` / ``video`` / ``replay`` (a .glb) / ``sensors_out`` /
+    ``replay_html`` (the web page) write the same files as rover_sim's options of those names
+    (``--sensors-out``, ``--replay-html``). A world's cameras are drawn.
     """
     text = _mobmanip._run(str(world), rover, seed, dt, duration, _override_dict(overrides, keywords), controller,
                           None if telemetry is None else str(telemetry), None if summary is None else str(summary),
                           None if frames is None else str(frames), None if video is None else str(video),
                           None if replay is None else str(replay), None if sensors_out is None else str(sensors_out),
-                          fps, width, height, camera, progress)
+                          fps, width, height, camera, progress, None if replay_html is None else str(replay_html))
     return json.loads(text)
 
 

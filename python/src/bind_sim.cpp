@@ -16,8 +16,8 @@
 #include "bindings.hpp"
 #include "mobmanip/icr.hpp"
 #include "mobmanip/ik.hpp"
-#include "mobmanip/render/replay_writer.hpp"
 #include "mobmanip/render/run_frame_sink.hpp"
+#include "mobmanip/render/run_replays.hpp"
 #include "mobmanip/render/sensor_camera_renderer.hpp"
 #include "mobmanip/sim/output_file.hpp"
 #include "mobmanip/sim/package_path.hpp"
@@ -325,7 +325,7 @@ void def_simulator_queries(nb::class_<Simulator>& simulator) {
 }
 
 struct RunArgs {
-  std::string world, rover, telemetry, summary, frames, video, replay, sensors_out, camera = "chase";
+  std::string world, rover, telemetry, summary, frames, video, replay, replay_html, sensors_out, camera = "chase";
   long long seed = -1;
   double dt = -1.0, duration = -1.0, fps = 30.0;
   int width = 640, height = 480;
@@ -358,6 +358,15 @@ class InterruptScope {
   void (*previous_)(int) = SIG_DFL;
 };
 
+// the replay page's viewer script: the package's data (a wheel carries it), else the build tree's bundle
+std::string web_viewer_script() {
+#ifdef MOBMANIP_WEB_VIEWER_BUILD_FILE
+  return render::load_web_viewer_script({MOBMANIP_WEB_VIEWER_BUILD_FILE}, "replay_html");
+#else
+  return render::load_web_viewer_script({}, "replay_html");
+#endif
+}
+
 std::string run(const RunArgs& a, const nb::dict& overrides, nb::object controller) {
   sim::RunOptions opt;
   opt.world_path = find_world_or_raise(a.world);
@@ -389,12 +398,12 @@ std::string run(const RunArgs& a, const nb::dict& overrides, nb::object controll
   }
   // the replay file is opened now (a bad path fails before the run) and written at its end, also after a
   // failure midway
-  std::unique_ptr<sim::OutputFile> replay_file;
-  std::unique_ptr<render::ReplayWriter> replay;
-  if (!a.replay.empty()) {
-    replay_file = std::make_unique<sim::OutputFile>(a.replay, "replay");
-    replay = std::make_unique<render::ReplayWriter>(sim::commit_whole(*replay_file));
-    fan.add(replay.get(), false);
+  std::unique_ptr<render::RunReplays> replays;
+  if (!a.replay.empty() || !a.replay_html.empty()) {
+    std::string viewer = a.replay_html.empty() ? std::string() : web_viewer_script();
+    replays = std::make_unique<render::RunReplays>(a.replay, "replay", a.replay_html, "replay_html", std::move(viewer),
+                                                   opt.world_path.substr(opt.world_path.find_last_of('/') + 1), a.fps);
+    fan.add(replays->sink(), false);
   }
   if (!fan.empty()) opt.frame_sink = &fan;
   render::SensorCameraRenderer cameras;  // the world's <camera> sensors (begun only when it has any)
@@ -473,7 +482,8 @@ void bind_sim(nb::module_& m) {
          std::optional<double> dt, std::optional<double> duration, const nb::dict& overrides, nb::object controller,
          std::optional<std::string> telemetry, std::optional<std::string> summary, std::optional<std::string> frames,
          std::optional<std::string> video, std::optional<std::string> replay, std::optional<std::string> sensors_out,
-         double fps, int width, int height, const std::string& camera, bool progress) {
+         double fps, int width, int height, const std::string& camera, bool progress,
+         std::optional<std::string> replay_html) {
         RunArgs a;
         a.world = world;
         a.rover = rover.value_or("");
@@ -488,6 +498,7 @@ void bind_sim(nb::module_& m) {
         a.frames = frames.value_or("");
         a.video = video.value_or("");
         a.replay = replay.value_or("");
+        a.replay_html = replay_html.value_or("");
         a.sensors_out = sensors_out.value_or("");
         require_finite(fps, "fps");
         if (fps <= 0.0 || fps > 1000.0) throw nb::value_error("fps: must be in (0, 1000]");
@@ -505,7 +516,7 @@ void bind_sim(nb::module_& m) {
       nb::arg("telemetry") = nb::none(), nb::arg("summary") = nb::none(), nb::arg("frames") = nb::none(),
       nb::arg("video") = nb::none(), nb::arg("replay") = nb::none(), nb::arg("sensors_out") = nb::none(),
       nb::arg("fps") = 30.0, nb::arg("width") = 640, nb::arg("height") = 480, nb::arg("camera") = "chase",
-      nb::arg("progress") = false,
+      nb::arg("progress") = false, nb::arg("replay_html") = nb::none(),
       "One whole run as rover_sim does it; returns the summary JSON text (mobmanip.run parses it).");
   m.def(
       "find_world", [](const std::string& name) { return find_world_or_raise(name); }, nb::arg("name"),

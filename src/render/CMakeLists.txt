@@ -24,6 +24,7 @@ add_library(mobmanip_render STATIC
   primitives.cpp
   renderer.cpp
   replay_html.cpp
+  run_replays.cpp
   replay_writer.cpp
   run_frame_sink.cpp
   scene_upload.cpp

@@ -146,10 +146,31 @@ def test_run_writes_the_same_replay_and_sensor_files_as_rover_sim(rover_sim, tmp
     assert summary["outcome"] in ("completed", "timeout")
 
 
+def test_run_writes_the_same_replay_page_as_rover_sim(rover_sim, tmp_path):
+    # the page and the .glb it embeds, both asked for: the same bytes as rover_sim's --replay-html with --replay
+    try:
+        mobmanip.run("flat", duration=0.5, fps=10, replay=tmp_path / "py.glb", replay_html=tmp_path / "py.html")
+    except mobmanip.InputError as e:
+        assert "web viewer (web/mobmanip-replay.js)" in str(e)
+        pytest.skip("the package carries no web viewer (built without node and npm)")
+    r = subprocess.run([rover_sim, "--world", "flat", "--duration", "0.5", "--fps", "10", "--quiet", "--summary",
+                        "/dev/null", "--replay", str(tmp_path / "cli.glb"), "--replay-html", str(tmp_path / "cli.html")],
+                       cwd=tmp_path, capture_output=True, text=True)
+    if r.returncode == 2 and "without the web viewer" in r.stderr:
+        pytest.skip("this rover_sim was built without the web viewer")
+    assert r.returncode == 0, r.stderr
+    page = (tmp_path / "py.html").read_bytes()
+    assert page.startswith(b"<!DOCTYPE html>") and b'id="mobmanip-glb"' in page
+    assert page == (tmp_path / "cli.html").read_bytes()
+    assert (tmp_path / "py.glb").read_bytes() == (tmp_path / "cli.glb").read_bytes()
+
+
 def test_run_refuses_a_replay_path_it_cannot_write_before_the_run(tmp_path):
     (tmp_path / "file").write_text("")
     with pytest.raises(mobmanip.InputError, match="replay"):
         mobmanip.run("flat", duration=0.1, replay=tmp_path / "file" / "r.glb")
+    with pytest.raises(mobmanip.InputError, match="replay_html"):
+        mobmanip.run("flat", duration=0.1, replay_html=tmp_path / "file" / "r.html")
 
 
 def test_run_keeps_the_telemetry_when_the_controller_fails(tmp_path):
