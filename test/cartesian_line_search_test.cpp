@@ -98,72 +98,127 @@ double deviation(const PaperArm& arm, const mobmanip::CartesianLine<5>& line, co
   return worst;
 }
 
-TEST(CartesianLineSearch, PlansEveryRandomSegmentThatHasAPath) {
-  const PaperArm arm;
+// What the planner did on a set of segments, against the exhaustive reference.
+struct Tally {
+  int drawn = 0;  // segments drawn, solvable or not
+  int segments = 0, with_path = 0, planned = 0, old_planned = 0, near_axis = 0, by_midpoints = 0;
+  std::map<std::string, int> reasons;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
+
+// One segment from q0's tool point to `goal`: false (nothing counted) when a sample has no in-limits
+// solution; else the planner must plan it exactly when the reference finds a path, on the line, within the
+// limits and the velocity limits, and otherwise fail with the sample and joint that stop it.
+bool check_segment(const PaperArm& arm, const Q& q0, const Vector3d& goal, Tally& t) {
   const CartesianLineOptions o;
   const Q vmax(1.5, 1.5, 1.5, 2.0, 2.0);
-  mobmanip::detail::SplitMix64 rng(20261218);
-  int segments = 0, with_path = 0, planned = 0, old_planned = 0, drawn = 0;
-  std::map<std::string, int> reasons;
-  const auto t0 = std::chrono::steady_clock::now();
-  while (segments < 200) {
-    ++drawn;
-    const Q q0 = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
-    const Vector3d p0 = arm.tool_position(q0);
-    Vector3d u(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    if (u.norm() < 0.1 || u.norm() > 1.0) continue;
-    const Vector3d goal = p0 + rng.uniform(0.05, 0.4) * u.normalized();
-    // not within 1 cm of the base axis: there a step within max_joint_jump can join the front and back
-    // shoulders across the axis while the tool leaves the line between the samples, which the planner
-    // forbids and this reference (steps only) allows (docs/kinematics.md, section 5)
-    const Vector3d flat0(p0.x(), p0.y(), 0.0), flat1(goal.x(), goal.y(), 0.0);
-    if (mobmanip::distance_to_segment(Vector3d::Zero(), flat0, flat1) < 0.01) continue;
-    const int intervals = mobmanip::detail::line_intervals((goal - p0).norm(), o.spacing);
-    const Exhaustive e = exhaustive_search(arm, q0, goal, intervals, o.max_joint_jump);
-    if (!e.every_sample_solvable) continue;
-    ++segments;
-    const auto line = mobmanip::plan_cartesian_line_search(arm, q0, goal, vmax, o);
-    old_planned += mobmanip::plan_cartesian_line(arm, q0, goal, vmax, o).ok() ? 1 : 0;
-    if (!e.path) {
-      // no path at the sampling resolution: a failure, with the sample and the joint that stopped it
-      EXPECT_FALSE(line.ok()) << "segment " << segments << ": a path the exhaustive search did not find";
-      EXPECT_TRUE(line.status == CartesianLineStatus::NoPath || line.status == CartesianLineStatus::OutOfLimits)
-          << to_string(line.status);
-      EXPECT_GE(line.failed_sample, 1);
-      EXPECT_LE(line.failed_sample, e.stopped_at) << "stopped later than the exhaustive search";
-      EXPECT_GE(line.failed_joint, 0);
-      EXPECT_LT(line.failed_joint, 5);
-      ++reasons[to_string(line.status)];
-      continue;
-    }
-    ++with_path;
-    EXPECT_TRUE(line.ok()) << "segment " << segments << ": " << to_string(line.status) << " at sample "
-                           << line.failed_sample << " of " << intervals << ", joint " << line.failed_joint;
-    if (!line.ok()) continue;
-    ++planned;
-    EXPECT_LT((line.samples.front().q - q0).norm(), 1e-15);
-    EXPECT_LT((line.samples.back().actual - goal).norm(), 1e-8);
-    EXPECT_LE(deviation(arm, line, p0, goal), 1e-5) << "segment " << segments;
-    CartesianLineOptions fine = o;  // the same path at four times the output rate: points between the samples
-    fine.dt = o.dt / 4;
-    EXPECT_LE(deviation(arm, mobmanip::plan_cartesian_line_search(arm, q0, goal, vmax, fine), p0, goal), 1e-5)
-        << "segment " << segments << " between samples";
-    for (std::size_t n = 0; n < line.samples.size(); ++n) {
-      ASSERT_TRUE(arm.within_limits(line.samples[n].q, 1e-12)) << "segment " << segments;
-      if (n + 1 == line.samples.size()) break;
-      const double h = line.samples[n + 1].time - line.samples[n].time;
-      const Q rate = (line.samples[n + 1].q - line.samples[n].q) / h;
-      ASSERT_TRUE((rate.cwiseAbs().array() <= vmax.array() * (1 + 1e-9)).all()) << "segment " << segments;
+  const Vector3d p0 = arm.tool_position(q0);
+  const int intervals = mobmanip::detail::line_intervals((goal - p0).norm(), o.spacing);
+  Exhaustive e = exhaustive_search(arm, q0, goal, intervals, o.max_joint_jump);
+  if (!e.every_sample_solvable) return false;
+  const Vector3d flat0(p0.x(), p0.y(), 0.0), flat1(goal.x(), goal.y(), 0.0);
+  t.near_axis += mobmanip::distance_to_segment(Vector3d::Zero(), flat0, flat1) < 0.01 ? 1 : 0;
+  if (e.path) {
+    // the tool follows the line between the samples too: the same search through the midpoints as well
+    // (near the base axis a step within max_joint_jump can join the front and back shoulders while the
+    // tool, between the samples, leaves the line; through the midpoint the arm plane must turn with it)
+    const Exhaustive fine = exhaustive_search(arm, q0, goal, 2 * intervals, o.max_joint_jump);
+    if (!fine.path) {
+      e.path = false;
+      e.stopped_at = (fine.stopped_at + 1) / 2;
+      ++t.by_midpoints;
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int segment = ++t.segments;
+  const auto line = mobmanip::plan_cartesian_line_search(arm, q0, goal, vmax, o);
+  t.old_planned += mobmanip::plan_cartesian_line(arm, q0, goal, vmax, o).ok() ? 1 : 0;
+  if (!e.path) {
+    // no path at the sampling resolution: a failure, with the sample and the joint that stopped it
+    EXPECT_FALSE(line.ok()) << "segment " << segment << ": a path the exhaustive search did not find";
+    EXPECT_TRUE(line.status == CartesianLineStatus::NoPath || line.status == CartesianLineStatus::OutOfLimits)
+        << to_string(line.status);
+    EXPECT_GE(line.failed_sample, 1);
+    EXPECT_LE(line.failed_sample, e.stopped_at) << "stopped later than the exhaustive search";
+    EXPECT_GE(line.failed_joint, 0);
+    EXPECT_LT(line.failed_joint, 5);
+    ++t.reasons[to_string(line.status)];
+    return true;
+  }
+  ++t.with_path;
+  EXPECT_TRUE(line.ok()) << "segment " << segment << ": " << to_string(line.status) << " at sample "
+                         << line.failed_sample << " of " << intervals << ", joint " << line.failed_joint;
+  if (!line.ok()) return true;
+  ++t.planned;
+  EXPECT_LT((line.samples.front().q - q0).norm(), 1e-15);
+  EXPECT_LT((line.samples.back().actual - goal).norm(), 1e-8);
+  EXPECT_LE(deviation(arm, line, p0, goal), 1e-5) << "segment " << segment;
+  CartesianLineOptions fine = o;  // the same path at four times the output rate: points between the samples
+  fine.dt = o.dt / 4;
+  EXPECT_LE(deviation(arm, mobmanip::plan_cartesian_line_search(arm, q0, goal, vmax, fine), p0, goal), 1e-5)
+      << "segment " << segment << " between samples";
+  for (std::size_t n = 0; n < line.samples.size(); ++n) {
+    EXPECT_TRUE(arm.within_limits(line.samples[n].q, 1e-12)) << "segment " << segment;
+    if (n + 1 == line.samples.size()) break;
+    const double h = line.samples[n + 1].time - line.samples[n].time;
+    const Q rate = (line.samples[n + 1].q - line.samples[n].q) / h;
+    EXPECT_TRUE((rate.cwiseAbs().array() <= vmax.array() * (1 + 1e-9)).all()) << "segment " << segment;
+  }
+  return true;
+}
+
+void print(const char* what, const Tally& t) {
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t.start).count();
   std::printf(
-      "%d segments (%d drawn): %d with a path (exhaustive search), planned %d (continuation: %d); "
-      "no path: %d no_path, %d out_of_limits; %.1f s\n",
-      segments, drawn, with_path, planned, old_planned, reasons["no_path"], reasons["out_of_limits"], seconds);
-  EXPECT_EQ(planned, with_path);
-  EXPECT_GT(with_path, old_planned);  // not vacuous: the set holds segments continuation cannot plan
-  EXPECT_LT(with_path, segments);     // and segments without a path
+      "%s: %d segments (%d drawn, %d within 1 cm of the base axis): %d with a path (exhaustive search; %d more "
+      "without one through the midpoints), planned %d (continuation: %d); no path: %d no_path, %d out_of_limits; "
+      "%.1f s\n",
+      what, t.segments, t.drawn, t.near_axis, t.with_path, t.by_midpoints, t.planned, t.old_planned,
+      t.reasons.count("no_path") ? t.reasons.at("no_path") : 0,
+      t.reasons.count("out_of_limits") ? t.reasons.at("out_of_limits") : 0, seconds);
+}
+
+TEST(CartesianLineSearch, PlansEveryRandomSegmentThatHasAPath) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(20261218);
+  Tally t;
+  while (t.segments < 200) {
+    ++t.drawn;
+    const Q q0 = mobmanip::test::random_in<5>(rng, arm.lower_limits(), arm.upper_limits());
+    Vector3d u(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (u.norm() < 0.1 || u.norm() > 1.0) continue;
+    check_segment(arm, q0, arm.tool_position(q0) + rng.uniform(0.05, 0.4) * u.normalized(), t);
+  }
+  print("random", t);
+  EXPECT_EQ(t.planned, t.with_path);
+  EXPECT_GT(t.with_path, t.old_planned);  // not vacuous: the set holds segments continuation cannot plan
+  EXPECT_LT(t.with_path, t.segments);     // and segments without a path
+}
+
+// Segments that pass the base axis (in plan view) at 0 to 1 cm, roughly level: there the arm plane turns
+// by nearly pi within a few samples, and a path exists only where the turn fits the joint-step limit (or
+// the line meets the axis); the planner plans exactly those.
+TEST(CartesianLineSearch, PlansTheSegmentsPassingTheBaseAxisThatHaveAPath) {
+  const PaperArm arm;
+  mobmanip::detail::SplitMix64 rng(20261222);
+  Tally t;
+  while (t.segments < 40 && t.drawn < 4000) {
+    ++t.drawn;
+    const double miss = rng.uniform(0.0, 0.01), azimuth = rng.uniform(-mobmanip::kPi, mobmanip::kPi);
+    const Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0), along(-radial.y(), radial.x(), 0.0);
+    const Vector3d closest = miss * radial + Vector3d(0.0, 0.0, rng.uniform(0.2, 0.6));
+    const Vector3d dir = (along + Vector3d(0.0, 0.0, rng.uniform(-0.3, 0.3))).normalized();
+    const Vector3d p0 = closest - rng.uniform(0.03, 0.2) * dir, goal = closest + rng.uniform(0.03, 0.2) * dir;
+    // a start configuration at p0: a closed-form solution within the limits, at a random approach pitch
+    const auto s = mobmanip::solve_position_pitch(arm, p0, rng.uniform(-mobmanip::kPi, mobmanip::kPi), 0.0, 0.0);
+    if (s.count == 0) continue;
+    check_segment(arm, s.q[static_cast<std::size_t>(rng.next() % static_cast<std::uint64_t>(s.count))], goal, t);
+  }
+  print("near the base axis", t);
+  ASSERT_EQ(t.segments, 40);
+  EXPECT_EQ(t.near_axis, t.segments);
+  EXPECT_EQ(t.planned, t.with_path);
+  EXPECT_GT(t.with_path, 0);           // not vacuous: some have a path
+  EXPECT_LT(t.with_path, t.segments);  // and some have none
 }
 
 TEST(CartesianLineSearch, Fig12LineAlongY) {
