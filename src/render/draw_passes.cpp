@@ -272,7 +272,8 @@ void Renderer::Impl::draw_sky(const Eigen::Matrix4f& view_proj, const Eigen::Vec
 }
 
 void Renderer::Impl::resolve_frame() {
-  if (options.msaa_samples <= 1 && options.edge_antialiasing) {
+  if (!resolves()) return;  // single samples without the filter: read_rgb reads draw_fbo itself
+  if (options.msaa_samples <= 1) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     gl.Disable(GL_DEPTH_TEST);
     gl.UseProgram(edge_program);
@@ -284,7 +285,7 @@ void Renderer::Impl::resolve_frame() {
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.BindVertexArray(0);
     gl.Enable(GL_DEPTH_TEST);
-  } else if (options.msaa_samples > 1) {  // resolved by a blit; unfiltered single samples are read in place
+  } else {  // multisampled: resolved by a blit
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
     gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height, GL_COLOR_BUFFER_BIT,
@@ -294,8 +295,7 @@ void Renderer::Impl::resolve_frame() {
 
 void Renderer::Impl::read_rgb(std::uint8_t* rgb) {
   if (!context.make_current()) return;
-  const bool resolved = options.msaa_samples > 1 || options.edge_antialiasing;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved ? resolve_fbo : draw_fbo);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolves() ? resolve_fbo : draw_fbo);
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   context.read_framebuffer(options.width, options.height, rgb);
 }

@@ -157,6 +157,8 @@ struct Renderer::Impl {
   void draw_sky(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye);
   // into the read-back buffer: resolve the samples, or edge-filter, or copy
   void resolve_frame();
+  /// True when the frame is resolved into resolve_fbo (multisampled, or edge-filtered); else read in place.
+  bool resolves() const { return options.msaa_samples > 1 || options.edge_antialiasing; }
   void read_rgb(std::uint8_t* rgb);
   RenderStatus read_depth(float* metres);
   CameraView last_view;              // the view of the last frame (its clip planes turn depth into metres)

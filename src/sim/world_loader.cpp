@@ -114,8 +114,8 @@ const TaskKind kTaskKinds[] = {
     {"arm_line", MissionTask::Type::ArmLine, {"name", "from", "to", "frame"}},
     {"arm_joints", MissionTask::Type::ArmJoints, {"name", "q_deg"}},
     {"reach", MissionTask::Type::Reach, {"name", "position"}},
-    {"teleop", MissionTask::Type::Teleop, {"name", "device"}},
     {"wait", MissionTask::Type::Wait, {"name"}},
+    {"teleop", MissionTask::Type::Teleop, {"name", "device"}},
 };
 
 // what a task has besides its numbers: the required attributes, points, joints and choices
@@ -165,9 +165,12 @@ void read_mission(const tinyxml2::XMLElement* m, const std::string& file, WorldD
     const std::string kind = t->Name();
     const TaskKind* k = std::find_if(std::begin(kTaskKinds), std::end(kTaskKinds),
                                      [&](const TaskKind& c) { return kind == c.element; });
-    if (k == std::end(kTaskKinds))
+    if (k == std::end(kTaskKinds)) {
+      std::string allowed;
+      for (const TaskKind& c : kTaskKinds) allowed += std::string(allowed.empty() ? "" : ", ") + c.element;
       throw InputError(file + ":" + std::to_string(t->GetLineNum()) + ": unknown element <" + kind +
-                       "> in <mission> (allowed: drive_to, turn_in_place, arm_line, arm_joints, reach, wait, teleop)");
+                       "> in <mission> (allowed: " + allowed + ")");
+    }
     std::set<std::string> names = attributes(kind, {});
     for (const char* a : k->others)
       if (a) names.insert(a);

@@ -5,7 +5,7 @@
 /// The same method as sincos_n (detail/sincos.hpp): Cody-Waite reduction by pi/2 with the three-part
 /// constant, the Taylor polynomials of sin (to x^15) and cos (to x^16) on [-pi/4, pi/4] by Estrin's scheme,
 /// branch-free quadrant selection; here every multiply-add is one FMA (one rounding instead of two) and the
-/// quadrant is applied with blends. Results agree with sincos_n to rounding (a few ulp at most; sincos_test).
+/// quadrant is applied with blends. Results agree with sincos_n to rounding (a few ulp at most; sincos_avx2_test).
 /// Only for |x| <= 1e5 (the reduction's range), checked by the caller with small_angles(); x86-64 with GCC
 /// or Clang, call only when the CPU has AVX2 and FMA (avx2_fma_available()).
 
