@@ -134,35 +134,43 @@ auto cached(const mobmanip::bench::TargetSet<Model>& t) {
   return [](const Model&, const auto& target, const auto& q0, const auto& o) { return cache.solve(target, q0, o); };
 }
 
+// The arm's IK as the library solves it for this chain: seeded from its closed form (seeded_ik.hpp), the
+// rows DESIGN names; the general solver's own rows (no closed form used) have the suffix General.
 void BM_IkPosition(benchmark::State& state) {
-  run_ik(state, targets(), mobmanip::IkTask::Position, general);
+  run_ik(state, targets(), mobmanip::IkTask::Position, seeded);
 }
 BENCHMARK(BM_IkPosition)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPositionAxis(benchmark::State& state) {
-  run_ik(state, targets(), mobmanip::IkTask::PositionAxis, general);
+  run_ik(state, targets(), mobmanip::IkTask::PositionAxis, seeded);
 }
 BENCHMARK(BM_IkPositionAxis)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 void BM_IkPose(benchmark::State& state) {
-  run_ik(state, targets(), mobmanip::IkTask::Pose, general);
+  run_ik(state, targets(), mobmanip::IkTask::Pose, seeded);
 }
 BENCHMARK(BM_IkPose)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
+void BM_IkPositionGeneral(benchmark::State& state) {
+  run_ik(state, targets(), mobmanip::IkTask::Position, general);
+}
+BENCHMARK(BM_IkPositionGeneral)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPositionAxisGeneral(benchmark::State& state) {
+  run_ik(state, targets(), mobmanip::IkTask::PositionAxis, general);
+}
+BENCHMARK(BM_IkPositionAxisGeneral)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+void BM_IkPoseGeneral(benchmark::State& state) {
+  run_ik(state, targets(), mobmanip::IkTask::Pose, general);
+}
+BENCHMARK(BM_IkPoseGeneral)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
+
+// the general solver seeded from a cache (no closed form used), on the same chain
 void BM_IkPoseCached(benchmark::State& state) {
   run_ik(state, targets(), mobmanip::IkTask::Pose, cached(targets()));
 }
 BENCHMARK(BM_IkPoseCached)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
-
-void BM_IkPositionSeeded(benchmark::State& state) {
-  run_ik(state, targets(), mobmanip::IkTask::Position, seeded);
-}
-BENCHMARK(BM_IkPositionSeeded)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
-
-void BM_IkPoseSeeded(benchmark::State& state) {
-  run_ik(state, targets(), mobmanip::IkTask::Pose, seeded);
-}
-BENCHMARK(BM_IkPoseSeeded)->Iterations(kTargetCount)->Unit(benchmark::kMicrosecond);
 
 // the general solver on other arms (bench_targets.hpp): a UR5-like 6-DOF arm and a 7-DOF arm
 void BM_IkPoseUr5(benchmark::State& state) {

@@ -201,6 +201,11 @@ TEST(IkStatusTest, NonFiniteInputIsInvalid) {
   o = IkOptions{};
   o.weights[2] = NAN;
   EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput);
+  for (const double bad : {-0.1, 1.5, double(NAN)}) {
+    o = IkOptions{};
+    o.early_abandon = bad;
+    EXPECT_EQ(mobmanip::solve_ik(arm, good, Q::Zero(), o).status, IkStatus::InvalidInput) << bad;
+  }
   // a target whose rotation is not a rotation
   Frame skew = good;
   skew.rotation(0, 1) += 0.1;
@@ -292,6 +297,29 @@ TEST(IkOptionsTest, StepLimitBoundsEveryIteration) {
   o.max_attempts = 1;
   const auto r = mobmanip::solve_ik(arm, arm.tool_pose(q), Q::Zero(), o);
   EXPECT_LE(r.q.cwiseAbs().maxCoeff(), 0.05 + 1e-15);
+}
+
+TEST(IkOptionsTest, EarlyAbandonEndsAnAttemptThatIsSlowAfterThreeIterations) {
+  // from the stretched arm the first attempt to this target takes more than 3 iterations; its cost after 3 is
+  // well above 1e-12 of its start, so with early_abandon = 1e-12 the attempt ends there, stalled, with the
+  // best of its 3 iterations; with early_abandon = 1 (the cost must not have risen) or 0 (off) it goes on
+  const PaperArm arm;
+  Q q;
+  q << 1.5, 1.0, -1.5, 1.0, 0.5;
+  const Frame target = arm.tool_pose(q);
+  IkOptions o;
+  o.max_attempts = 1;
+  const auto full = mobmanip::solve_ik(arm, target, Q::Zero(), o);
+  ASSERT_GT(full.iterations, 3);
+  o.early_abandon = 1e-12;
+  const auto cut = mobmanip::solve_ik(arm, target, Q::Zero(), o);
+  EXPECT_EQ(cut.status, IkStatus::Stalled);
+  EXPECT_EQ(cut.iterations, 3);
+  EXPECT_GT(cut.position_error, o.tolerance);
+  o.early_abandon = 1.0;
+  const auto kept = mobmanip::solve_ik(arm, target, Q::Zero(), o);
+  EXPECT_EQ(kept.iterations, full.iterations);
+  EXPECT_EQ(kept.status, full.status);
 }
 
 }  // namespace

@@ -86,7 +86,10 @@ struct IkOptions {
   double initial_damping = 1.0;  ///< LM lambda at the start of an attempt, relative to diag(J^T W J)
   double time_budget_s = 0.0;    ///< wall-clock budget of the call; 0 = none
   double max_step = 1.0;         ///< rad (or m): the largest change of one joint per iteration
-  bool enforce_limits = true;    ///< clamp every iterate to the joint limits
+  /// \brief Abandon an attempt whose cost after 3 iterations is above this fraction of its cost at the start
+  /// (0 = never; in [0, 1]): for seeds expected near a solution, whose attempts converge fast or not at all.
+  double early_abandon = 0.0;
+  bool enforce_limits = true;  ///< clamp every iterate to the joint limits
   /// Task weights: rows x y z (position) then rx ry rz (orientation); rows a task does not use are ignored.
   Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
   std::uint64_t seed = 0x5eed;  ///< restarts are drawn from this; same seed, same answer
@@ -163,9 +166,10 @@ namespace detail {
 /// non-negative weights.
 inline bool ik_options_valid(const IkOptions& o) {
   const bool finite = std::isfinite(o.tolerance) && std::isfinite(o.max_step) && std::isfinite(o.time_budget_s) &&
-                      std::isfinite(o.initial_damping) && o.weights.allFinite();
+                      std::isfinite(o.initial_damping) && o.weights.allFinite() && std::isfinite(o.early_abandon);
   return finite && o.tolerance > 0.0 && o.max_iterations > 0 && o.max_attempts > 0 && o.max_step > 0.0 &&
-         (o.weights.array() >= 0.0).all() && o.time_budget_s >= 0.0 && o.initial_damping > 0.0;
+         (o.weights.array() >= 0.0).all() && o.time_budget_s >= 0.0 && o.initial_damping > 0.0 &&
+         o.early_abandon >= 0.0 && o.early_abandon <= 1.0;
 }
 
 /// \brief True when the seed has `dof` entries, the seed and the target are finite and, for a task with
@@ -363,6 +367,9 @@ class IkSolver {
     double cost_history[4] = {0, 0, 0, 0};  // cost at it - 4 .. it - 1 (ring)
     for (int it = 0;; ++it) {
       if (it >= 6 && cur_->cost > 0.75 * cost_history[(it - 3) & 3]) return IkAttemptEnd::Stalled;
+      if (it == 3 && cur_->cost > options_.early_abandon * cost_history[0] && options_.early_abandon > 0.0) {
+        return IkAttemptEnd::Stalled;
+      }
       cost_history[it & 3] = cur_->cost;
       if (cur_->cost < best_cost_) {
         best_cost_ = cur_->cost;

@@ -6,11 +6,12 @@
 /// `solve_ik` from an arbitrary seed spends most of its time on the targets whose seed is far from any
 /// solution (random restarts). `IkSeedCache` stores, once, N configurations spread evenly over the joint
 /// limits (the Halton low-discrepancy sequence, deterministic) and their tool poses. `solve` starts one
-/// attempt of `solve_ik` from each of the few cached configurations whose tool poses are nearest the
-/// target, nearest first, and falls back to `solve_ik` from the caller's seed, restarts included, when none
-/// converges: the answer is never worse than the general solver's and the statuses are its statuses. An
-/// empty cache (N = 0) is plain `solve_ik`. Works with any model of ik.hpp's interface (DhChain<N>, PaperArm,
-/// JointChain).
+/// attempt of `solve_ik` from each of the cached configurations whose tool poses are nearest the target,
+/// nearest first (the 8 nearest, then, if none converges, up to 32), each abandoned after 3 iterations
+/// unless its cost has fallen a hundredfold (IkOptions::early_abandon), and falls back to `solve_ik` from
+/// the caller's seed, restarts included, when none converges: the answer is never worse than the general solver's and
+/// the statuses are its statuses. An empty cache (N = 0) is plain `solve_ik`. Works with any model of ik.hpp's
+/// interface (DhChain<N>, PaperArm, JointChain).
 ///
 /// Distance of a cached tool pose (p_i, R_i) from the target (p, R), in m^2:
 ///   d_i = |p - p_i|^2 + w^2 (3 - trace(R^T R_i)),
@@ -42,10 +43,16 @@ class IkSeedCache {
   using JointVector = typename Model::JointVector;
   using Result = detail::ik_result_t<Model>;
   /// The most cached configurations `solve` tries before its fallback.
-  static constexpr int kMaxSeeds = 8;
+  static constexpr int kMaxSeeds = 32;
+  /// The cached configurations `solve` ranks and tries first (the rest of `seeds` only if all of these fail).
+  static constexpr int kFirstSeeds = 8;
   /// \brief The LM damping a cached attempt starts with (at most the options'): its seed is near a
   /// solution, so it starts nearly as Gauss-Newton (1, solve_ik's default, costs two more iterations).
   static constexpr double kSeedDamping = 0.01;
+  /// \brief The early_abandon of a cached attempt (unless the options set one): from a seed near a solution
+  /// the cost falls a hundredfold within 3 iterations in most attempts that converge, and rarely in one that
+  /// does not (docs/performance.md).
+  static constexpr double kSeedAbandon = 0.01;
   /// The most joints of a cached model (the Halton sequence's primes).
   static constexpr int kMaxJoints = 8;
   /// Numbers stored per tool pose (features()).
@@ -95,21 +102,31 @@ class IkSeedCache {
     std::copy(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(used), t.begin());
     constexpr std::size_t kChunk = 64;
     float d[kChunk];
+    if (count == 0) return 0;
+    // the count-th best so far, kept in a register: the rare entry nearer than it is inserted (a branch
+    // that is predicted well once the list has filled)
+    float worst = best[static_cast<std::size_t>(count - 1)];
     for (std::size_t k0 = 0; k0 < size(); k0 += kChunk) {
       const std::size_t m = std::min(kChunk, size() - k0);
       distances(t, task, k0, m, d);
-      for (std::size_t j = 0; j < m; ++j) insert(d[j], k0 + j, count, best, out);
+      for (std::size_t j = 0; j < m; ++j) {
+        if (d[j] < worst) {
+          insert(d[j], k0 + j, count, best, out);
+          worst = best[static_cast<std::size_t>(count - 1)];
+        }
+      }
     }
     return count;
   }
 
   /// \brief Solves the IK of the cached model for `target` like solve_ik: one attempt from each of the
-  /// nearest cached configurations, then solve_ik from q0 (restarts included).
+  /// nearest cached configurations (kFirstSeeds, then up to the constructor's `seeds`; early_abandon
+  /// kSeedAbandon unless `options` set one), then solve_ik from q0 (restarts included).
   ///
   /// \param[in] target Desired tool frame (the model's reference frame; see solve_ik for what each task uses).
   /// \param[in] q0 The fallback's seed (rad or m), dim as for solve_ik.
   /// \param[in] options As for solve_ik; each cached attempt has its max_iterations, and the time budget
-  ///                    covers the whole call.
+  ///                    covers the whole call (no cached attempt starts once it is spent).
   /// \return As solve_ik, the same statuses; `iterations` and `attempts` count the cached attempts too.
   ///         Never throws, never allocates.
   Result solve(const Frame& target, const JointVector& q0, const IkOptions& options = {}) const {
@@ -118,28 +135,45 @@ class IkSeedCache {
       return solve_ik(model_, target, q0, options);
     }
     const auto start = std::chrono::steady_clock::now();
-    std::array<std::size_t, kMaxSeeds> index;
-    const int count = nearest(target, options.task, seeds_, index);
     IkOptions one = options;
     one.max_attempts = 1;
     one.initial_damping = std::min(options.initial_damping, kSeedDamping);
+    if (one.early_abandon == 0.0) one.early_abandon = kSeedAbandon;
     int iterations = 0, attempts = 0;
-    for (int s = 0; s < count; ++s) {
-      const Result r = solve_ik(model_, target, q_[index[static_cast<std::size_t>(s)]], one);
-      if (r.status == IkStatus::InvalidInput || r.status == IkStatus::Unreachable) break;  // as plain solve_ik
-      if (r.ok()) return counted(r, iterations, attempts);
-      iterations += r.iterations;
-      attempts += r.attempts;
+    // the nearest kFirstSeeds first; only when they all fail (rare), the next ones up to seeds_ (a second
+    // scan: ranking many costs more than the first few attempts' misses)
+    std::array<std::size_t, kMaxSeeds> index;
+    int tried = 0;
+    for (const int stage : {std::min(seeds_, kFirstSeeds), seeds_}) {
+      const int count = nearest(target, options.task, stage, index);
+      for (int s = tried; s < count && !out_of_time(options, start); ++s) {
+        const Result r = solve_ik(model_, target, q_[index[static_cast<std::size_t>(s)]], one);
+        if (r.status == IkStatus::InvalidInput || r.status == IkStatus::Unreachable) {
+          tried = seeds_;  // as plain solve_ik: straight to the fallback
+          break;
+        }
+        if (r.ok()) return counted(r, iterations, attempts);
+        iterations += r.iterations;
+        attempts += r.attempts;
+      }
+      if (tried == seeds_ || count == seeds_ || count == static_cast<int>(size())) break;
+      tried = count;
     }
     IkOptions rest = options;
     if (options.time_budget_s > 0.0) {  // what the cached attempts left of the budget (at least a start)
-      const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      rest.time_budget_s = std::max(options.time_budget_s - spent, std::numeric_limits<double>::min());
+      rest.time_budget_s = std::max(options.time_budget_s - seconds_since(start), std::numeric_limits<double>::min());
     }
     return counted(solve_ik(model_, target, q0, rest), iterations, attempts);
   }
 
  private:
+  static double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  static bool out_of_time(const IkOptions& options, std::chrono::steady_clock::time_point start) {
+    return options.time_budget_s > 0.0 && seconds_since(start) > options.time_budget_s;
+  }
+
   /// \brief Configuration k of the Halton sequence (joint j: the radical inverse of k + 1 in the j-th prime;
   /// every joint's values evenly spread, and the joints' sequences independent of each other), scaled to
   /// the joints' restart ranges.
@@ -168,9 +202,10 @@ class IkSeedCache {
     for (std::size_t i = 0; i < kFeatures; ++i) feature_[i][k] = static_cast<float>(v[i]);
   }
 
-  /// \brief d[j] = distance of entry k0 + j from the target (j < m), in single precision (a ranking needs no
-  /// more): one pass over the entries that vectorises. 4 sin^2(theta / 2) = 4 (1 - (u . u_i)^2) for unit
-  /// quaternions u, u_i (either sign), and |z - z_i|^2 = 2 (1 - z . z_i).
+  /// \brief d[j] = distance of entry k0 + j from the target (j < m) less a constant of the task (a ranking
+  /// needs neither it nor more than single precision): one pass per task over the features it uses, which
+  /// vectorises. 4 sin^2(theta / 2) = 4 - 4 (u . u_i)^2 for unit quaternions u, u_i (either sign), and
+  /// |z - z_i|^2 = 2 - 2 z . z_i.
   void distances(const std::array<double, kFeatures>& target, IkTask task, std::size_t k0, std::size_t m,
                  float* d) const {
     float t[kFeatures];
@@ -179,21 +214,25 @@ class IkSeedCache {
       t[i] = static_cast<float>(target[i]);
       e[i] = feature_[i].data() + k0;
     }
-    const float w2 = static_cast<float>(weight_ * weight_);
-    const float wq = task == IkTask::Pose ? 4.0f * w2 : 0.0f, wz = task == IkTask::PositionAxis ? 2.0f * w2 : 0.0f;
     for (std::size_t j = 0; j < m; ++j) {
       const float dx = e[0][j] - t[0], dy = e[1][j] - t[1], dz = e[2][j] - t[2];
-      const float dot = e[3][j] * t[3] + e[4][j] * t[4] + e[5][j] * t[5] + e[6][j] * t[6];
-      const float axis = e[7][j] * t[7] + e[8][j] * t[8] + e[9][j] * t[9];
-      d[j] = dx * dx + dy * dy + dz * dz + wq * (1.0f - dot * dot) + wz * (1.0f - axis);
+      d[j] = dx * dx + dy * dy + dz * dz;
+    }
+    const float w2 = static_cast<float>(weight_ * weight_);
+    if (task == IkTask::Pose) {
+      for (std::size_t j = 0; j < m; ++j) {
+        const float dot = e[3][j] * t[3] + e[4][j] * t[4] + e[5][j] * t[5] + e[6][j] * t[6];
+        d[j] -= 4.0f * w2 * dot * dot;
+      }
+    } else if (task == IkTask::PositionAxis) {
+      for (std::size_t j = 0; j < m; ++j) d[j] -= 2.0f * w2 * (e[7][j] * t[7] + e[8][j] * t[8] + e[9][j] * t[9]);
     }
   }
 
   /// Inserts entry k at distance dk into the sorted best `count` (best[0] nearest).
   static void insert(float dk, std::size_t k, int count, std::array<float, kMaxSeeds>& best,
                      std::array<std::size_t, kMaxSeeds>& out) {
-    if (count == 0 || !(dk < best[static_cast<std::size_t>(count - 1)])) return;
-    int j = count - 1;
+    int j = count - 1;  // dk < best[count - 1] (the caller's test)
     for (; j > 0 && dk < best[static_cast<std::size_t>(j - 1)]; --j) {
       best[static_cast<std::size_t>(j)] = best[static_cast<std::size_t>(j - 1)];
       out[static_cast<std::size_t>(j)] = out[static_cast<std::size_t>(j - 1)];
