@@ -54,7 +54,7 @@ case "$target" in
   world) cp "$root"/worlds/*.world "$seeds"/ ;;
   urdf) cp "$root"/urdf/*.urdf "$seeds"/ ;;
   urdf_values) ;;  # its regression corpus: edits of urdf/rover.urdf
-  mesh) cp "$root"/meshes/*.obj "$seeds"/ ;;
+  mesh) cp "$root"/meshes/*.ply "$root"/test/fuzz/regression/mesh/*.obj "$seeds"/ ;;
   set) n=0
        while IFS= read -r line || [ -n "$line" ]; do
          [ -n "$line" ] && printf '%s\n' "$line" > "$seeds/line_$((n += 1))"

@@ -137,8 +137,8 @@ def test_committed_files_are_the_output(tmp):
               % (preset, committed.relative_to(ROOT)))
         mesh_out = urdf.parent.parent / "meshes" / ("" if preset == "paper" else preset)
         mesh_committed = ROOT / "meshes" / ("" if preset == "paper" else preset)
-        names = sorted(p.name for p in mesh_out.glob("*.obj"))
-        same = names == sorted(p.name for p in mesh_committed.glob("*.obj")) and all(
+        names = sorted(p.name for p in mesh_out.glob("*.ply"))
+        same = names == sorted(p.name for p in mesh_committed.glob("*.ply")) and all(
             (mesh_out / n).read_bytes() == (mesh_committed / n).read_bytes() for n in names)
         check(same and names, "%s: committed %d meshes are the generator's output" % (preset, len(names)))
 

@@ -18,7 +18,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/body.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/body.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -35,7 +35,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/rocker_left.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/rocker_left.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -60,7 +60,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/rocker_right.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/rocker_right.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -85,7 +85,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/bogie_left.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/bogie_left.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -110,7 +110,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/bogie_right.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/bogie_right.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -135,7 +135,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -160,7 +160,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -185,7 +185,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -210,7 +210,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -235,7 +235,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -252,7 +252,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -269,7 +269,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -286,7 +286,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -303,7 +303,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -320,7 +320,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/osr/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/osr/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>

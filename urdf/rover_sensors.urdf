@@ -19,7 +19,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/body.obj"/></geometry>
+      <geometry><mesh filename="../meshes/body.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/rocker_left.obj"/></geometry>
+      <geometry><mesh filename="../meshes/rocker_left.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -61,7 +61,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/rocker_right.obj"/></geometry>
+      <geometry><mesh filename="../meshes/rocker_right.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -86,7 +86,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/bogie_left.obj"/></geometry>
+      <geometry><mesh filename="../meshes/bogie_left.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -111,7 +111,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/bogie_right.obj"/></geometry>
+      <geometry><mesh filename="../meshes/bogie_right.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -136,7 +136,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -161,7 +161,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -186,7 +186,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -211,7 +211,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -236,7 +236,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -253,7 +253,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -270,7 +270,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -287,7 +287,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -304,7 +304,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -321,7 +321,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -338,7 +338,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_base.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_base.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -355,7 +355,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_1.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_1.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -372,7 +372,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_2.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_2.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -389,7 +389,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_3.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_3.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -406,7 +406,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_4.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_4.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -423,7 +423,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_5.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_5.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -440,7 +440,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/tool.obj"/></geometry>
+      <geometry><mesh filename="../meshes/tool.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>

@@ -3,9 +3,10 @@
 // loader accepts it, as a collision trimesh in a few ODE steps.
 //
 // Why a harness of its own: the URDF harness mutates XML, which never changes a mesh's bytes. Here the
-// input is the mesh: it is written to <scratch>/input.obj, and <scratch>/rover.urdf is urdf/rover.urdf
-// without its visual meshes and with this one as a visual and a collision of base_link, so each run
-// imports one mesh (not fourteen) and a good mesh still gives a whole rover to simulate.
+// input is the mesh: it is written to <scratch>/input.ply when it starts as a PLY file does (the format of
+// the project's meshes), else to <scratch>/input.obj, and <scratch>/rover_ply.urdf or rover_obj.urdf is
+// urdf/rover.urdf without its visual meshes and with that file as a visual and a collision of base_link, so
+// each run imports one mesh (not fourteen) and a good mesh still gives a whole rover to simulate.
 //
 // Findings: a crash, a sanitizer report (assimp's known leaks on some malformed OBJ files are
 // suppressed, test/fuzz/lsan.supp), an exception other than InputError, an InputError message that does
@@ -32,38 +33,42 @@ struct Paths {
   std::string mesh, urdf;
 };
 
-/// Writes the one-mesh rover next to the mesh slot, once.
-const Paths& paths() {
-  static const Paths p = [] {
-    const std::string dir = fuzz::scratch_dir("mesh");
-    std::ifstream in(fuzz::source_dir() + "/urdf/rover.urdf", std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::string urdf = text.str();
-    for (std::size_t open = urdf.find("<visual>"); open != std::string::npos; open = urdf.find("<visual>", open)) {
-      const std::size_t close = urdf.find("</visual>", open);
-      if (close == std::string::npos) fuzz::fail("urdf/rover.urdf: a <visual> without </visual>");
-      urdf.erase(open, close + 9 - open);
-    }
-    const std::string base = "<link name=\"base_link\">";
-    const std::size_t at = urdf.find(base);
-    if (at == std::string::npos) fuzz::fail("urdf/rover.urdf has no base_link");
-    urdf.insert(at + base.size(),
-                "<visual><geometry><mesh filename=\"input.obj\"/></geometry></visual>"
-                "<collision><geometry><mesh filename=\"input.obj\"/></geometry></collision>");
-    Paths out{dir + "/input.obj", dir + "/rover.urdf"};
-    fuzz::write_file(out.urdf, urdf);
-    return out;
-  }();
-  return p;
+/// Writes, once per extension, the one-mesh rover whose mesh is <scratch>/input.EXT.
+Paths one_mesh_rover(const std::string& extension) {
+  const std::string dir = fuzz::scratch_dir("mesh");
+  std::ifstream in(fuzz::source_dir() + "/urdf/rover.urdf", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  for (std::size_t open = urdf.find("<visual>"); open != std::string::npos; open = urdf.find("<visual>", open)) {
+    const std::size_t close = urdf.find("</visual>", open);
+    if (close == std::string::npos) fuzz::fail("urdf/rover.urdf: a <visual> without </visual>");
+    urdf.erase(open, close + 9 - open);
+  }
+  const std::string base = "<link name=\"base_link\">";
+  const std::size_t at = urdf.find(base);
+  if (at == std::string::npos) fuzz::fail("urdf/rover.urdf has no base_link");
+  const std::string file = "input." + extension;
+  urdf.insert(at + base.size(), "<visual><geometry><mesh filename=\"" + file + "\"/></geometry></visual>" +
+                                    "<collision><geometry><mesh filename=\"" + file + "\"/></geometry></collision>");
+  Paths out{dir + "/" + file, dir + "/rover_" + extension + ".urdf"};
+  fuzz::write_file(out.urdf, urdf);
+  return out;
+}
+
+/// The slot for `data`: PLY when it starts with the PLY magic line, OBJ otherwise.
+const Paths& paths(const std::string& data) {
+  static const Paths obj = one_mesh_rover("obj"), ply = one_mesh_rover("ply");
+  return data.compare(0, 4, "ply\n") == 0 || data.compare(0, 5, "ply\r\n") == 0 ? ply : obj;
 }
 
 const sim::WorldDescription& flat_world() {
   static const sim::WorldDescription world = [] {
-    (void)paths();  // the world names the one-mesh rover, which must exist
-    return sim::parse_world("<world name=\"fuzz_mesh\" duration=\"1\">\n  <rover urdf=\"rover.urdf\"/>\n"
-                            "  <ground height=\"0\"/>\n</world>\n",
-                            fuzz::scratch_dir("mesh") + "/fuzz_mesh.world");
+    (void)paths("");  // the world names a one-mesh rover, which must exist
+    return sim::parse_world(
+        "<world name=\"fuzz_mesh\" duration=\"1\">\n  <rover urdf=\"rover_obj.urdf\"/>\n"
+        "  <ground height=\"0\"/>\n</world>\n",
+        fuzz::scratch_dir("mesh") + "/fuzz_mesh.world");
   }();
   return world;
 }
@@ -82,9 +87,10 @@ void check_mesh(const sim::Mesh& mesh) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const Paths& p = paths();
+  const std::string text = fuzz::as_text(data, size);
+  const Paths& p = paths(text);
   const sim::WorldDescription& world = flat_world();
-  fuzz::write_file(p.mesh, fuzz::as_text(data, size));
+  fuzz::write_file(p.mesh, text);
   sim::RoverModel model;
   try {
     model = sim::load_rover_model(p.urdf);

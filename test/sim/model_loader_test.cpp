@@ -415,9 +415,9 @@ TEST_F(ModelLoaderFiles, AbsoluteFileAndPackagePathsResolve) {
 // ---- bad input: one clear error naming the file and the element -------------------------------------------
 
 TEST_F(ModelLoaderFiles, MissingMeshFile) {
-  const std::string broken = replace_once(absolute_, "meshes/bogie_right.obj", "meshes/bogie_gone.obj");
-  expect_error(load_error(broken), line_of(broken, "bogie_gone.obj"),
-               {"link 'bogie_right'", "bogie_gone.obj", "not found"});
+  const std::string broken = replace_once(absolute_, "meshes/bogie_right.ply", "meshes/bogie_gone.ply");
+  expect_error(load_error(broken), line_of(broken, "bogie_gone.ply"),
+               {"link 'bogie_right'", "bogie_gone.ply", "not found"});
 }
 
 TEST_F(ModelLoaderFiles, LinkWithTwoParents) {
@@ -514,7 +514,7 @@ TEST_F(ModelLoaderFiles, MalformedXml) {
 TEST_F(ModelLoaderFiles, SizesMeshScalesAndOriginsBeyondTheLimits) {
   const std::string box = "<box size=\"0.7 0.44 0.16\"/>";
   const std::string wheel = "<cylinder radius=\"0.1\" length=\"0.08\"/>";
-  const std::string body = "meshes/body.obj\"/>";
+  const std::string body = "meshes/body.ply\"/>";
   struct Case {
     std::string from, to;  // the edit of the URDF; the error is on the line of `to`
     std::vector<std::string> mentions;
@@ -528,9 +528,9 @@ TEST_F(ModelLoaderFiles, SizesMeshScalesAndOriginsBeyondTheLimits) {
       {wheel, "<cylinder radius=\"1e300\" length=\"0.08\"/>", {"link 'wheel_1'", "<cylinder> radius 1e+300 m"}},
       {wheel, "<cylinder radius=\"0.1\" length=\"0\"/>", {"link 'wheel_1'", "<cylinder>", "length 0 m"}},
       {body,
-       "meshes/body.obj\" scale=\"1e5 1 1\"/>",
+       "meshes/body.ply\" scale=\"1e5 1 1\"/>",
        {"link 'base_link'", "<mesh> scale 100000 1 1", "[1e-06, 10000]"}},
-      {body, "meshes/body.obj\" scale=\"1 -1e-9 1\"/>", {"link 'base_link'", "<mesh> scale 1 -1e-09 1"}},
+      {body, "meshes/body.ply\" scale=\"1 -1e-9 1\"/>", {"link 'base_link'", "<mesh> scale 1 -1e-09 1"}},
       {"<origin xyz=\"-0.2 0.08 -0.12\" rpy=\"0 0 0\"/>",
        "<origin xyz=\"-0.2 1e300 -0.12\" rpy=\"0 0 0\"/>",
        {"joint 'wheel_2_joint'", "<origin> xyz -0.2 1e+300 -0.12 m", "100000 m"}},
@@ -548,11 +548,11 @@ TEST_F(ModelLoaderFiles, SizesMeshScalesAndOriginsBeyondTheLimits) {
   }
   // the limits themselves are allowed
   EXPECT_EQ(load_error(replace_once(absolute_, box, "<box size=\"1e4 1e-6 0.16\"/>")), "");
-  EXPECT_EQ(load_error(replace_once(absolute_, body, "meshes/body.obj\" scale=\"1e-6 -1 1e4\"/>")), "");
+  EXPECT_EQ(load_error(replace_once(absolute_, body, "meshes/body.ply\" scale=\"1e-6 -1 1e4\"/>")), "");
 }
 
 TEST_F(ModelLoaderFiles, MeshVerticesBeyondTheLimitAndBadFaces) {
-  const std::string body = kSourceDir + "/meshes/body.obj";
+  const std::string body = kSourceDir + "/meshes/body.ply";
   // scaled, a vertex lies 2e4 m out; unscaled (1e4 exactly) it is allowed
   write_file(dir_ / "far.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\n");
   const std::string far =

@@ -18,7 +18,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/body.obj"/></geometry>
+      <geometry><mesh filename="../meshes/body.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -35,7 +35,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/rocker_left.obj"/></geometry>
+      <geometry><mesh filename="../meshes/rocker_left.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -60,7 +60,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/rocker_right.obj"/></geometry>
+      <geometry><mesh filename="../meshes/rocker_right.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -85,7 +85,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/bogie_left.obj"/></geometry>
+      <geometry><mesh filename="../meshes/bogie_left.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -110,7 +110,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/bogie_right.obj"/></geometry>
+      <geometry><mesh filename="../meshes/bogie_right.ply"/></geometry>
       <material name="aluminium"/>
     </visual>
     <collision>
@@ -135,7 +135,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -160,7 +160,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -185,7 +185,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -210,7 +210,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/steer_knuckle.obj"/></geometry>
+      <geometry><mesh filename="../meshes/steer_knuckle.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -235,7 +235,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -252,7 +252,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -269,7 +269,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -286,7 +286,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -303,7 +303,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -320,7 +320,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/wheel.obj"/></geometry>
+      <geometry><mesh filename="../meshes/wheel.ply"/></geometry>
       <material name="rubber"/>
     </visual>
     <collision>
@@ -337,7 +337,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_base.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_base.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -354,7 +354,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_1.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_1.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -371,7 +371,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_2.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_2.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -388,7 +388,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_3.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_3.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -405,7 +405,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_4.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_4.ply"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
@@ -422,7 +422,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/arm_link_5.obj"/></geometry>
+      <geometry><mesh filename="../meshes/arm_link_5.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
@@ -439,7 +439,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/tool.obj"/></geometry>
+      <geometry><mesh filename="../meshes/tool.ply"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
