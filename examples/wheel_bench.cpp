@@ -1,9 +1,11 @@
 // The single-wheel soil bench: drawbar pull, driving torque and sinkage against slip for a wheel under a
 // load on each shipped soil, measured through the simulator's joints (mobmanip::sim::run_wheel_bench),
 // beside the quasi-static Wong-Reece answer of the library (the sinkage that carries the load, and the
-// forces there). docs/terramechanics.md plots this CSV (scripts/experiments/wheel_bench.py).
+// forces there). The rig and the slips are those of worlds/wheel_bench.world (`rover_sim --world
+// wheel_bench` runs its dry sand alone); docs/terramechanics.md plots this CSV
+// (scripts/experiments/wheel_bench.py).
 //
-// usage: wheel_bench [--soil NAME] [--load N] [--radius M] [--width M]   (default: every soil, 50 N, 0.1 m, 0.08 m)
+// usage: wheel_bench [--soil NAME] [--load N] [--radius M] [--width M]   (default: every soil, the world's rig)
 
 #include "mobmanip/sim/wheel_bench.hpp"
 
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "mobmanip/sim/error.hpp"
+#include "mobmanip/sim/world.hpp"
 #include "mobmanip/terramechanics.hpp"
 
 namespace {
@@ -38,6 +41,16 @@ bool number(const char* text, double& out) {
 int main(int argc, char** argv) {
   std::vector<std::string> soils = {"dry_sand", "sandy_loam", "clayey_soil", "lunar_soil"};
   mobmanip::sim::WheelBenchSpec spec;
+  std::vector<double> slips;
+  try {
+    const mobmanip::sim::WorldDescription world =
+        mobmanip::sim::load_world(mobmanip::sim::find_world("wheel_bench.world", "wheel_bench"));
+    spec = mobmanip::sim::wheel_bench_spec(world);
+    slips = mobmanip::sim::wheel_bench_slips(world.wheel_bench);
+  } catch (const mobmanip::sim::InputError& e) {
+    std::fprintf(stderr, "wheel_bench: %s\n", e.what());
+    return 2;
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") return usage(0);
@@ -53,7 +66,6 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const std::vector<double> slips = {0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8};
   std::printf("soil,slip,drawbar_pull_n,torque_nm,sinkage_m,model_drawbar_pull_n,model_torque_nm,model_sinkage_m\n");
   try {
     for (const std::string& name : soils) {

@@ -105,6 +105,8 @@ const char* kUsage =
     "Outputs are written under a temporary name (FILE.part) and renamed when complete; missing folders are\n"
     "created. Ctrl-C, SIGTERM or SIGHUP end the run cleanly: outcome timeout with \"interrupted\": true, every\n"
     "output written, exit 128 + the signal number; a second signal kills.\n"
+    "A wheel bench world (<wheel_bench>, e.g. wheel_bench.world) runs the single-wheel soil bench instead\n"
+    "of a rover: one telemetry row per slip point; the options that draw, drive or replace a rover are refused.\n"
     "World files: docs/world-format.md; the simulator: docs/simulator.md.\n"
     "\n"
     "exit status: 0 the run finished (whatever its outcome), 1 the simulation failed (diverged, internal\n"
@@ -124,7 +126,19 @@ struct Args {
   double view_speed = 1.0, view_scale = 1.0;
   long view_frames = 0;
   std::string screenshots = ".";
+  std::vector<std::string> rover_options;  // the options given that need a rover (kRoverOptions)
 };
+
+// the options that draw, drive, sense or replace the rover: a wheel bench world refuses them
+const char* const kRoverOptions[] = {"--rover",       "--sensors-out", "--frames",     "--video",      "--replay",
+                                     "--replay-html", "--fps",         "--width",      "--height",     "--camera",
+                                     "--view",        "--view-paused", "--view-speed", "--view-scale", "--view-quality",
+                                     "--view-frames", "--screenshots"};
+
+void note_rover_option(Args& a, const std::string& option) {
+  for (const char* o : kRoverOptions)
+    if (option == o) a.rover_options.push_back(option);
+}
 
 double parse_number(const std::string& option, const std::string& v, double lo, double hi) {
   double x = 0.0;
@@ -265,6 +279,7 @@ bool parse_args(int argc, char** argv, Args& a) {
       a.quiet = true;
       continue;
     }
+    note_rover_option(a, opt);
     if (opt == "--view" || opt == "--view-paused") {
       a.view = true;
       a.view_paused = a.view_paused || opt == "--view-paused";
@@ -401,6 +416,7 @@ int main(int argc, char** argv) {
     if (!parse_args(argc, argv, a)) return 0;
     const std::string found = mobmanip::sim::find_world(a.world, "option --world");
     a.run.world_path = found;
+    mobmanip::sim::check_world_options(found, a.rover_options);
     mobmanip::sim::select_world_camera(found, a.render);
     a.run.progress = !a.quiet;
     a.run.interrupt = &g_interrupt;
@@ -414,7 +430,12 @@ int main(int argc, char** argv) {
 #if MOBMANIP_HAVE_VIEWER
     if (sinks.viewer && !a.quiet) std::fprintf(stderr, "rover_sim: --view: %s\n", sinks.viewer->stats_line().c_str());
 #endif
-    if (!a.quiet)
+    if (!a.quiet && s.wheel_bench)
+      std::fprintf(stderr, "rover_sim: %s: %s after %.2f s simulated, %zu of %zu slip points%s%s\n", s.world.c_str(),
+                   mobmanip::sim::outcome_name(s.outcome), s.sim_time_s, s.wheel_bench->points.size(),
+                   s.wheel_bench->points_planned, a.run.summary_path.empty() ? "" : ", summary ",
+                   a.run.summary_path.c_str());
+    else if (!a.quiet)
       std::fprintf(stderr,
                    "rover_sim: %s: %s after %.2f s simulated, %.2f m driven%s%s\n"
                    "rover_sim: %ld steps, real-time factor %.1f (wall) %.1f (cpu); per step %.1f us: collide %.1f, "

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The single-wheel soil bench (docs/terramechanics.md): runs the wheel_bench example (the simulated
-bench, measured through its joints, beside the library's quasi-static Wong-Reece answer) and plots drawbar
-pull, driving torque and sinkage against slip for every shipped soil into docs/img/wheel_bench.png.
+bench of worlds/wheel_bench.world on every shipped soil, measured through its joints, beside the library's
+quasi-static Wong-Reece answer) and plots drawbar pull, driving torque and sinkage against slip into
+docs/img/wheel_bench.png. The world's dry sand alone: rover_sim --world wheel_bench --telemetry FILE.
 
 usage: wheel_bench.py [PATH_TO_wheel_bench]   (default: the newest build of this repository)"""
 

@@ -32,13 +32,17 @@ target_sources(mobmanip_sim PRIVATE
   sensor_suite.cpp
   simulation.cpp
   wheel_bench.cpp
+  wheel_bench_run.cpp
   telemetry.cpp
   teleop.cpp
   world_parameters.cpp
+  world_overrides.cpp
   terrain.cpp
   urdf_index.cpp
   rover_roles.cpp
   world_loader.cpp
+  sensors_reader.cpp
+  soil_reader.cpp
 )
 add_subdirectory(physics)
 add_subdirectory(tasks)

@@ -22,6 +22,7 @@
 #include "mobmanip/sim/telemetry.hpp"
 #include "run_monitor.hpp"
 #include "text.hpp"
+#include "wheel_bench_run.hpp"
 
 namespace mobmanip::sim {
 namespace {
@@ -87,12 +88,10 @@ void write_loads(std::ostream& o, const LoadPeaks& p) {
 
 }  // namespace
 
-std::string summary_json(const RunSummary& s) {
-  std::ostringstream o;
-  o << "{\n";
-  o << "  \"world\": " << json_string(s.world) << ",\n";
-  o << "  \"rover\": {\"urdf\": " << json_string(s.rover) << ", \"arm_joints\": " << s.arm_joints
-    << ", \"arm_closed_form\": " << (s.arm_closed_form ? "true" : "false") << "},\n";
+namespace {
+
+// the keys every run has, from "seed" to "distance_m"
+void write_run_keys(std::ostream& o, const RunSummary& s) {
   o << "  \"seed\": " << s.seed << ",\n";
   o << "  \"dt\": " << json_number(s.dt) << ",\n";
   o << "  \"steps\": " << s.steps << ",\n";
@@ -102,6 +101,10 @@ std::string summary_json(const RunSummary& s) {
   o << "  \"outcome\": " << json_string(outcome_name(s.outcome)) << ",\n";
   o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
   o << "  \"distance_m\": " << json_number(s.distance_m) << ",\n";
+}
+
+// a rover's attitudes, margins, soil and loads
+void write_rover_metrics(std::ostream& o, const RunSummary& s) {
   o << "  \"max_roll_deg\": " << json_number(s.max_roll_deg) << ",\n";
   o << "  \"max_pitch_deg\": " << json_number(s.max_pitch_deg) << ",\n";
   o << "  \"min_stability_margin\": " << json_number(s.min_stability_margin) << ",\n";
@@ -111,6 +114,38 @@ std::string summary_json(const RunSummary& s) {
       << ", \"max_slip\": " << json_number(s.soil_max_slip) << ", \"mean_slip\": " << json_number(s.soil_mean_slip)
       << ", \"max_normal_force_n\": " << json_number(s.soil_max_normal_force_n) << "},\n";
   write_loads(o, s.loads);
+}
+
+// "wheel_bench": the rig and the points measured, with the telemetry's columns
+void write_wheel_bench(std::ostream& o, const WheelBenchCurve& b) {
+  o << "  \"wheel_bench\": {\"soil\": " << json_string(b.soil) << ", \"radius_m\": " << json_number(b.rig.wheel.radius)
+    << ", \"width_m\": " << json_number(b.rig.wheel.width) << ", \"wheel_mass_kg\": " << json_number(b.rig.wheel_mass)
+    << ", \"load_n\": " << json_number(b.rig.load) << ", \"speed_m_s\": " << json_number(b.rig.speed)
+    << ", \"settle_s\": " << json_number(b.rig.settle) << ", \"measure_s\": " << json_number(b.rig.measure)
+    << ", \"points_planned\": " << b.points_planned << ", \"points\": [";
+  for (std::size_t i = 0; i < b.points.size(); ++i) {
+    o << (i ? ",\n" : "\n") << "    {";
+    bool first = true;
+    for (const WheelBenchColumn& c : wheel_bench_columns()) {
+      o << (first ? "" : ", ") << json_string(c.name) << ": " << json_number(b.points[i].*c.value);
+      first = false;
+    }
+    o << "}";
+  }
+  o << (b.points.empty() ? "]}\n" : "\n  ]}\n");
+}
+
+}  // namespace
+
+std::string summary_json(const RunSummary& s) {
+  std::ostringstream o;
+  o << "{\n";
+  o << "  \"world\": " << json_string(s.world) << ",\n";
+  if (!s.wheel_bench)
+    o << "  \"rover\": {\"urdf\": " << json_string(s.rover) << ", \"arm_joints\": " << s.arm_joints
+      << ", \"arm_closed_form\": " << (s.arm_closed_form ? "true" : "false") << "},\n";
+  write_run_keys(o, s);
+  if (!s.wheel_bench) write_rover_metrics(o, s);
   o << "  \"final_pose\": {\"x\": " << json_number(s.final_x) << ", \"y\": " << json_number(s.final_y)
     << ", \"z\": " << json_number(s.final_z) << ", \"roll\": " << json_number(s.final_roll)
     << ", \"pitch\": " << json_number(s.final_pitch) << ", \"yaw\": " << json_number(s.final_yaw) << "},\n";
@@ -124,7 +159,10 @@ std::string summary_json(const RunSummary& s) {
   o << "  \"frames_written\": " << s.frames_written << ",\n";
   o << "  \"telemetry_rows\": " << s.telemetry_rows << ",\n";
   o << "  \"mean_step_us\": " << json_number(s.mean_step_us, "%.3f") << ",\n";
-  o << "  \"mean_contacts\": " << json_number(s.mean_contacts, "%.3f") << "\n";
+  if (s.wheel_bench)
+    write_wheel_bench(o, *s.wheel_bench);
+  else
+    o << "  \"mean_contacts\": " << json_number(s.mean_contacts, "%.3f") << "\n";
   o << "}\n";
   return o.str();
 }
@@ -208,6 +246,7 @@ struct RunOutputs {
 RunSummary run_simulation(const RunOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const WorldDescription world = load_run_world(opt);
+  if (world.wheel_bench.enabled) return detail::run_wheel_bench_world(opt, world);
   RoverModel model = load_rover_model(world.rover.urdf);
   Simulation sim(world, model, opt.camera_renderer);
   MissionController mission(opt.teleop_device);

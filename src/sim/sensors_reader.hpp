@@ -1,10 +1,12 @@
 #pragma once
-// Internal: the one reader of a <sensors> element (world_loader.cpp), for a world file and for a rover
-// URDF's <mobmanip_rover> (rover_roles.cpp) alike: the same elements, attributes, ranges and messages.
+// Internal: the one reader of a <sensors> element (sensors_reader.cpp), for a world file (world_loader.cpp)
+// and for a rover URDF's <mobmanip_rover> (rover_roles.cpp) alike: the same elements, attributes, ranges and
+// messages.
 
 #include <string>
 
 #include "mobmanip/sim/sensors.hpp"
+#include "mobmanip/sim/world.hpp"
 
 namespace tinyxml2 {
 class XMLElement;
@@ -17,5 +19,8 @@ namespace mobmanip::sim::detail {
 /// check_sensors() (nor the rates against a physics dt).
 /// \throws InputError "FILE:LINE: message" (one line) at the offending element of `file`.
 SensorsSpec read_sensors_element(const tinyxml2::XMLElement* sensors, const std::string& file);
+
+/// The same into `world.sensors` (the schema's rows, which read the single sensors' numbers, address a world).
+void read_sensors_into(const tinyxml2::XMLElement* sensors, const std::string& file, WorldDescription& world);
 
 }  // namespace mobmanip::sim::detail

@@ -1,13 +1,16 @@
 #pragma once
-// Internal to the world file reader: one XML element being read, strictly (only known attributes, every
-// number finite and in range, every file present), with errors "FILE:LINE: message".
+// Internal to the world file reader (world_loader.cpp, sensors_reader.cpp, soil_reader.cpp): one XML element
+// being read, strictly (only known attributes, every number finite and in range, every file present), with
+// errors "FILE:LINE: message"; and the attributes an element takes from the parameter schema.
 
 #include <tinyxml2.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -18,6 +21,7 @@
 #include "mobmanip/sim/package_path.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "text.hpp"
+#include "world_schema.hpp"
 
 namespace mobmanip::sim::detail {
 
@@ -162,5 +166,49 @@ class Element {
   const tinyxml2::XMLElement* e_;
   const std::string& file_;
 };
+
+inline void check_no_children(const tinyxml2::XMLElement* e, const std::string& file) {
+  if (const tinyxml2::XMLElement* c = e->FirstChildElement())
+    throw InputError(file + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" + c->Name() + "> inside <" +
+                     e->Name() + "> (it takes no child elements)");
+}
+
+// names of one kind must differ (a second "w" in the summary's goals could not be told apart)
+inline void unique_name(const std::string& file, int line, const std::string& kind, const std::string& name,
+                        std::map<std::string, int>& seen) {
+  const std::string where = file + ":" + std::to_string(line) + ": ";
+  if (name.empty()) throw InputError(where + "attribute 'name' of <" + kind + "> is empty");
+  const auto [it, fresh] = seen.emplace(name, line);
+  if (!fresh)
+    throw InputError(where + "<" + kind + "> name " + quote(name) + " is already used on line " +
+                     std::to_string(it->second));
+}
+
+// The attributes <element> takes: the schema's (world_parameters.cpp) and `others`.
+inline std::set<std::string> attributes(const std::string& element, std::initializer_list<const char*> others) {
+  std::set<std::string> out(others.begin(), others.end());
+  for (const auto& row : schema_rows())
+    if (row.info.element == element) out.insert(row.info.attribute);
+  return out;
+}
+
+// Every schema attribute of <element> that `e` has, range-checked as its row says, into element `index`
+// of its kind in the world (0 for a one-off element).
+inline void read_schema_attributes(const Element& e, const std::string& element, WorldDescription& w,
+                                   std::size_t index = 0) {
+  for (const auto& row : schema_rows()) {
+    if (row.info.element != element) continue;
+    double value = row.get(w, index);
+    const double hi = row.element_max ? std::min(row.info.max, row.element_max(w, index, nullptr)) : row.info.max;
+    e.scalar(row.info.attribute.c_str(), value, row.info.min, hi, row.info.type == ParameterType::Integer);
+    row.set(w, index, value);
+  }
+}
+
+// The schema rows' defaults of <element> into element `index` of its kind (a task takes its kind's).
+inline void set_schema_defaults(const std::string& element, WorldDescription& w, std::size_t index) {
+  for (const auto& row : schema_rows())
+    if (row.info.element == element) row.set(w, index, row.info.default_value);
+}
 
 }  // namespace mobmanip::sim::detail

@@ -21,8 +21,10 @@
 #include "mobmanip/angles.hpp"
 #include "mobmanip/sim/error.hpp"
 #include "mobmanip/sim/package_path.hpp"
+#include "mobmanip/sim/wheel_bench.hpp"
 #include "mobmanip/sim/world.hpp"
 #include "sensors_reader.hpp"
+#include "soil_reader.hpp"
 #include "text.hpp"
 #include "world_element.hpp"
 #include "world_schema.hpp"
@@ -31,15 +33,14 @@ namespace mobmanip::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::attributes;
+using detail::check_no_children;
 using detail::Element;
 using detail::format_number;
 using detail::quote;
-
-void check_no_children(const tinyxml2::XMLElement* e, const std::string& file) {
-  if (const tinyxml2::XMLElement* c = e->FirstChildElement())
-    throw InputError(file + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" + c->Name() + "> inside <" +
-                     e->Name() + "> (it takes no child elements)");
-}
+using detail::read_schema_attributes;
+using detail::set_schema_defaults;
+using detail::unique_name;
 
 // tinyxml2's error in words, without its internal names (XML_ERROR_..., ErrorID=)
 std::string xml_error_text(const tinyxml2::XMLDocument& doc) {
@@ -63,43 +64,6 @@ std::string xml_error_text(const tinyxml2::XMLDocument& doc) {
   const auto at = full.find("name=");
   if (at != std::string::npos) what += " (near <" + full.substr(at + 5, 40) + ">)";
   return what;
-}
-
-// names of one kind must differ (a second "w" in the summary's goals could not be told apart)
-void unique_name(const std::string& file, int line, const std::string& kind, const std::string& name,
-                 std::map<std::string, int>& seen) {
-  const std::string where = file + ":" + std::to_string(line) + ": ";
-  if (name.empty()) throw InputError(where + "attribute 'name' of <" + kind + "> is empty");
-  const auto [it, fresh] = seen.emplace(name, line);
-  if (!fresh)
-    throw InputError(where + "<" + kind + "> name " + quote(name) + " is already used on line " +
-                     std::to_string(it->second));
-}
-
-// The attributes <element> takes: the schema's (world_parameters.cpp) and `others`.
-std::set<std::string> attributes(const std::string& element, std::initializer_list<const char*> others) {
-  std::set<std::string> out(others.begin(), others.end());
-  for (const auto& row : detail::schema_rows())
-    if (row.info.element == element) out.insert(row.info.attribute);
-  return out;
-}
-
-// Every schema attribute of <element> that `e` has, range-checked as its row says, into element `index`
-// of its kind in the world (0 for a one-off element).
-void read_schema_attributes(const Element& e, const std::string& element, WorldDescription& w, std::size_t index = 0) {
-  for (const auto& row : detail::schema_rows()) {
-    if (row.info.element != element) continue;
-    double value = row.get(w, index);
-    const double hi = row.element_max ? std::min(row.info.max, row.element_max(w, index, nullptr)) : row.info.max;
-    e.scalar(row.info.attribute.c_str(), value, row.info.min, hi, row.info.type == ParameterType::Integer);
-    row.set(w, index, value);
-  }
-}
-
-// The schema rows' defaults of <element> into element `index` of its kind (a task takes its kind's).
-void set_schema_defaults(const std::string& element, WorldDescription& w, std::size_t index) {
-  for (const auto& row : detail::schema_rows())
-    if (row.info.element == element) row.set(w, index, row.info.default_value);
 }
 
 struct TaskKind {
@@ -367,174 +331,16 @@ void read_telemetry(const tinyxml2::XMLElement* c, WorldReader& wr) {
   e.boolean("loads", wr.w.telemetry_loads);
 }
 
-// <sensors> (a world's, or a rover URDF's through read_sensors_element()): each sensor at most once, none
-// with children.
-
-// The name, link, mount and rate of a sensor element (<lidar>, <camera>): `count` of its kind so far,
-// `names` theirs; the name names a file or folder (`names_what`), so it holds only [A-Za-z0-9_-].
-template <class Spec>
-void read_mount(const Element& e, const std::string& file, const std::string& kind, std::map<std::string, int>& names,
-                std::size_t count, const char* names_what, Spec& spec) {
-  spec.name = e.text("name", kind + "_" + std::to_string(count + 1));
-  spec.named = e.has("name");
-  unique_name(file, e.line(), kind, spec.name, names);
-  const auto file_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
-  if (!std::all_of(spec.name.begin(), spec.name.end(), file_char))
-    e.fail("attribute 'name' of <" + kind + ">: " + quote(spec.name) +
-           " may hold only letters, digits, '_' and '-' (it names " + names_what + ")");
-  spec.link = e.text("link", spec.link);
-  if (e.has("link") && spec.link.empty()) e.fail("attribute 'link' of <" + kind + "> is empty");
-  e.vec3("xyz", spec.xyz, 100.0);
-  e.angles3("rpy_deg", spec.rpy);
-  e.number("rate_hz", spec.rate_hz, 0.1, 1.0 / kMinDt);
-}
-
-// a <lidar> of <sensors>: mount, rays, ranges, noise (the cross checks are check_sensors()'s)
-void read_lidar(const tinyxml2::XMLElement* t, const std::string& file, SensorsSpec& s,
-                std::map<std::string, int>& names) {
-  Element e(t, file,
-            {"name", "link", "xyz", "rpy_deg", "rate_hz", "beams", "channels", "azimuth_min_deg", "azimuth_max_deg",
-             "elevation_min_deg", "elevation_max_deg", "range_min", "range_max", "noise"});
-  LidarSpec l;
-  l.line = e.line();
-  read_mount(e, file, "lidar", names, s.lidars.size(), "the scan file NAME.scan", l);
-  double beams = l.beams, channels = l.channels;
-  e.scalar("beams", beams, 1.0, 65536.0, true);
-  e.scalar("channels", channels, 1.0, 1024.0, true);
-  l.beams = static_cast<int>(beams);
-  l.channels = static_cast<int>(channels);
-  e.angle("azimuth_min_deg", l.azimuth_min, -360.0, 360.0);
-  e.angle("azimuth_max_deg", l.azimuth_max, -360.0, 360.0);
-  e.angle("elevation_min_deg", l.elevation_min, -90.0, 90.0);
-  e.angle("elevation_max_deg", l.elevation_max, -90.0, 90.0);
-  e.number("range_min", l.range_min, 0.0, 1e4);
-  e.number("range_max", l.range_max, 1e-3, 1e4);
-  e.number("noise", l.noise, 0.0, 10.0);
-  s.lidars.push_back(l);
-}
-
-// a <camera> of <sensors>: mount, image size, intrinsics, depth (the cross checks are check_sensors()'s)
-void read_camera(const tinyxml2::XMLElement* t, const std::string& file, SensorsSpec& s,
-                 std::map<std::string, int>& names) {
-  Element e(t, file,
-            {"name", "link", "xyz", "rpy_deg", "rate_hz", "width", "height", "fov_deg", "near", "far", "depth",
-             "depth_noise"});
-  CameraSensorSpec c;
-  c.line = e.line();
-  read_mount(e, file, "camera", names, s.cameras.size(), "the image folder DIR/NAME/", c);
-  double width = c.width, height = c.height;
-  e.scalar("width", width, 1.0, kMaxCameraSide, true);
-  e.scalar("height", height, 1.0, kMaxCameraSide, true);
-  c.width = static_cast<int>(width);
-  c.height = static_cast<int>(height);
-  e.angle("fov_deg", c.fov_y, -360.0, 360.0);  // (0, 180): check_sensors(), with near < far
-  e.number("near", c.near_clip, 1e-3, 1e4);
-  e.number("far", c.far_clip, 1e-3, 1e4);
-  e.boolean("depth", c.depth);
-  e.number("depth_noise", c.depth_noise, 0.0, 10.0);
-  s.cameras.push_back(c);
-}
-
-// <sensors> of `file` into w.sensors (the schema's rows, which read the sensors' numbers, address a world)
-void read_sensors_into(const tinyxml2::XMLElement* c, const std::string& file, WorldDescription& w) {
-  Element(c, file, {});
-  std::map<std::string, int> lidar_names, camera_names;
-  SensorsSpec& s = w.sensors;
-  for (const tinyxml2::XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement()) {
-    check_no_children(t, file);
-    const std::string kind = t->Name();
-    if (kind == "lidar") {
-      read_lidar(t, file, s, lidar_names);
-      continue;
-    }
-    if (kind == "camera") {
-      read_camera(t, file, s, camera_names);
-      continue;
-    }
-    bool* enabled = nullptr;  // the kind's
-    int* line = nullptr;
-    for_each_single_sensor([&](const char* element, auto member) {
-      if (kind != element) return;
-      enabled = &(s.*member).enabled;
-      line = &(s.*member).line;
-    });
-    const std::string where = file + ":" + std::to_string(t->GetLineNum()) + ": ";
-    if (!enabled) {
-      std::string allowed;
-      for_each_single_sensor([&](const char* element, auto) { allowed += std::string(element) + ", "; });
-      throw InputError(where + "unknown element <" + kind + "> in <sensors> (allowed: " + allowed + "lidar, camera)");
-    }
-    if (*enabled)
-      throw InputError(where + "<" + kind + "> may appear only once (first on line " + std::to_string(*line) + ")");
-    const char* text_attribute = kind == "imu" ? "link" : kind == "force_torque" ? "joint" : nullptr;
-    Element e(t, file, text_attribute ? attributes(kind, {text_attribute}) : attributes(kind, {}));
-    *enabled = true;
-    *line = e.line();
-    if (text_attribute) {
-      std::string& value = kind == "imu" ? s.imu.link : s.force_torque.joint;
-      value = e.text(text_attribute, value);
-      if (e.has(text_attribute) && value.empty())
-        e.fail("attribute '" + std::string(text_attribute) + "' of <" + kind + "> is empty");
-    }
-    read_schema_attributes(e, kind, w);
-  }
-}
-
 void read_sensors(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  read_sensors_into(c, wr.path, wr.w);
+  detail::read_sensors_into(c, wr.path, wr.w);
 }
 
-// <soil>: a preset (or "custom") with any of its parameters overridden, a region and the rut grid
 void read_soil(const tinyxml2::XMLElement* c, WorldReader& wr) {
-  Element e(c, wr.path,
-            {"type", "region", "cell", "damping", "rebound", "deform", "points", "v_min", "n", "k_c", "k_phi",
-             "cohesion", "friction_deg", "shear_modulus", "lateral_shear_modulus", "a0", "a1", "exit_ratio"});
-  e.require("type");
-  SoilSpec soil;
-  soil.line = e.line();
-  soil.type = e.text("type");
-  if (soil.type == "custom") {
-    for (const char* key : {"n", "k_c", "k_phi", "cohesion", "friction_deg", "shear_modulus"})
-      if (!e.has(key)) e.fail("<soil type=\"custom\"> needs attribute '" + std::string(key) + "'");
-  } else if (!soil_preset(soil.type, soil.params)) {
-    e.fail("attribute 'type' of <soil>: unknown soil '" + soil.type + "' (known: " + std::string(kSoilPresetNames) +
-           ", custom)");
-  }
-  SoilParameters& p = soil.params;
-  if (soil.type == "custom") p.lateral_shear_modulus = -1.0;  // then K_y = K unless given
-  e.number("n", p.n, 1e-3, 3.0);
-  e.number("k_c", p.k_c, 0.0, 1e9);
-  e.number("k_phi", p.k_phi, 1e-3, 1e10);
-  e.number("cohesion", p.cohesion, 0.0, 1e7);
-  e.angle("friction_deg", p.friction_angle, 0.0, 80.0);
-  e.number("shear_modulus", p.shear_modulus, 1e-5, 1.0);
-  if (p.lateral_shear_modulus < 0.0) p.lateral_shear_modulus = p.shear_modulus;
-  e.number("lateral_shear_modulus", p.lateral_shear_modulus, 1e-5, 1.0);
-  e.number("a0", p.max_stress_a0, 0.0, 0.99);
-  e.number("a1", p.max_stress_a1, -0.99, 0.99);
-  e.number("exit_ratio", p.exit_angle_ratio, 0.0, 0.99);
-  const std::string why = soil_error(p);
-  if (!why.empty()) e.fail("<soil>: " + why);
-  if (e.has("region")) {
-    const auto g = e.numbers("region", 4, kMaxCoordinate);
-    if (!(g[2] > g[0] && g[3] > g[1]))
-      e.fail("attribute 'region' of <soil>: expected x_min y_min x_max y_max with max > min");
-    soil.region = Eigen::Vector4d(g[0], g[1], g[2], g[3]);
-  }
-  e.number("cell", soil.cell, 1e-3, 1.0);
-  const double nodes = (std::floor((soil.region[2] - soil.region[0]) / soil.cell) + 2.0) *
-                       (std::floor((soil.region[3] - soil.region[1]) / soil.cell) + 2.0);
-  if (nodes > kMaxSoilNodes)
-    e.fail("<soil>: the region holds " + format_number(nodes) + " rut-grid nodes of " + format_number(soil.cell) +
-           " m, more than " + format_number(kMaxSoilNodes) + " (a larger cell or a smaller region)");
-  e.number("damping", soil.damping, 0.0, 1e7);
-  e.number("rebound", soil.rebound, 0.0, 1.0);
-  e.boolean("deform", soil.deform);
-  double points = soil.points;
-  e.scalar("points", points, 2.0, 32.0, true);
-  soil.points = static_cast<int>(points);
-  e.number("v_min", soil.v_min, 1e-4, 1.0);
-  wr.w.soils.push_back(soil);
+  detail::read_soil(c, wr.path, wr.w);
+}
+
+void read_wheel_bench(const tinyxml2::XMLElement* c, WorldReader& wr) {
+  detail::read_wheel_bench(c, wr.path, wr.w);
 }
 
 // The elements of <world> (but <mission>): each read by its own function; `once` elements may appear once.
@@ -560,19 +366,74 @@ const ElementKind kWorldElements[] = {
     {"outcome", true, false, read_outcome},
     {"telemetry", true, false, read_telemetry},
     {"sensors", true, true, read_sensors},
+    {"wheel_bench", true, false, read_wheel_bench},
 };
 
-}  // namespace
-
-namespace detail {
-
-SensorsSpec read_sensors_element(const tinyxml2::XMLElement* sensors, const std::string& file) {
-  WorldDescription holder;
-  read_sensors_into(sensors, file, holder);
-  return std::move(holder.sensors);
+// The children of <world>, each read in turn; the line of the first element of each kind.
+std::map<std::string, int> read_children(const tinyxml2::XMLElement* root, WorldReader& reader) {
+  const std::string& path = reader.path;
+  std::map<std::string, int> first_line;
+  for (const tinyxml2::XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string kind = c->Name();
+    const std::string where = path + ":" + std::to_string(c->GetLineNum()) + ": ";
+    const bool repeated = !first_line.emplace(kind, c->GetLineNum()).second;
+    if (kind == "mission") {
+      if (repeated) throw InputError(where + "<mission> may appear only once");
+      read_mission(c, path, reader.w);
+      continue;
+    }
+    const ElementKind* k = nullptr;
+    for (const auto& candidate : kWorldElements)
+      if (kind == candidate.name) k = &candidate;
+    if (!k) {
+      std::string list;
+      for (const auto& candidate : kWorldElements) list += std::string(candidate.name) + ", ";
+      throw InputError(where + "unknown element <" + kind + "> in <world> (allowed: " + list + "mission)");
+    }
+    if (k->once && repeated) throw InputError(where + "<" + kind + "> may appear only once");
+    if (!k->nested) check_no_children(c, path);
+    k->read(c, reader);
+  }
+  return first_line;
 }
 
-}  // namespace detail
+// A single-wheel bench world (<wheel_bench>): one <soil> and <physics>, nothing that needs a rover, and a
+// bench that wheel_bench_spec() accepts.
+void check_bench_world(const WorldDescription& w, const tinyxml2::XMLElement* root,
+                       const std::map<std::string, int>& first_line, const std::string& path) {
+  const std::string bench = "<wheel_bench> (line " + std::to_string(w.wheel_bench.line) + ")";
+  const std::pair<const std::string, int>* extra = nullptr;  // the first element a bench has no use for
+  for (const auto& kind : first_line)
+    if (kind.first != "physics" && kind.first != "soil" && kind.first != "wheel_bench" &&
+        (!extra || kind.second < extra->second))
+      extra = &kind;
+  if (extra)
+    throw InputError(path + ":" + std::to_string(extra->second) + ": <" + extra->first +
+                     "> has no place in a wheel bench world: " + bench + " takes only <physics> and one <soil>");
+  if (root->Attribute("duration"))
+    throw InputError(path + ":" + std::to_string(root->GetLineNum()) +
+                     ": attribute 'duration' of <world>: a wheel bench world runs until its last slip point " +
+                     "(rover_sim --duration cuts it short)");
+  if (w.soils.empty())
+    throw InputError(path + ":" + std::to_string(w.wheel_bench.line) + ": <wheel_bench> needs a <soil> to run on");
+  if (w.soils.size() > 1)
+    throw InputError(path + ":" + std::to_string(w.soils[1].line) + ": a wheel bench world takes one <soil> (" + bench +
+                     " runs on the first, line " + std::to_string(w.soils[0].line) + ")");
+  wheel_bench_spec(w, path);
+}
+
+// What a world must hold: a rover world a <rover> and a ground to put it on; a bench world check_bench_world()'s.
+void check_world_kind(const WorldDescription& w, const tinyxml2::XMLElement* root,
+                      const std::map<std::string, int>& first_line, const std::string& path) {
+  if (w.wheel_bench.enabled) return check_bench_world(w, root, first_line, path);
+  if (!first_line.count("rover"))
+    throw InputError(path + ":" + std::to_string(root->GetLineNum()) +
+                     ": <world> needs a <rover> element (or a <wheel_bench>)");
+  if (!w.ground.enabled && w.heightfields.empty())
+    throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
+}
+
+}  // namespace
 
 WorldDescription parse_world(const std::string& xml, const std::string& path) {
   tinyxml2::XMLDocument doc;
@@ -596,32 +457,7 @@ WorldDescription parse_world(const std::string& xml, const std::string& path) {
   }
 
   WorldReader reader{path, dir, w, {}, {}};
-  std::set<std::string> seen;
-  for (const tinyxml2::XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    const std::string kind = c->Name();
-    const std::string where = path + ":" + std::to_string(c->GetLineNum()) + ": ";
-    const bool repeated = !seen.insert(kind).second;
-    if (kind == "mission") {
-      if (repeated) throw InputError(where + "<mission> may appear only once");
-      read_mission(c, path, w);
-      continue;
-    }
-    const ElementKind* k = nullptr;
-    for (const auto& candidate : kWorldElements)
-      if (kind == candidate.name) k = &candidate;
-    if (!k) {
-      std::string list;
-      for (const auto& candidate : kWorldElements) list += std::string(candidate.name) + ", ";
-      throw InputError(where + "unknown element <" + kind + "> in <world> (allowed: " + list + "mission)");
-    }
-    if (k->once && repeated) throw InputError(where + "<" + kind + "> may appear only once");
-    if (!k->nested) check_no_children(c, path);
-    k->read(c, reader);
-  }
-  if (!seen.count("rover"))
-    throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <rover> element");
-  if (!w.ground.enabled && w.heightfields.empty())
-    throw InputError(path + ":" + std::to_string(root->GetLineNum()) + ": <world> needs a <ground> or a <heightfield>");
+  check_world_kind(w, root, read_children(root, reader), path);
   check_sensors(w.sensors, w.physics.dt, path);
   return w;
 }

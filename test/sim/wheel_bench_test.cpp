@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "../terramechanics_reference.hpp"
 #include "mobmanip/sim/error.hpp"
@@ -71,6 +73,31 @@ TEST(WheelBench, RefusesBadSetUps) {
   spec = bench("dry_sand");
   spec.speed = std::nan("");
   EXPECT_THROW(mobmanip::sim::run_wheel_bench(spec, {0.2}), mobmanip::sim::InputError);
+}
+
+// The slips of a <wheel_bench> range: from slip_min by slip_step, slip_max included when a step lands on it.
+TEST(WheelBench, SlipsOfARange) {
+  mobmanip::sim::WheelBenchElement b;
+  b.slip_min = 0.2;
+  b.slip_max = 0.2;
+  EXPECT_EQ(mobmanip::sim::wheel_bench_slips(b), std::vector<double>{0.2});
+  b.slip_min = 0.0;
+  b.slip_max = 0.25;
+  b.slip_step = 0.1;
+  EXPECT_EQ(mobmanip::sim::wheel_bench_slips(b), (std::vector<double>{0.0, 0.1, 0.2}));
+  b.slip_max = 0.3;  // 3 x 0.1 is 0.30000000000000004: within 1e-9, so the point is slip_max itself
+  EXPECT_EQ(mobmanip::sim::wheel_bench_slips(b), (std::vector<double>{0.0, 0.1, 0.2, 0.3}));
+}
+
+// A bench stopped midway gives no point, and has taken fewer steps than a point's.
+TEST(WheelBench, AStoppedPointGivesNothing) {
+  mobmanip::sim::WheelBench rig(bench("dry_sand"), 2);
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(rig.run_point(0.2, &stop).has_value());
+  EXPECT_EQ(rig.steps(), 0);
+  ASSERT_TRUE(rig.run_point(0.2).has_value());
+  EXPECT_EQ(rig.steps(), rig.steps_per_point());
+  EXPECT_EQ(rig.steps_per_point(), 2500);  // 1.5 s + 1 s at 1 ms
 }
 
 }  // namespace

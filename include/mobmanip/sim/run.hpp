@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +24,7 @@
 #include "mobmanip/sim/sensor_images.hpp"
 #include "mobmanip/sim/telemetry.hpp"
 #include "mobmanip/sim/teleop.hpp"
+#include "mobmanip/sim/wheel_bench.hpp"
 #include "mobmanip/sim/world.hpp"
 
 namespace mobmanip::sim {
@@ -104,6 +106,14 @@ struct LoadPeaks {
 /// s: the loads' peaks are taken from this sim time on.
 inline constexpr double kLoadSettleTime = 0.5;
 
+/// What a wheel bench world's run measured (the summary's "wheel_bench").
+struct WheelBenchCurve {
+  std::string soil;                     ///< the <soil type>
+  WheelBenchRig rig;                    ///< the wheel, load, speed and times
+  std::size_t points_planned = 0;       ///< the slips of its <wheel_bench>
+  std::vector<WheelBenchPoint> points;  ///< those measured, in order (fewer when the run was cut short)
+};
+
 /// The summary of a run (the summary JSON of docs/simulator.md).
 struct RunSummary {
   std::string world;
@@ -135,6 +145,9 @@ struct RunSummary {
   bool has_soil = false;
   double soil_max_sinkage_m = 0.0, soil_max_slip = 0.0, soil_mean_slip = 0.0, soil_max_normal_force_n = 0.0;
   LoadPeaks loads;  ///< the summary's "loads"
+  /// A wheel bench world's run: its curve; the rover's keys (rover, attitudes, margins, soil, loads) do not
+  /// apply then (the summary JSON leaves them out), and final_x/y/z is the wheel's centre
+  std::optional<WheelBenchCurve> wheel_bench;
 };
 
 /// \brief The world a run simulates: the world file, then `rover`, the overrides in order, duration, seed
@@ -142,7 +155,15 @@ struct RunSummary {
 /// \throws InputError for a bad world file, rover or override.
 WorldDescription load_run_world(const RunOptions& options);
 
-/// \brief Runs one simulation. \throws InputError for bad input (world file, URDF, --set values, an output
+/// \brief Refuses the options a world cannot take: a wheel bench world (<wheel_bench>) has no rover, so no
+/// option that draws, drives, senses or replaces one. `rover_options` are the names of such options given
+/// (`--frames`, `--rover`, ...), in order.
+/// \throws InputError "option --frames: WORLD is a wheel bench world: it has no rover ..." for the first.
+void check_world_options(const std::string& world_path, const std::vector<std::string>& rover_options);
+
+/// \brief Runs one simulation: the world's rover, or a wheel bench world's bench (docs/terramechanics.md:
+/// its slip points in turn, one telemetry row each, up to `duration` when one is given).
+/// \throws InputError for bad input (world file, URDF, --set values, an output
 /// path that cannot be created, a teleop task without an input device); OutputError when an output cannot
 /// be written; other exceptions are internal errors. Telemetry written before a failure is kept.
 RunSummary run_simulation(const RunOptions& options);

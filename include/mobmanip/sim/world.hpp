@@ -206,6 +206,29 @@ struct SoilSpec {
 /// The most rut-grid nodes of one <soil> (4 bytes each).
 inline constexpr double kMaxSoilNodes = 16e6;
 
+/// \brief The rig of the single-wheel soil bench (docs/terramechanics.md, section 3): the wheel, the vertical
+/// load it carries and the carriage's speed, and how long each slip point settles and is measured.
+/// `<wheel_bench>` sets it in a world; run_wheel_bench() (wheel_bench.hpp) runs it.
+struct WheelBenchRig {
+  WheelShape wheel{0.1, 0.08};  ///< m, radius and width
+  double wheel_mass = 1.0;      ///< kg (the load includes it)
+  double load = 50.0;           ///< N, the vertical load on the wheel (the wheel and its sled weigh load / g)
+  double speed = 0.05;          ///< m/s, the carriage's forward speed
+  double settle = 1.5;          ///< s at each slip before measuring
+  double measure = 1.0;         ///< s of averaging at each slip
+};
+
+/// \brief A single-wheel bench world's `<wheel_bench>`: the rig and the slips it is driven at, slip_min,
+/// slip_min + slip_step, ... up to slip_max (wheel_bench_slips()). A world with one has no rover: it
+/// takes only `<physics>` and one `<soil>` besides (docs/world-format.md).
+struct WheelBenchElement : WheelBenchRig {
+  bool enabled = false;
+  int line = 0;            ///< of the element, for messages
+  double slip_min = 0.05;  ///< the first slip
+  double slip_max = 0.8;   ///< the last slip (at least slip_min)
+  double slip_step = 0.05;
+};
+
 /// A fixed camera (<camera>), selected with `rover_sim --camera NAME`; visual only.
 struct CameraSpec {
   int line = 0;
@@ -267,6 +290,8 @@ struct WorldDescription {
   std::vector<MissionTask> mission;
   OutcomeSettings outcome;
   SensorsSpec sensors;  ///< <sensors>: none unless declared
+  /// <wheel_bench>: the world is the single-wheel soil bench, not a rover (`rover` stays empty)
+  WheelBenchElement wheel_bench;
 };
 
 /// \brief Reads and validates a world file.
