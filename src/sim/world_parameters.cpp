@@ -324,6 +324,53 @@ std::vector<SchemaRow> object_rows() {
   };
 }
 
+// an attribute of a <soil>'s model (SoilSpec::params): a field of each patch's parameters
+template <class Field>
+Place of_soil_model(const char* attribute, Field SoilParameters::*field) {
+  return {"soil",
+          attribute,
+          "soil",
+          as_double(SoilParameters{}.*field),
+          [](const W& w) { return w.soils.size(); },
+          [field](const W& w, std::size_t i) { return as_double(w.soils[i].params.*field); },
+          [field](W& w, std::size_t i, double v) { w.soils[i].params.*field = static_cast<Field>(v); }};
+}
+
+SchemaRow from_preset(SchemaRow r) {  // the default is the <soil type>'s
+  r.info.has_default = false;
+  return r;
+}
+
+// <soil>: the model's parameters (a preset's unless given; soil_error() checks them together once read), the
+// rut grid and the stage's settings
+std::vector<SchemaRow> soil_rows() {
+  using Q = SoilParameters;
+  using S = SoilSpec;
+  const auto soil = in_each("soil", &W::soils);
+  const auto model = [](const char* attribute, double Q::*field) { return of_soil_model(attribute, field); };
+  return {
+      from_preset(number(kNoKey, "", 1e-3, 3.0, "sinkage exponent n", model("n", &Q::n))),
+      from_preset(number(kNoKey, "N/m^(n+1)", 0.0, 1e9, "cohesive modulus of deformation", model("k_c", &Q::k_c))),
+      from_preset(
+          number(kNoKey, "N/m^(n+2)", 1e-3, 1e10, "frictional modulus of deformation", model("k_phi", &Q::k_phi))),
+      from_preset(number(kNoKey, "Pa", 0.0, 1e7, "cohesion", model("cohesion", &Q::cohesion))),
+      from_preset(degrees(kNoKey, 0.0, 80.0, "internal friction angle", model("friction_deg", &Q::friction_angle))),
+      from_preset(number(kNoKey, "m", 1e-5, 1.0, "shear deformation modulus K (Janosi-Hanamoto)",
+                         model("shear_modulus", &Q::shear_modulus))),
+      from_preset(number(kNoKey, "m", 1e-5, 1.0, "lateral shear deformation modulus K_y",
+                         model("lateral_shear_modulus", &Q::lateral_shear_modulus))),
+      number(kNoKey, "", 0.0, 0.99, "a0 of the max-stress angle (a0 + a1 s) theta_1", model("a0", &Q::max_stress_a0)),
+      number(kNoKey, "", -0.49, 0.49, "a1 of the max-stress angle (a0 +- a1 in [0, 1))",
+             model("a1", &Q::max_stress_a1)),
+      number(kNoKey, "", 0.0, 0.99, "exit angle over entry angle", model("exit_ratio", &Q::exit_angle_ratio)),
+      number(kNoKey, "m", 1e-3, 1.0, "rut grid spacing", soil("cell", &S::cell)),
+      number(kNoKey, "N s/m", 0.0, 1e7, "damping per wheel along the surface normal", soil("damping", &S::damping)),
+      number(kNoKey, "", 0.0, 1.0, "fraction of a rut's depth the surface recovers", soil("rebound", &S::rebound)),
+      integer(kNoKey, 2, 32, "quadrature nodes on each side of the max-stress angle", soil("points", &S::points)),
+      number(kNoKey, "m/s", 1e-4, 1.0, "speed below which slip is regularised", soil("v_min", &S::v_min)),
+  };
+}
+
 // an attribute of <wheel_bench>: a field of the bench or of its wheel (`part_of` picks which); --set
 // needs the element
 template <class Part, class Field, class PartOf>
@@ -504,7 +551,7 @@ std::vector<SchemaRow> sensor_rows() {
 std::vector<SchemaRow> table() {
   std::vector<SchemaRow> rows;
   for (auto part : {solver_rows(), rover_rows(), terrain_rows(), object_rows(), run_rows(), sensor_rows(), task_rows(),
-                    bench_rows()})
+                    soil_rows(), bench_rows()})
     for (auto& r : part) rows.push_back(std::move(r));
   return rows;
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <cmath>
 #include <iterator>
 #include <string>
 #include <utility>
@@ -18,6 +20,76 @@ namespace {
 // a bench world: <physics> on line 2, <soil> on line 3, `bench` (the <wheel_bench> element) on line 4
 std::string bench_world(const std::string& bench, const std::string& soil = "<soil type=\"dry_sand\"/>") {
   return "<world name=\"bench\">\n<physics dt=\"0.001\"/>\n" + soil + "\n" + bench + "\n</world>\n";
+}
+
+// Every attribute of <soil>, each not its preset's value, read into its field; the preset fills the rest.
+TEST(SoilReader, ParsesEverySoilAttributeOverItsPreset) {
+  const double deg = 3.14159265358979323846 / 180.0;
+  const WorldDescription w =
+      parse_world("<world>\n" + kRover +
+                      "<ground/>\n<soil type=\"dry_sand\" region=\"-1 -2 3 4\" cell=\"0.03\" damping=\"250\" "
+                      "rebound=\"0.2\" deform=\"false\" points=\"16\" v_min=\"0.04\" n=\"0.9\" k_c=\"2000\" "
+                      "k_phi=\"1.2e6\" cohesion=\"900\" friction_deg=\"31\" shear_modulus=\"0.015\" "
+                      "lateral_shear_modulus=\"0.012\" a0=\"0.35\" a1=\"0.2\" exit_ratio=\"0.1\"/>\n"
+                      "<soil type=\"lunar_soil\" k_phi=\"9e5\"/>\n</world>",
+                  source_path("worlds/soil.world"));
+  ASSERT_EQ(w.soils.size(), 2u);
+  SoilParameters sand, lunar;
+  ASSERT_TRUE(soil_preset("dry_sand", sand) && soil_preset("lunar_soil", lunar));
+  const SoilSpec d{}, &s = w.soils[0];
+  const SoilParameters& q = s.params;
+  EXPECT_EQ(s.line, 4);
+  EXPECT_EQ(s.region, Eigen::Vector4d(-1, -2, 3, 4));
+  EXPECT_FALSE(s.deform);
+  const std::pair<double, double> got_want[] = {{s.cell, 0.03},           {s.damping, 250.0},
+                                                {s.rebound, 0.2},         {double(s.points), 16.0},
+                                                {s.v_min, 0.04},          {q.n, 0.9},
+                                                {q.k_c, 2000.0},          {q.k_phi, 1.2e6},
+                                                {q.cohesion, 900.0},      {q.friction_angle, 31 * deg},
+                                                {q.shear_modulus, 0.015}, {q.lateral_shear_modulus, 0.012},
+                                                {q.max_stress_a0, 0.35},  {q.max_stress_a1, 0.2},
+                                                {q.exit_angle_ratio, 0.1}};
+  const double before[] = {d.cell,
+                           d.damping,
+                           d.rebound,
+                           double(d.points),
+                           d.v_min,
+                           sand.n,
+                           sand.k_c,
+                           sand.k_phi,
+                           sand.cohesion,
+                           sand.friction_angle,
+                           sand.shear_modulus,
+                           sand.lateral_shear_modulus,
+                           sand.max_stress_a0,
+                           sand.max_stress_a1,
+                           sand.exit_angle_ratio};
+  for (std::size_t i = 0; i < std::size(got_want); ++i) {
+    EXPECT_NE(got_want[i].second, before[i]) << "field " << i << ": the test value must differ from the preset's";
+    EXPECT_NEAR(got_want[i].first, got_want[i].second, 1e-12 * std::abs(got_want[i].second)) << "field " << i;
+  }
+  // the second patch: its preset, with the one parameter it gives
+  const SoilParameters& l = w.soils[1].params;
+  EXPECT_EQ(l.k_phi, 9e5);
+  EXPECT_EQ(l.n, lunar.n);
+  EXPECT_EQ(l.cohesion, lunar.cohesion);
+  EXPECT_EQ(l.friction_angle, lunar.friction_angle);
+  EXPECT_EQ(l.lateral_shear_modulus, lunar.lateral_shear_modulus);
+}
+
+// A custom soil: K_y is its K unless given.
+TEST(SoilReader, ACustomSoilsLateralModulusIsItsShearModulus) {
+  const std::string custom =
+      "<soil type=\"custom\" n=\"0.8\" k_c=\"1e3\" k_phi=\"1e6\" cohesion=\"500\" friction_deg=\"30\" "
+      "shear_modulus=\"0.02\"";
+  const auto world = [&](const std::string& extra) {
+    return parse_world("<world>\n" + kRover + "<ground/>\n" + custom + extra + "/>\n</world>",
+                       source_path("worlds/soil.world"));
+  };
+  EXPECT_EQ(world("").soils[0].params.lateral_shear_modulus, 0.02);
+  EXPECT_EQ(world(" lateral_shear_modulus=\"0.03\"").soils[0].params.lateral_shear_modulus, 0.03);
+  expect_error_at("<world>\n" + kRover + "<ground/>\n" + custom + " a0=\"0.9\" a1=\"0.2\"/>\n</world>", 4,
+                  "<soil>: max-stress a0 +- a1 must be in [0, 1)");
 }
 
 // Every attribute of <wheel_bench>, each not its default, read into its field.

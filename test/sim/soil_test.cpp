@@ -169,7 +169,7 @@ TEST(Soil, BadElementsNameTheFileAndLine) {
   expect("<soil type=\"dry_sand\" n=\"nan\"/>", "bad number");
   expect("<soil type=\"dry_sand\" region=\"0 0 -1 1\"/>", "max > min");
   expect("<soil type=\"dry_sand\" region=\"-500 -500 500 500\"/>", "rut-grid nodes");
-  expect("<soil type=\"dry_sand\" a0=\"0.9\" a1=\"0.5\"/>", "a0");
+  expect("<soil type=\"dry_sand\" a0=\"0.9\" a1=\"0.2\"/>", "a0 +- a1 must be in [0, 1)");  // the cross check
   expect("<soil type=\"dry_sand\" points=\"1\"/>", "out of range");
   EXPECT_EQ(soil_error("<soil type=\"custom\" n=\"0.8\" k_c=\"1e3\" k_phi=\"1e6\" cohesion=\"500\" friction_deg=\"30\" "
                        "shear_modulus=\"0.02\"/>"),

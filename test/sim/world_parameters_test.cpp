@@ -51,6 +51,13 @@ std::string world_with(const ParameterInfo& p, const std::string& value) {
       return "<world>\n" + kRover + "<ground/>\n<mission><" + p.element + task_required(kind, p.attribute) + a +
              "/></mission>\n</world>\n";
   if (p.element == "rover") return "<world>\n  <rover urdf=\"../urdf/rover.urdf\"" + a + "/>\n<ground/>\n</world>\n";
+  // a soil needs its type and a region small enough for the finest rut grid; a0 +- a1 stays in [0, 1) at
+  // either end of each one's range
+  if (p.element == "soil") {
+    const std::string partner = p.attribute == "a0" ? " a1=\"0\"" : p.attribute == "a1" ? " a0=\"0.5\"" : "";
+    return "<world>\n" + kRover + "<ground/>\n<soil type=\"dry_sand\" region=\"0 0 1 1\"" + a + partner +
+           "/>\n</world>\n";
+  }
   // a bench world has no rover; the load stays above the wheel's weight at either end of their ranges
   if (p.element == "wheel_bench") {
     const std::map<std::string, std::string> partner = {{"load", " wheel_mass=\"0.01\""},
@@ -145,6 +152,12 @@ std::vector<double> numbers_of(const WorldDescription& w) {
   for (const auto& m : w.markers) v.push_back(m.radius);
   for (const auto& cam : w.cameras) v.push_back(cam.fov_deg);
   for (const auto& t : w.mission) v.insert(v.end(), {t.speed, t.rate, t.heading, t.tolerance, t.duration, t.timeout});
+  for (const SoilSpec& soil : w.soils) {
+    const SoilParameters& q = soil.params;
+    v.insert(v.end(), {q.n, q.k_c, q.k_phi, q.cohesion, q.friction_angle, q.shear_modulus, q.lateral_shear_modulus,
+                       q.max_stress_a0, q.max_stress_a1, q.exit_angle_ratio, soil.cell, soil.damping, soil.rebound,
+                       static_cast<double>(soil.points), soil.v_min});
+  }
   const WheelBenchElement& b = w.wheel_bench;
   v.insert(v.end(), {b.wheel.radius, b.wheel.width, b.wheel_mass, b.load, b.speed, b.settle, b.measure, b.slip_min,
                      b.slip_max, b.slip_step});

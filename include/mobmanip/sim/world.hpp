@@ -328,8 +328,9 @@ struct ParameterInfo {
 const std::vector<ParameterInfo>& world_parameters();
 
 /// \brief The schema's world-file attributes: every numeric attribute of <world>, <physics>, <contact>,
-/// <rover>, <heightfield>, <rocks>, <stairs>, <ramp>, <outcome>, <telemetry> and the sensors of <sensors>
-/// (<imu>, <encoders>, <steering>, <suspension>, <arm_encoders>) that is one number, with
+/// <rover>, <ground>, <heightfield>, <soil>, <rocks>, <stairs>, <ramp>, <box>, <marker>, <camera>, <outcome>,
+/// <telemetry>, <wheel_bench>, the mission tasks and the single sensors of <sensors> (<imu> .. <force_torque>)
+/// that is one number, with
 /// its `--set` key where it has one ("" otherwise). load_world() reads and range-checks them from these
 /// rows, so an attribute and its key accept the same values.
 const std::vector<ParameterInfo>& world_file_parameters();
