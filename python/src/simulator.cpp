@@ -81,6 +81,10 @@ Simulator::Simulator(SimulatorSpec spec, nb::object controller) : spec_(std::mov
   options.dt = spec_.dt;
   options.duration = spec_.duration;
   world_ = sim::load_run_world(options);
+  if (world_.wheel_bench.enabled) {
+    throw sim::InputError(world_path_ + ":" + std::to_string(world_.wheel_bench.line) +
+                          ": a <wheel_bench> world has no rover to step; run it with mobmanip.run()");
+  }
   model_ = sim::load_rover_model(world_.rover.urdf);
   build();
 }

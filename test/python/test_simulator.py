@@ -127,6 +127,16 @@ def test_run_writes_the_same_telemetry_as_rover_sim(rover_sim, tmp_path):
     assert json.loads((tmp_path / "py.json").read_text())["distance_m"] == summary["distance_m"]
 
 
+def test_a_wheel_bench_world_runs_through_run_and_is_refused_by_the_simulator(rover_sim, tmp_path):
+    summary = mobmanip.run("wheel_bench", telemetry=tmp_path / "py.csv")
+    subprocess.run([rover_sim, "--world", "wheel_bench", "--quiet", "--telemetry", str(tmp_path / "cli.csv")],
+                   check=True, cwd=tmp_path)
+    assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    assert summary["outcome"] == "completed" and len(summary["wheel_bench"]["points"]) == 16
+    with pytest.raises(mobmanip.InputError, match=r"wheel_bench.world:\d+: a <wheel_bench> world has no rover"):
+        mobmanip.Simulator("wheel_bench")
+
+
 @pytest.mark.parametrize("world, kinds", [("cameras", {".png"}), ("rover_sensors", {".scan"})])
 def test_run_writes_the_same_replay_and_sensor_files_as_rover_sim(rover_sim, tmp_path, world, kinds):
     # cameras.world: two RGB-D cameras, which run() draws as rover_sim does; rover_sensors.world: the
