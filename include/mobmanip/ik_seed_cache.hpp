@@ -143,21 +143,22 @@ class IkSeedCache {
     // the nearest kFirstSeeds first; only when they all fail (rare), the next ones up to seeds_ (a second
     // scan: ranking many costs more than the first few attempts' misses)
     std::array<std::size_t, kMaxSeeds> index;
+    bool stop = false;  // out of time, or a status plain solve_ik would end on: straight to the fallback
     int tried = 0;
     for (const int stage : {std::min(seeds_, kFirstSeeds), seeds_}) {
       const int count = nearest(target, options.task, stage, index);
-      for (int s = tried; s < count && !out_of_time(options, start); ++s) {
-        const Result r = solve_ik(model_, target, q_[index[static_cast<std::size_t>(s)]], one);
-        if (r.status == IkStatus::InvalidInput || r.status == IkStatus::Unreachable) {
-          tried = seeds_;  // as plain solve_ik: straight to the fallback
+      for (; tried < count && !stop; ++tried) {
+        if (out_of_time(options, start)) {
+          stop = true;
           break;
         }
+        const Result r = solve_ik(model_, target, q_[index[static_cast<std::size_t>(tried)]], one);
+        stop = r.status == IkStatus::InvalidInput || r.status == IkStatus::Unreachable;
         if (r.ok()) return counted(r, iterations, attempts);
         iterations += r.iterations;
         attempts += r.attempts;
       }
-      if (tried == seeds_ || count == seeds_ || count == static_cast<int>(size())) break;
-      tried = count;
+      if (stop || stage == seeds_ || count < stage) break;  // count < stage: every entry has been tried
     }
     IkOptions rest = options;
     if (options.time_budget_s > 0.0) {  // what the cached attempts left of the budget (at least a start)
